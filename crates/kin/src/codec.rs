@@ -1,0 +1,403 @@
+//! The `linklab.robot` JSON design file: parse, check, migrate and write.
+//!
+//! Parsing reads the JSON into a tree first, then walks it field by field so that every problem
+//! (wrong type, unknown field, bad value) is reported at once with its path. Unknown fields are
+//! **rejected**: a misspelt `"alhpa"` would otherwise silently become α = 0.
+
+use serde_json::{Map, Value};
+
+use crate::model::{
+    default_qlim, Convention, JointType, Link, Robot, ViewSettings, DEFAULT_GRAVITY,
+};
+use crate::validate::{self, Issues, ValidationError};
+
+/// The `format` tag of a design file.
+pub const FORMAT: &str = "linklab.robot";
+/// The newest design-file version this build reads and the one it writes.
+pub const VERSION: u64 = 1;
+/// Largest design file accepted (bytes).
+pub const MAX_FILE_BYTES: usize = 8 << 20;
+
+const ROBOT_FIELDS: &[&str] = &[
+    "format",
+    "version",
+    "name",
+    "convention",
+    "gravity",
+    "base",
+    "tool",
+    "links",
+    "view",
+];
+const LINK_FIELDS: &[&str] = &[
+    "name",
+    "joint",
+    "a",
+    "alpha",
+    "d",
+    "theta",
+    "offset",
+    "qlim",
+    "home",
+    "mass",
+    "com",
+    "inertia",
+    "motor_inertia",
+    "gear_ratio",
+    "viscous",
+    "coulomb",
+    "color",
+    "radius",
+];
+
+/// Parses and validates a design file. On failure, every problem found, each with its path.
+pub fn parse_robot(text: &str) -> Result<Robot, ValidationError> {
+    if text.len() > MAX_FILE_BYTES {
+        return Err(ValidationError::single(
+            "",
+            format!(
+                "the file is {} bytes; the limit is {MAX_FILE_BYTES}",
+                text.len()
+            ),
+        ));
+    }
+    let value: Value = serde_json::from_str(text).map_err(|e| {
+        ValidationError::single(
+            "",
+            format!(
+                "not valid JSON (line {}, column {}): {e}",
+                e.line(),
+                e.column()
+            ),
+        )
+    })?;
+    robot_from_value(&value)
+}
+
+/// Reads a design from an already-parsed JSON tree.
+pub fn robot_from_value(value: &Value) -> Result<Robot, ValidationError> {
+    let obj = value
+        .as_object()
+        .ok_or_else(|| ValidationError::single("", "a design file must be a JSON object"))?;
+    match obj.get("format") {
+        Some(Value::String(f)) if f == FORMAT => {}
+        Some(other) => {
+            return Err(ValidationError::single(
+                "format",
+                format!("expected \"{FORMAT}\", found {other}"),
+            ))
+        }
+        None => {
+            return Err(ValidationError::single(
+                "format",
+                format!("missing; a design file has \"format\": \"{FORMAT}\""),
+            ))
+        }
+    }
+    let version = match obj.get("version") {
+        Some(v) => v.as_u64().ok_or_else(|| {
+            ValidationError::single("version", format!("expected a whole number, found {v}"))
+        })?,
+        None => return Err(ValidationError::single("version", "missing")),
+    };
+    match version {
+        1 => read_v1(obj),
+        v if v > VERSION => Err(ValidationError::single(
+            "version",
+            format!("this design was saved by a newer LinkLab (version {v}); this one reads up to version {VERSION}"),
+        )),
+        v => Err(ValidationError::single("version", format!("{v} is not a design-file version"))),
+    }
+}
+
+fn read_v1(obj: &Map<String, Value>) -> Result<Robot, ValidationError> {
+    let mut r = Reader(Issues::default());
+    r.unknown_fields(obj, "", ROBOT_FIELDS);
+    let name = r.string(obj, "", "name").unwrap_or_default();
+    let convention = match obj.get("convention") {
+        None => Convention::Standard,
+        Some(Value::String(s)) if s == "standard" => Convention::Standard,
+        Some(Value::String(s)) if s == "modified" => Convention::Modified,
+        Some(v) => {
+            r.0.push(
+                "convention",
+                format!("expected \"standard\" or \"modified\", found {v}"),
+            );
+            Convention::Standard
+        }
+    };
+    let gravity = r.array::<3>(obj, "", "gravity").unwrap_or(DEFAULT_GRAVITY);
+    let base = r.matrix4(obj, "base");
+    let tool = r.matrix4(obj, "tool");
+    let mut links = Vec::new();
+    match obj.get("links") {
+        Some(Value::Array(items)) if items.len() > validate::MAX_LINKS => {
+            r.0.push(
+                "links",
+                format!(
+                    "{} links is more than the {} supported",
+                    items.len(),
+                    validate::MAX_LINKS
+                ),
+            );
+        }
+        Some(Value::Array(items)) => {
+            for (i, item) in items.iter().enumerate() {
+                if let Some(link) = r.link(item, i) {
+                    links.push(link);
+                }
+            }
+        }
+        Some(v) => r.0.push(
+            "links",
+            format!("expected an array of links, found {}", kind(v)),
+        ),
+        None => r.0.push("links", "missing"),
+    }
+    let view = match obj.get("view") {
+        None | Some(Value::Null) => None,
+        Some(Value::Object(v)) => {
+            r.unknown_fields(v, "view.", &["background", "grid"]);
+            let d = ViewSettings::default();
+            Some(ViewSettings {
+                background: r.string(v, "view.", "background").unwrap_or(d.background),
+                grid: r.string(v, "view.", "grid").unwrap_or(d.grid),
+            })
+        }
+        Some(v) => {
+            r.0.push("view", format!("expected an object, found {}", kind(v)));
+            None
+        }
+    };
+    let issues = r.0;
+    let robot = Robot {
+        name,
+        convention,
+        gravity,
+        base,
+        tool,
+        links,
+        view,
+    };
+    if !issues.0.is_empty() {
+        return Err(ValidationError { issues: issues.0 });
+    }
+    validate::check(&robot)?;
+    Ok(robot)
+}
+
+/// Walks JSON values, recording type problems with their paths.
+struct Reader(Issues);
+
+impl Reader {
+    fn unknown_fields(&mut self, obj: &Map<String, Value>, prefix: &str, known: &[&str]) {
+        for key in obj.keys() {
+            if !known.contains(&key.as_str()) {
+                self.0.push(
+                    format!("{prefix}{key}"),
+                    format!("unknown field (known fields: {})", known.join(", ")),
+                );
+            }
+        }
+    }
+
+    fn number(&mut self, v: &Value, path: &str) -> Option<f64> {
+        match v.as_f64() {
+            Some(x) => Some(x),
+            None => {
+                self.0
+                    .push(path, format!("expected a number, found {}", kind(v)));
+                None
+            }
+        }
+    }
+
+    fn opt_number(&mut self, obj: &Map<String, Value>, prefix: &str, key: &str) -> Option<f64> {
+        let v = obj.get(key)?;
+        self.number(v, &format!("{prefix}{key}"))
+    }
+
+    fn string(&mut self, obj: &Map<String, Value>, prefix: &str, key: &str) -> Option<String> {
+        match obj.get(key)? {
+            Value::String(s) => Some(s.clone()),
+            v => {
+                self.0.push(
+                    format!("{prefix}{key}"),
+                    format!("expected a string, found {}", kind(v)),
+                );
+                None
+            }
+        }
+    }
+
+    fn array<const N: usize>(
+        &mut self,
+        obj: &Map<String, Value>,
+        prefix: &str,
+        key: &str,
+    ) -> Option<[f64; N]> {
+        let v = obj.get(key)?;
+        self.fixed::<N>(v, &format!("{prefix}{key}"))
+    }
+
+    fn fixed<const N: usize>(&mut self, v: &Value, path: &str) -> Option<[f64; N]> {
+        match v.as_array() {
+            Some(items) if items.len() == N => {
+                let mut out = [0.0; N];
+                let mut ok = true;
+                for (k, item) in items.iter().enumerate() {
+                    match self.number(item, &format!("{path}[{k}]")) {
+                        Some(x) => out[k] = x,
+                        None => ok = false,
+                    }
+                }
+                ok.then_some(out)
+            }
+            Some(items) => {
+                self.0
+                    .push(path, format!("expected {N} numbers, found {}", items.len()));
+                None
+            }
+            None => {
+                self.0.push(
+                    path,
+                    format!("expected an array of {N} numbers, found {}", kind(v)),
+                );
+                None
+            }
+        }
+    }
+
+    fn rows<const N: usize>(&mut self, v: &Value, path: &str) -> Option<[[f64; N]; N]> {
+        match v.as_array() {
+            Some(rows) if rows.len() == N => {
+                let mut out = [[0.0; N]; N];
+                let mut ok = true;
+                for (k, row) in rows.iter().enumerate() {
+                    match self.fixed::<N>(row, &format!("{path}[{k}]")) {
+                        Some(x) => out[k] = x,
+                        None => ok = false,
+                    }
+                }
+                ok.then_some(out)
+            }
+            _ => {
+                self.0.push(
+                    path,
+                    format!(
+                        "expected a {N}×{N} matrix (an array of {N} rows), found {}",
+                        kind(v)
+                    ),
+                );
+                None
+            }
+        }
+    }
+
+    fn matrix4(&mut self, obj: &Map<String, Value>, key: &str) -> Option<[[f64; 4]; 4]> {
+        match obj.get(key)? {
+            Value::Null => None,
+            v => self.rows::<4>(v, key),
+        }
+    }
+
+    fn link(&mut self, v: &Value, i: usize) -> Option<Link> {
+        let prefix = format!("links[{i}].");
+        let Some(obj) = v.as_object() else {
+            self.0.push(
+                format!("links[{i}]"),
+                format!("expected a link object, found {}", kind(v)),
+            );
+            return None;
+        };
+        self.unknown_fields(obj, &prefix, LINK_FIELDS);
+        let joint = match obj.get("joint") {
+            None => JointType::Revolute,
+            Some(Value::String(s)) if s == "revolute" => JointType::Revolute,
+            Some(Value::String(s)) if s == "prismatic" => JointType::Prismatic,
+            Some(v) => {
+                self.0.push(
+                    format!("{prefix}joint"),
+                    format!("expected \"revolute\" or \"prismatic\", found {v}"),
+                );
+                JointType::Revolute
+            }
+        };
+        let mut link = Link::new(
+            self.string(obj, &prefix, "name")
+                .unwrap_or_else(|| format!("L{}", i + 1)),
+            joint,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+        );
+        let num = |r: &mut Reader, key: &str, dst: &mut f64| {
+            if let Some(x) = r.opt_number(obj, &prefix, key) {
+                *dst = x;
+            }
+        };
+        num(self, "a", &mut link.a);
+        num(self, "alpha", &mut link.alpha);
+        num(self, "d", &mut link.d);
+        num(self, "theta", &mut link.theta);
+        num(self, "offset", &mut link.offset);
+        num(self, "mass", &mut link.mass);
+        num(self, "motor_inertia", &mut link.motor_inertia);
+        num(self, "gear_ratio", &mut link.gear_ratio);
+        num(self, "viscous", &mut link.viscous);
+        link.qlim = self
+            .array::<2>(obj, &prefix, "qlim")
+            .unwrap_or(default_qlim(joint));
+        link.home = match self.opt_number(obj, &prefix, "home") {
+            Some(h) => h,
+            None if (link.qlim[0]..=link.qlim[1]).contains(&0.0) => 0.0,
+            None => 0.5 * (link.qlim[0] + link.qlim[1]),
+        };
+        if let Some(c) = self.array::<3>(obj, &prefix, "com") {
+            link.com = c;
+        }
+        if let Some(c) = self.array::<2>(obj, &prefix, "coulomb") {
+            link.coulomb = c;
+        }
+        if let Some(v) = obj.get("inertia") {
+            if let Some(m) = self.rows::<3>(v, &format!("{prefix}inertia")) {
+                link.inertia = m;
+            }
+        }
+        link.color = match obj.get("color") {
+            None | Some(Value::Null) => None,
+            Some(_) => self.string(obj, &prefix, "color"),
+        };
+        link.radius = match obj.get("radius") {
+            None | Some(Value::Null) => None,
+            Some(_) => self.opt_number(obj, &prefix, "radius"),
+        };
+        Some(link)
+    }
+}
+
+fn kind(v: &Value) -> &'static str {
+    match v {
+        Value::Null => "null",
+        Value::Bool(_) => "a boolean",
+        Value::Number(_) => "a number",
+        Value::String(_) => "a string",
+        Value::Array(_) => "an array",
+        Value::Object(_) => "an object",
+    }
+}
+
+/// The design as a JSON tree, every field written (the export format).
+pub fn robot_to_value(robot: &Robot) -> Value {
+    let mut v = serde_json::to_value(robot).expect("a Robot always serialises");
+    let obj = v.as_object_mut().expect("a Robot serialises to an object");
+    obj.insert("format".into(), Value::from(FORMAT));
+    obj.insert("version".into(), Value::from(VERSION));
+    v
+}
+
+/// The design as pretty-printed JSON (the export file).
+pub fn robot_to_json(robot: &Robot) -> String {
+    serde_json::to_string_pretty(&robot_to_value(robot)).expect("a JSON tree always prints")
+}

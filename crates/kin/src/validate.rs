@@ -1,0 +1,280 @@
+//! Semantic validation of a [`Robot`]: every problem at once, each with the path of the field.
+
+use std::fmt;
+
+use crate::model::{Link, Robot};
+
+/// The most links a design may have; far past any real arm, small enough to stay responsive.
+pub const MAX_LINKS: usize = 10_000;
+/// Largest length (m) or joint travel accepted: anything bigger is a typo, not a robot.
+pub const MAX_LENGTH_M: f64 = 1.0e3;
+/// Largest angle magnitude accepted for α, θ, offsets and revolute limits (rad).
+pub const MAX_ANGLE_RAD: f64 = 1.0e3;
+/// Largest mass (kg) accepted per link.
+pub const MAX_MASS_KG: f64 = 1.0e6;
+
+/// One problem found in a design: where (`links[3].alpha`) and what.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Issue {
+    pub path: String,
+    pub message: String,
+}
+
+impl fmt::Display for Issue {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        if self.path.is_empty() {
+            write!(f, "{}", self.message)
+        } else {
+            write!(f, "{}: {}", self.path, self.message)
+        }
+    }
+}
+
+/// Every problem found in a design, in document order.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct ValidationError {
+    pub issues: Vec<Issue>,
+}
+
+impl fmt::Display for ValidationError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        for (i, issue) in self.issues.iter().enumerate() {
+            if i > 0 {
+                writeln!(f)?;
+            }
+            write!(f, "{issue}")?;
+        }
+        Ok(())
+    }
+}
+
+impl std::error::Error for ValidationError {}
+
+impl ValidationError {
+    pub fn single(path: impl Into<String>, message: impl Into<String>) -> Self {
+        ValidationError {
+            issues: vec![Issue {
+                path: path.into(),
+                message: message.into(),
+            }],
+        }
+    }
+}
+
+/// Collects issues while walking a design.
+#[derive(Default)]
+pub(crate) struct Issues(pub Vec<Issue>);
+
+impl Issues {
+    pub fn push(&mut self, path: impl Into<String>, message: impl Into<String>) {
+        self.0.push(Issue {
+            path: path.into(),
+            message: message.into(),
+        });
+    }
+
+    /// Checks that `x` is finite and `|x| <= max`; returns whether it passed.
+    fn number(&mut self, path: impl Fn() -> String, x: f64, max: f64, unit: &str) -> bool {
+        if !x.is_finite() {
+            self.push(path(), "not a finite number");
+            false
+        } else if x.abs() > max {
+            self.push(
+                path(),
+                format!("{x} is too large to be meant (limit ±{max} {unit})"),
+            );
+            false
+        } else {
+            true
+        }
+    }
+
+    fn non_negative(&mut self, path: impl Fn() -> String, x: f64, max: f64, unit: &str) {
+        if self.number(&path, x, max, unit) && x < 0.0 {
+            self.push(path(), format!("must not be negative (got {x})"));
+        }
+    }
+}
+
+/// Validates a whole design.
+pub fn check(robot: &Robot) -> Result<(), ValidationError> {
+    let mut issues = Issues::default();
+    if robot.name.chars().count() > 200 {
+        issues.push("name", "longer than 200 characters");
+    }
+    for (i, g) in robot.gravity.iter().enumerate() {
+        issues.number(|| format!("gravity[{i}]"), *g, 1.0e3, "m/s²");
+    }
+    if let Some(base) = &robot.base {
+        check_transform(&mut issues, "base", base);
+    }
+    if let Some(tool) = &robot.tool {
+        check_transform(&mut issues, "tool", tool);
+    }
+    if robot.links.is_empty() {
+        issues.push("links", "a robot needs at least one link");
+    } else if robot.links.len() > MAX_LINKS {
+        issues.push(
+            "links",
+            format!(
+                "{} links is more than the {MAX_LINKS} supported",
+                robot.links.len()
+            ),
+        );
+    } else {
+        for (i, link) in robot.links.iter().enumerate() {
+            check_link(&mut issues, i, link);
+        }
+    }
+    if let Some(view) = &robot.view {
+        check_color(&mut issues, "view.background", &view.background);
+        check_color(&mut issues, "view.grid", &view.grid);
+    }
+    if issues.0.is_empty() {
+        Ok(())
+    } else {
+        Err(ValidationError { issues: issues.0 })
+    }
+}
+
+fn check_link(issues: &mut Issues, i: usize, l: &Link) {
+    let p = |field: &str| format!("links[{i}].{field}");
+    if l.name.chars().count() > 100 {
+        issues.push(p("name"), "longer than 100 characters");
+    }
+    issues.number(|| p("a"), l.a, MAX_LENGTH_M, "m");
+    issues.number(|| p("alpha"), l.alpha, MAX_ANGLE_RAD, "rad");
+    issues.number(|| p("d"), l.d, MAX_LENGTH_M, "m");
+    issues.number(|| p("theta"), l.theta, MAX_ANGLE_RAD, "rad");
+    let (max_q, unit) = if l.is_revolute() {
+        (MAX_ANGLE_RAD, "rad")
+    } else {
+        (MAX_LENGTH_M, "m")
+    };
+    issues.number(|| p("offset"), l.offset, max_q, unit);
+    let lo_ok = issues.number(|| p("qlim[0]"), l.qlim[0], max_q, unit);
+    let hi_ok = issues.number(|| p("qlim[1]"), l.qlim[1], max_q, unit);
+    let home_ok = issues.number(|| p("home"), l.home, max_q, unit);
+    if lo_ok && hi_ok {
+        if l.qlim[0] > l.qlim[1] {
+            issues.push(
+                p("qlim"),
+                format!(
+                    "lower limit {} is above upper limit {}",
+                    l.qlim[0], l.qlim[1]
+                ),
+            );
+        } else if home_ok && !(l.qlim[0]..=l.qlim[1]).contains(&l.home) {
+            issues.push(
+                p("home"),
+                format!(
+                    "{} is outside the limits [{}, {}]",
+                    l.home, l.qlim[0], l.qlim[1]
+                ),
+            );
+        }
+    }
+    issues.non_negative(|| p("mass"), l.mass, MAX_MASS_KG, "kg");
+    for (k, c) in l.com.iter().enumerate() {
+        issues.number(|| format!("links[{i}].com[{k}]"), *c, MAX_LENGTH_M, "m");
+    }
+    check_inertia(issues, &p("inertia"), &l.inertia);
+    issues.non_negative(|| p("motor_inertia"), l.motor_inertia, 1.0e3, "kg·m²");
+    issues.number(|| p("gear_ratio"), l.gear_ratio, 1.0e6, "");
+    issues.non_negative(|| p("viscous"), l.viscous, 1.0e6, "N·m·s/rad");
+    if issues.number(|| p("coulomb[0]"), l.coulomb[0], 1.0e6, "N·m") && l.coulomb[0] < 0.0 {
+        issues.push(
+            p("coulomb[0]"),
+            format!("Tc+ must not be negative (got {})", l.coulomb[0]),
+        );
+    }
+    if issues.number(|| p("coulomb[1]"), l.coulomb[1], 1.0e6, "N·m") && l.coulomb[1] > 0.0 {
+        issues.push(
+            p("coulomb[1]"),
+            format!("Tc− must not be positive (got {})", l.coulomb[1]),
+        );
+    }
+    if let Some(color) = &l.color {
+        check_color(issues, &p("color"), color);
+    }
+    if let Some(r) = l.radius {
+        if issues.number(|| p("radius"), r, 10.0, "m") && r <= 0.0 {
+            issues.push(p("radius"), format!("must be positive (got {r})"));
+        }
+    }
+}
+
+fn check_inertia(issues: &mut Issues, path: &str, m: &[[f64; 3]; 3]) {
+    let mut finite = true;
+    for (r, row) in m.iter().enumerate() {
+        for (c, v) in row.iter().enumerate() {
+            finite &= issues.number(|| format!("{path}[{r}][{c}]"), *v, 1.0e6, "kg·m²");
+        }
+    }
+    if !finite {
+        return;
+    }
+    let scale = m
+        .iter()
+        .flatten()
+        .fold(0.0f64, |s, v| s.max(v.abs()))
+        .max(1e-300);
+    let asym = (m[0][1] - m[1][0])
+        .abs()
+        .max((m[0][2] - m[2][0]).abs())
+        .max((m[1][2] - m[2][1]).abs());
+    if asym > 1e-9 * scale {
+        issues.push(path, "not symmetric");
+        return;
+    }
+    let sym = nalgebra::Matrix3::new(
+        m[0][0], m[0][1], m[0][2], m[1][0], m[1][1], m[1][2], m[2][0], m[2][1], m[2][2],
+    );
+    let min_eig = sym.symmetric_eigenvalues().min();
+    if min_eig < -1e-9 * scale {
+        issues.push(
+            path,
+            format!("not positive semi-definite (smallest eigenvalue {min_eig:.3e})"),
+        );
+    }
+}
+
+fn check_transform(issues: &mut Issues, path: &str, m: &[[f64; 4]; 4]) {
+    let mut finite = true;
+    for (r, row) in m.iter().enumerate() {
+        for (c, v) in row.iter().enumerate() {
+            finite &= issues.number(|| format!("{path}[{r}][{c}]"), *v, MAX_LENGTH_M, "");
+        }
+    }
+    if !finite {
+        return;
+    }
+    if m[3] != [0.0, 0.0, 0.0, 1.0] {
+        issues.push(
+            format!("{path}[3]"),
+            "the last row of a transform must be [0, 0, 0, 1]",
+        );
+    }
+    let r = nalgebra::Matrix3::from_fn(|i, j| m[i][j]);
+    let err = (r.transpose() * r - nalgebra::Matrix3::identity())
+        .abs()
+        .max();
+    if err > 1e-6 || r.determinant() < 0.0 {
+        issues.push(
+            path,
+            "the rotation block is not a proper rotation (orthonormal, det +1)",
+        );
+    }
+}
+
+fn check_color(issues: &mut Issues, path: &str, color: &str) {
+    let ok = color.len() == 7
+        && color.starts_with('#')
+        && color[1..].chars().all(|c| c.is_ascii_hexdigit());
+    if !ok {
+        issues.push(
+            path,
+            format!("{color:?} is not a colour of the form #rrggbb"),
+        );
+    }
+}

@@ -1,0 +1,224 @@
+//! Every algorithm against the Robotics Toolbox for Python reference cases
+//! (tests/fixtures/rtb-cases.json), to 1e-9 relative to each value's scale.
+//! Runs natively and in headless Chromium (wasm-bindgen-test).
+
+mod common;
+
+use common::*;
+use linklab_kin::dynamics::{self, rne, RneTerms, Workspace};
+use linklab_kin::jacobian::Axes;
+use linklab_kin::{fk, jacobian, trajectory};
+use nalgebra::{DMatrix, Matrix6xX, Vector3};
+
+#[cfg(target_family = "wasm")]
+wasm_bindgen_test::wasm_bindgen_test_configure!(run_in_browser);
+
+const TOL: f64 = 1e-9;
+
+macro_rules! reference_test {
+    ($name:ident, $body:block) => {
+        #[cfg_attr(not(target_family = "wasm"), test)]
+        #[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+        fn $name() $body
+    };
+}
+
+reference_test!(forward_kinematics_and_link_frames, {
+    for (model, rb) in reference_models() {
+        let name = rb["name"].as_str().unwrap();
+        for (k, case) in rb["fk_cases"].as_array().unwrap().iter().enumerate() {
+            let q = vec_of(&case["q"]);
+            let (frames, t) = fk::all_frames(&model, &q);
+            assert_close(
+                &format!("{name} case {k} T"),
+                &pose_rows(&t),
+                &flatten(&mat_of(&case["T"])),
+                TOL,
+            );
+            assert_close(
+                &format!("{name} case {k} T (end_effector)"),
+                &pose_rows(&fk::end_effector(&model, &q)),
+                &flatten(&mat_of(&case["T"])),
+                TOL,
+            );
+            let want_frames = case["link_frames"].as_array().unwrap();
+            assert_eq!(frames.len(), want_frames.len(), "{name}: frame count");
+            for (i, (got, want)) in frames.iter().zip(want_frames).enumerate() {
+                assert_close(
+                    &format!("{name} case {k} frame {i}"),
+                    &pose_rows(got),
+                    &flatten(&mat_of(want)),
+                    TOL,
+                );
+            }
+        }
+    }
+});
+
+reference_test!(jacobians_and_manipulability, {
+    for (model, rb) in reference_models() {
+        let name = rb["name"].as_str().unwrap();
+        let n = model.dof();
+        let mut frames = vec![linklab_kin::Pose::identity(); n + 1];
+        let mut j0 = Matrix6xX::zeros(n);
+        for (k, case) in rb["fk_cases"].as_array().unwrap().iter().enumerate() {
+            let q = vec_of(&case["q"]);
+            let t = jacobian::jacob0(&model, &q, &mut frames, &mut j0);
+            let want0 = mat_of(&case["jacob0"]);
+            let got0: Vec<f64> = (0..6)
+                .flat_map(|r| (0..n).map(move |c| (r, c)))
+                .map(|(r, c)| j0[(r, c)])
+                .collect();
+            assert_close(
+                &format!("{name} case {k} jacob0"),
+                &got0,
+                &flatten(&want0),
+                TOL,
+            );
+            let mut je = j0.clone();
+            jacobian::world_to_tool_axes(&t, &mut je);
+            let gote: Vec<f64> = (0..6)
+                .flat_map(|r| (0..n).map(move |c| (r, c)))
+                .map(|(r, c)| je[(r, c)])
+                .collect();
+            assert_close(
+                &format!("{name} case {k} jacobe"),
+                &gote,
+                &flatten(&mat_of(&case["jacobe"])),
+                TOL,
+            );
+            for (axes, key) in [
+                (Axes::All, "yoshikawa_all"),
+                (Axes::Trans, "yoshikawa_trans"),
+                (Axes::Rot, "yoshikawa_rot"),
+            ] {
+                let m = jacobian::manipulability(&j0, axes);
+                assert_close(
+                    &format!("{name} case {k} manipulability {key}"),
+                    &[m],
+                    &[f(&case["manipulability"][key])],
+                    TOL,
+                );
+            }
+        }
+    }
+});
+
+reference_test!(dynamics_rne_inertia_gravity_coriolis_friction, {
+    for (model, rb) in reference_models() {
+        let name = rb["name"].as_str().unwrap();
+        let n = model.dof();
+        let mut ws = Workspace::new(&model);
+        let mut tau = vec![0.0; n];
+        let mut m = DMatrix::zeros(n, n);
+        for (k, case) in rb["dyn_cases"].as_array().unwrap().iter().enumerate() {
+            let (q, qd, qdd) = (
+                vec_of(&case["q"]),
+                vec_of(&case["qd"]),
+                vec_of(&case["qdd"]),
+            );
+            let label = |what: &str| format!("{name} dyn case {k} {what}");
+            rne(
+                &model,
+                &mut ws.rne,
+                &q,
+                &qd,
+                &qdd,
+                RneTerms::full(&model),
+                &mut tau,
+            );
+            assert_close(&label("tau"), &tau, &vec_of(&case["tau"]), TOL);
+            rne(
+                &model,
+                &mut ws.rne,
+                &q,
+                &qd,
+                &qdd,
+                RneTerms::rigid(model.gravity()),
+                &mut tau,
+            );
+            assert_close(
+                &label("tau_nofriction"),
+                &tau,
+                &vec_of(&case["tau_nofriction"]),
+                TOL,
+            );
+            let zero_g = RneTerms {
+                gravity: Vector3::zeros(),
+                friction: true,
+            };
+            rne(&model, &mut ws.rne, &q, &qd, &qdd, zero_g, &mut tau);
+            assert_close(
+                &label("tau_zero_gravity"),
+                &tau,
+                &vec_of(&case["tau_zero_gravity"]),
+                TOL,
+            );
+            dynamics::friction(&model, &qd, &mut tau);
+            assert_close(&label("friction"), &tau, &vec_of(&case["friction"]), TOL);
+            dynamics::gravload(&model, &mut ws, &q, &mut tau);
+            assert_close(&label("gravload"), &tau, &vec_of(&case["gravload"]), TOL);
+            dynamics::coriolis(&model, &mut ws, &q, &qd, &mut tau);
+            assert_close(
+                &label("coriolis_vec"),
+                &tau,
+                &vec_of(&case["coriolis_vec"]),
+                TOL,
+            );
+            dynamics::inertia_matrix(&model, &mut ws.crba, &q, &mut m);
+            let got: Vec<f64> = (0..n)
+                .flat_map(|r| (0..n).map(move |c| (r, c)))
+                .map(|(r, c)| m[(r, c)])
+                .collect();
+            assert_close(&label("M"), &got, &flatten(&mat_of(&case["M"])), TOL);
+        }
+    }
+});
+
+reference_test!(jtraj_quintic_with_time_vector, {
+    for (_model, rb) in reference_models() {
+        let name = rb["name"].as_str().unwrap();
+        let jt = &rb["jtraj"];
+        let call = &jt["time_call"];
+        let t = vec_of(&call["t"]);
+        let traj = trajectory::jtraj(&vec_of(&jt["q0"]), &vec_of(&jt["qf"]), &t);
+        for (field, got) in [("q", &traj.q), ("qd", &traj.qd), ("qdd", &traj.qdd)] {
+            assert_close(
+                &format!("{name} jtraj {field}"),
+                &flatten(got),
+                &flatten(&mat_of(&call[field])),
+                TOL,
+            );
+        }
+    }
+});
+
+reference_test!(ctraj_straight_line_poses, {
+    for (_model, rb) in reference_models() {
+        let name = rb["name"].as_str().unwrap();
+        let ct = &rb["ctraj"];
+        let t0 = linklab_kin::model::pose_from_rows(&to4(&ct["T0"]));
+        let t1 = linklab_kin::model::pose_from_rows(&to4(&ct["T1"]));
+        let steps = ct["steps"].as_u64().unwrap() as usize;
+        let t: Vec<f64> = (0..steps).map(|k| k as f64).collect();
+        let (poses, s) = trajectory::ctraj_poses(&t0, &t1, &t);
+        assert_close(&format!("{name} ctraj s"), &s, &vec_of(&ct["s"]), TOL);
+        for (k, (got, want)) in poses.iter().zip(ct["T"].as_array().unwrap()).enumerate() {
+            assert_close(
+                &format!("{name} ctraj T[{k}]"),
+                &pose_rows(got),
+                &flatten(&mat_of(want)),
+                TOL,
+            );
+        }
+    }
+});
+
+fn to4(v: &serde_json::Value) -> [[f64; 4]; 4] {
+    let m = mat_of(v);
+    let mut out = [[0.0; 4]; 4];
+    for r in 0..4 {
+        out[r].copy_from_slice(&m[r]);
+    }
+    out
+}
