@@ -1,1 +1,225 @@
-//! TODO
+//! A plain `f32` description of what to draw for a posed robot, independent of any renderer:
+//! link solids (cylinders along d and a), joint bodies, frame triads, the tool frame, the
+//! trajectory path, way-points and the IK target ghost.
+
+use nalgebra::Vector3;
+
+use crate::model::{Convention, Model};
+use crate::Pose;
+
+/// RGBA, linear 0–1.
+pub type Rgba = [f32; 4];
+
+/// A solid cylinder from `from` to `to` (world, m).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Cylinder {
+    pub from: [f32; 3],
+    pub to: [f32; 3],
+    pub radius: f32,
+    pub color: Rgba,
+    /// Link index for picking and highlighting (`None`: base, tool, decorations).
+    pub link: Option<u32>,
+}
+
+/// A solid box: centre, three half-axes (world, m; orthogonal).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Cuboid {
+    pub center: [f32; 3],
+    pub half_axes: [[f32; 3]; 3],
+    pub color: Rgba,
+    pub link: Option<u32>,
+}
+
+/// A coordinate frame drawn as x (red), y (green), z (blue) arrows of length `scale` (m).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Triad {
+    /// Origin (world, m).
+    pub origin: [f32; 3],
+    /// Unit x, y, z axes (world).
+    pub axes: [[f32; 3]; 3],
+    pub scale: f32,
+    pub highlighted: bool,
+    /// Drawn faded (the IK target ghost).
+    pub ghost: bool,
+}
+
+/// Everything a renderer draws for one frame.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Scene {
+    pub cylinders: Vec<Cylinder>,
+    pub cuboids: Vec<Cuboid>,
+    pub triads: Vec<Triad>,
+    /// End-effector path of the planned trajectory (world, m).
+    pub path: Vec<[f32; 3]>,
+    /// Trajectory way-point markers (world, m).
+    pub waypoints: Vec<[f32; 3]>,
+    /// Axis-aligned bounds of the arm (world, m): min, max.
+    pub bounds: ([f32; 3], [f32; 3]),
+    /// A length that suits the arm's size (m): used for triads, grid spacing and the camera.
+    pub scale: f32,
+    pub background: Rgba,
+    pub grid: Rgba,
+    pub selected: Option<u32>,
+}
+
+/// What to include.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct SceneOptions {
+    /// Draw a triad at every link frame.
+    pub show_frames: bool,
+    /// Highlight this link (its solids and its frame).
+    pub selected: Option<usize>,
+    /// Trajectory end-effector path, world (m).
+    pub path: Vec<[f64; 3]>,
+    /// Trajectory way-points, world (m).
+    pub waypoints: Vec<[f64; 3]>,
+    /// IK target pose, drawn as a ghost frame.
+    pub target: Option<Pose>,
+}
+
+/// Default link colours, cycled.
+pub const PALETTE: [&str; 7] = ["#e07a5f", "#3d85c6", "#81b29a", "#f2cc8f", "#9b72cf", "#5fb0b7", "#e6a23c"];
+
+/// Parses `#rrggbb` into linear-ish RGBA (sRGB values / 255; the renderer's surface is sRGB).
+pub fn parse_color(hex: &str) -> Option<Rgba> {
+    let h = hex.strip_prefix('#')?;
+    if h.len() != 6 {
+        return None;
+    }
+    let c = |i: usize| u8::from_str_radix(h.get(i..i + 2)?, 16).ok().map(|v| v as f32 / 255.0);
+    Some([c(0)?, c(2)?, c(4)?, 1.0])
+}
+
+fn v32(v: &Vector3<f64>) -> [f32; 3] {
+    [v.x as f32, v.y as f32, v.z as f32]
+}
+
+fn axes32(p: &Pose) -> [[f32; 3]; 3] {
+    let r = p.rotation.matrix();
+    [0, 1, 2].map(|c| v32(&r.column(c).into_owned()))
+}
+
+/// A length scale for the arm (m): the sum of its link lengths, at least 0.1 m.
+pub fn arm_reach(model: &Model) -> f64 {
+    let reach: f64 = model
+        .robot()
+        .links
+        .iter()
+        .map(|l| l.a.abs() + if l.is_revolute() { l.d.abs() } else { l.qlim[0].abs().max(l.qlim[1].abs()) + l.offset.abs() })
+        .sum();
+    reach.max(0.1)
+}
+
+/// The scene for link frames `t_world_frames` (n+1, from [`crate::fk::link_frames`]) and tool pose.
+pub fn build(model: &Model, t_world_frames: &[Pose], t_world_tool: &Pose, opts: &SceneOptions) -> Scene {
+    let reach = arm_reach(model);
+    let default_radius = (reach * 0.025).clamp(0.005, 0.2);
+    let view = model.robot().view.clone().unwrap_or_default();
+    let mut scene = Scene {
+        scale: reach as f32,
+        background: parse_color(&view.background).unwrap_or([0.1, 0.1, 0.12, 1.0]),
+        grid: parse_color(&view.grid).unwrap_or([0.3, 0.3, 0.35, 1.0]),
+        selected: opts.selected.map(|s| s as u32),
+        ..Scene::default()
+    };
+    let base = &t_world_frames[0];
+    let base_z: Vector3<f64> = base.rotation.matrix().column(2).into_owned();
+    scene.cylinders.push(Cylinder {
+        from: v32(&(base.translation.vector - base_z * default_radius * 1.5)),
+        to: v32(&base.translation.vector),
+        radius: (default_radius * 3.0) as f32,
+        color: [0.45, 0.47, 0.52, 1.0],
+        link: None,
+    });
+    for (i, link) in model.robot().links.iter().enumerate() {
+        let r = link.radius.unwrap_or(default_radius);
+        let color = link.color.as_deref().and_then(parse_color).unwrap_or_else(|| parse_color(PALETTE[i % PALETTE.len()]).unwrap_or([0.8; 4]));
+        let prev = &t_world_frames[i];
+        let next = &t_world_frames[i + 1];
+        let o_prev = prev.translation.vector;
+        let o_next = next.translation.vector;
+        // The corner between the d and a segments, and the joint axis (origin, direction).
+        let (corner, axis_origin, axis_pose) = match model.convention() {
+            Convention::Standard => {
+                let z_prev: Vector3<f64> = prev.rotation.matrix().column(2).into_owned();
+                // o_i = o_{i-1} + d·z_{i-1} + a·x_i with x_i ⟂ z_{i-1}: d is the projection.
+                let d = (o_next - o_prev).dot(&z_prev);
+                (o_prev + z_prev * d, o_prev, prev)
+            }
+            Convention::Modified => {
+                let x_prev: Vector3<f64> = prev.rotation.matrix().column(0).into_owned();
+                (o_prev + x_prev * link.a, o_next, next)
+            }
+        };
+        let id = Some(i as u32);
+        for (a, b) in [(o_prev, corner), (corner, o_next)] {
+            if (b - a).norm() > 1e-9 {
+                scene.cylinders.push(Cylinder { from: v32(&a), to: v32(&b), radius: r as f32, color, link: id });
+            }
+        }
+        let z: Vector3<f64> = axis_pose.rotation.matrix().column(2).into_owned();
+        let joint_color = [color[0] * 0.7, color[1] * 0.7, color[2] * 0.7, 1.0];
+        if link.is_revolute() {
+            let h = z * r * 1.6;
+            scene.cylinders.push(Cylinder {
+                from: v32(&(axis_origin - h)),
+                to: v32(&(axis_origin + h)),
+                radius: (r * 1.4) as f32,
+                color: joint_color,
+                link: id,
+            });
+        } else {
+            let mut half_axes = axes32(axis_pose);
+            for (k, ax) in half_axes.iter_mut().enumerate() {
+                let s = if k == 2 { r * 1.2 } else { r * 1.5 };
+                *ax = ax.map(|c| c * s as f32);
+            }
+            scene.cuboids.push(Cuboid { center: v32(&corner), half_axes, color: joint_color, link: id });
+        }
+        if opts.show_frames || opts.selected == Some(i) {
+            scene.triads.push(Triad {
+                origin: v32(&o_next),
+                axes: axes32(next),
+                scale: (reach * 0.12) as f32,
+                highlighted: opts.selected == Some(i),
+                ghost: false,
+            });
+        }
+    }
+    // The tool: a short flange cylinder and its frame.
+    let t_last = &t_world_frames[t_world_frames.len() - 1];
+    let tool_origin = t_world_tool.translation.vector;
+    if (tool_origin - t_last.translation.vector).norm() > 1e-9 {
+        scene.cylinders.push(Cylinder {
+            from: v32(&t_last.translation.vector),
+            to: v32(&tool_origin),
+            radius: (default_radius * 0.6) as f32,
+            color: [0.75, 0.75, 0.78, 1.0],
+            link: None,
+        });
+    }
+    scene.triads.push(Triad { origin: v32(&tool_origin), axes: axes32(t_world_tool), scale: (reach * 0.18) as f32, highlighted: false, ghost: false });
+    if let Some(target) = &opts.target {
+        scene.triads.push(Triad {
+            origin: v32(&target.translation.vector),
+            axes: axes32(target),
+            scale: (reach * 0.18) as f32,
+            highlighted: false,
+            ghost: true,
+        });
+    }
+    scene.path = opts.path.iter().map(|p| p.map(|c| c as f32)).collect();
+    scene.waypoints = opts.waypoints.iter().map(|p| p.map(|c| c as f32)).collect();
+    // Bounds over every frame origin and the tool (padded by the base radius).
+    let mut lo = [f32::INFINITY; 3];
+    let mut hi = [f32::NEG_INFINITY; 3];
+    for p in t_world_frames.iter().map(|f| v32(&f.translation.vector)).chain([v32(&tool_origin)]) {
+        for k in 0..3 {
+            lo[k] = lo[k].min(p[k]);
+            hi[k] = hi[k].max(p[k]);
+        }
+    }
+    let pad = (default_radius * 3.0) as f32;
+    scene.bounds = (lo.map(|v| v - pad), hi.map(|v| v + pad));
+    scene
+}
