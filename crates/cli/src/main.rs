@@ -1,1 +1,112 @@
-fn main() {}
+//! `linklab`: batch kinematics and dynamics, one JSON object per line in and out, plus the
+//! share-link codec and an in-process benchmark. See `linklab --help`.
+
+mod bench;
+mod ops;
+
+use std::io::{self, BufRead, Read, Write};
+use std::process::ExitCode;
+
+use linklab_kin::{codec, presets, share, Model};
+
+const USAGE: &str = "\
+usage:
+  linklab OP --robot FILE|preset:NAME     JSON lines on stdin → JSON lines on stdout
+      OP: fk | jacobian | ik | rne | inertia | gravload | coriolis | fdyn | jtraj | ctraj
+  linklab share encode < design.json      print the share-link fragment
+  linklab share decode < fragment         print the design JSON
+  linklab bench --robot FILE|preset:NAME [--json]
+  linklab presets                         list the built-in robots";
+
+fn main() -> ExitCode {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    match run(&args) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(msg) => {
+            eprintln!("linklab: {msg}");
+            ExitCode::FAILURE
+        }
+    }
+}
+
+fn run(args: &[String]) -> Result<(), String> {
+    let Some(cmd) = args.first() else { return Err(USAGE.into()) };
+    match cmd.as_str() {
+        "-h" | "--help" | "help" => {
+            println!("{USAGE}");
+            Ok(())
+        }
+        "presets" => {
+            for p in presets::PRESETS {
+                println!("preset:{:<12} {}", p.key, p.label);
+            }
+            Ok(())
+        }
+        "share" => share_cmd(args.get(1).map(String::as_str)),
+        "bench" => {
+            let model = load_model(&robot_arg(&args[1..])?)?;
+            bench::run(&model, args.iter().any(|a| a == "--json"));
+            Ok(())
+        }
+        op if ops::OPS.contains(&op) => {
+            let model = load_model(&robot_arg(&args[1..])?)?;
+            batch(op, &model)
+        }
+        other => Err(format!("unknown command {other:?}\n{USAGE}")),
+    }
+}
+
+fn robot_arg(args: &[String]) -> Result<String, String> {
+    let i = args.iter().position(|a| a == "--robot").ok_or("missing --robot FILE|preset:NAME")?;
+    args.get(i + 1).cloned().ok_or_else(|| "--robot needs FILE or preset:NAME".into())
+}
+
+/// Loads `preset:NAME` or a design file; a bad file lists every validation message.
+fn load_model(spec: &str) -> Result<Model, String> {
+    let robot = if let Some(key) = spec.strip_prefix("preset:") {
+        presets::robot(key).ok_or_else(|| format!("unknown preset {key:?} (presets: {})", presets::keys()))?
+    } else {
+        let text = std::fs::read_to_string(spec).map_err(|e| format!("cannot read {spec}: {e}"))?;
+        codec::parse_robot(&text).map_err(|e| format!("{spec} is not a valid design:\n{e}"))?
+    };
+    Model::new(robot).map_err(|e| format!("{spec} is not a valid design:\n{e}"))
+}
+
+/// Runs `op` on every stdin line; a bad line gets `{"error": …}` and the rest continue.
+fn batch(op: &str, model: &Model) -> Result<(), String> {
+    let mut solver = ops::Ops::new(model);
+    let stdin = io::stdin();
+    let mut out = io::BufWriter::new(io::stdout().lock());
+    for line in stdin.lock().lines() {
+        let line = line.map_err(|e| format!("reading stdin: {e}"))?;
+        if line.trim().is_empty() {
+            continue;
+        }
+        let reply = match serde_json::from_str(&line) {
+            Ok(input) => solver.run(op, &input).unwrap_or_else(|e| serde_json::json!({ "error": e })),
+            Err(e) => serde_json::json!({ "error": format!("not valid JSON: {e}") }),
+        };
+        writeln!(out, "{reply}").map_err(|e| format!("writing stdout: {e}"))?;
+    }
+    out.flush().map_err(|e| format!("writing stdout: {e}"))
+}
+
+fn share_cmd(sub: Option<&str>) -> Result<(), String> {
+    let mut input = String::new();
+    io::stdin().read_to_string(&mut input).map_err(|e| format!("reading stdin: {e}"))?;
+    match sub {
+        Some("encode") => {
+            let robot = codec::parse_robot(&input).map_err(|e| format!("not a valid design:\n{e}"))?;
+            println!("{}", share::encode(&robot, None));
+            Ok(())
+        }
+        Some("decode") => {
+            let fragment = input.trim();
+            let fragment = fragment.rsplit_once("#d=").map(|(_, f)| f).unwrap_or(fragment);
+            let shared = share::decode(fragment).map_err(|e| e.to_string())?;
+            println!("{}", codec::robot_to_json(&shared.robot));
+            Ok(())
+        }
+        _ => Err("usage: linklab share encode|decode".into()),
+    }
+}

@@ -9,7 +9,7 @@ use crate::Pose;
 #[inline(always)]
 pub fn link_transform(convention: Convention, link: &LinkConst, q: f64) -> Pose {
     let (theta, d) = joint_theta_d(link, q);
-    let (st, ct) = theta.sin_cos();
+    let (st, ct) = crate::trig::sin_cos(theta);
     let (sa, ca) = (link.sin_alpha, link.cos_alpha);
     let a = link.a;
     let (r, p) = match convention {

@@ -20,6 +20,7 @@ pub mod rng;
 pub mod scene;
 pub mod share;
 pub mod trajectory;
+pub mod trig;
 pub mod validate;
 
 pub use model::{Convention, JointType, Link, Model, Robot};

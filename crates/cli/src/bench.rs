@@ -1,0 +1,91 @@
+//! `linklab bench`: times the library in-process on a seeded pool of configurations.
+
+use std::hint::black_box;
+use std::time::Instant;
+
+use linklab_kin::dynamics::{inertia_matrix, rne, RneTerms, Workspace};
+use linklab_kin::rng::SplitMix64;
+use linklab_kin::{fk, ik, jacobian, Model, Pose};
+use nalgebra::{DMatrix, Matrix6xX};
+
+/// Configurations in the pool (cycled so no result can be hoisted out of the loop).
+const POOL: usize = 256;
+/// Timed batches per operation; each batch runs enough calls to last ≥ 1 ms.
+const BATCHES: usize = 41;
+/// IK targets for the success-rate run.
+pub const IK_SAMPLES: usize = 10_000;
+
+fn time_op(mut f: impl FnMut(usize)) -> (f64, f64) {
+    // Calibrate the batch length to about a millisecond.
+    let mut calls = 1usize;
+    loop {
+        let t = Instant::now();
+        for k in 0..calls {
+            f(k);
+        }
+        if t.elapsed().as_secs_f64() > 1e-3 || calls > 1 << 24 {
+            break;
+        }
+        calls *= 2;
+    }
+    let mut per_call: Vec<f64> = (0..BATCHES)
+        .map(|b| {
+            let t = Instant::now();
+            for k in 0..calls {
+                f(b * calls + k);
+            }
+            t.elapsed().as_nanos() as f64 / calls as f64
+        })
+        .collect();
+    per_call.sort_by(f64::total_cmp);
+    (per_call[BATCHES / 2], per_call[0])
+}
+
+pub fn run(model: &Model, json: bool) {
+    let n = model.dof();
+    let mut rng = SplitMix64::new(42);
+    let pool: Vec<Vec<f64>> = (0..POOL)
+        .map(|_| {
+            let mut q = vec![0.0; n];
+            rng.config_within_limits(model, &mut q);
+            q
+        })
+        .collect();
+    let qd: Vec<Vec<f64>> = (0..POOL).map(|_| (0..n).map(|_| rng.uniform(-1.0, 1.0)).collect()).collect();
+    let mut frames = vec![Pose::identity(); n + 1];
+    let mut j0 = Matrix6xX::zeros(n);
+    let mut ws = Workspace::new(model);
+    let mut tau = vec![0.0; n];
+    let mut m = DMatrix::zeros(n, n);
+    let terms = RneTerms::full(model);
+    let name = &model.robot().name;
+    let report = |op: &str, (median, min): (f64, f64), extra: String| {
+        if json {
+            println!("{{\"robot\":{},\"op\":\"{op}\",\"ns_median\":{median:.1},\"ns_min\":{min:.1}{extra}}}", serde_json::to_string(name).unwrap_or_default());
+        } else {
+            println!("{name:<24} {op:<12} median {median:>10.1} ns   min {min:>10.1} ns{extra}");
+        }
+    };
+    report("fk", time_op(|k| {
+        black_box(fk::end_effector(model, black_box(&pool[k % POOL])));
+    }), String::new());
+    report("fk_jacobian", time_op(|k| {
+        black_box(jacobian::jacob0(model, black_box(&pool[k % POOL]), &mut frames, &mut j0));
+    }), String::new());
+    report("rne", time_op(|k| {
+        let q = &pool[k % POOL];
+        rne(model, &mut ws.rne, black_box(q), &qd[k % POOL], &qd[(k + 1) % POOL], terms, &mut tau);
+        black_box(&tau);
+    }), String::new());
+    report("inertia", time_op(|k| {
+        inertia_matrix(model, &mut ws.crba, black_box(&pool[k % POOL]), &mut m);
+        black_box(&m);
+    }), String::new());
+    let stats = ik::trac_ik_protocol(model, IK_SAMPLES, 7);
+    let extra = if json {
+        format!(",\"success_rate\":{:.5},\"ns_mean\":{:.1},\"samples\":{}", stats.success_rate, stats.ns_mean, stats.samples)
+    } else {
+        format!("   mean {:.1} ns   success {:.2} % of {}", stats.ns_mean, 100.0 * stats.success_rate, stats.samples)
+    };
+    report("ik", (stats.ns_median, stats.ns_min), extra);
+}

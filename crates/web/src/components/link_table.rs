@@ -1,0 +1,104 @@
+//! The link table: one row per link, every DH cell editable, and the row actions.
+
+use leptos::prelude::*;
+use linklab_kin::model::{JointType, Link};
+
+use crate::app::Ctx;
+use crate::state::Field;
+
+#[component]
+pub fn LinkTable() -> impl IntoView {
+    let ctx = expect_context::<Ctx>();
+    let sel = move || ctx.store.with(|s| s.selected());
+    let rows = move || {
+        let units = ctx.units.get();
+        ctx.robot.with(|r| r.links.iter().enumerate().map(|(i, l)| link_row(ctx, i, l, units)).collect_view())
+    };
+    let heading = move |f: Field| {
+        let u = ctx.units.get();
+        let q = f.quantity(JointType::Revolute);
+        let unit = u.symbol(q);
+        let unit = if matches!(f, Field::Offset | Field::QlimLo | Field::QlimHi | Field::Home) {
+            format!("{unit} | {}", u.symbol(f.quantity(JointType::Prismatic)))
+        } else {
+            unit.to_string()
+        };
+        view! { <th scope="col">{f.label()}<span class="unit">{format!(" ({unit})")}</span></th> }
+    };
+    view! {
+        <div class="row-actions" role="toolbar" aria-label="Link actions">
+            <button on:click=move |_| ctx.act(|s| s.add_link())>"Add link"</button>
+            <button on:click=move |_| ctx.act(|s| s.insert_link(s.selected()))>"Insert before"</button>
+            <button on:click=move |_| ctx.act(|s| s.insert_link(s.selected() + 1))>"Insert after"</button>
+            <button on:click=move |_| ctx.act(|s| s.duplicate_link(s.selected()))>"Duplicate"</button>
+            <button on:click=move |_| ctx.act(|s| s.move_link(s.selected(), -1))>"Move up"</button>
+            <button on:click=move |_| ctx.act(|s| s.move_link(s.selected(), 1))>"Move down"</button>
+            <button on:click=move |_| ctx.act(|s| s.delete_link(s.selected()))>"Delete link"</button>
+        </div>
+        <div class="table-scroll">
+            <table aria-label="Links" class="links">
+                <caption>"Links"</caption>
+                <thead>
+                    <tr>
+                        <th scope="col">"#"</th>
+                        <th scope="col">"name"</th>
+                        <th scope="col">"joint"</th>
+                        {Field::ALL.into_iter().map(heading).collect_view()}
+                    </tr>
+                </thead>
+                <tbody>{rows}</tbody>
+            </table>
+        </div>
+        <p class="hint">"Selected: link " {move || sel() + 1} ". Type a value and press Enter; angles accept pi/2."</p>
+    }
+}
+
+fn link_row(ctx: Ctx, i: usize, l: &Link, units: crate::units::Units) -> impl IntoView {
+    let selected = move || ctx.store.with(|s| s.selected() == i);
+    let joint = l.joint;
+    let cells = Field::ALL
+        .into_iter()
+        .map(|f| {
+            let q = f.quantity(joint);
+            let value = units.show(q, f.get(l));
+            let label = format!("{} {} ({})", l.name, f.label(), units.symbol(q));
+            let used = f.applies(joint);
+            view! {
+                <td>
+                    <input class="num" type="text" inputmode="decimal" aria-label=label value=value
+                        disabled=!used
+                        on:focus=move |_| ctx.store.update(|s| s.select(i))
+                        on:change=move |ev| {
+                            let text = event_target_value(&ev);
+                            ctx.act(|s| s.set_field(i, f, &text, units));
+                        } />
+                </td>
+            }
+        })
+        .collect_view();
+    let name = l.name.clone();
+    view! {
+        <tr class:selected=selected on:click=move |_| ctx.store.update(|s| s.select(i))>
+            <th scope="row">{i + 1}</th>
+            <td>
+                <input type="text" aria-label=format!("Link {} name", i + 1) value=name
+                    on:focus=move |_| ctx.store.update(|s| s.select(i))
+                    on:change=move |ev| {
+                        let text = event_target_value(&ev);
+                        ctx.act(|s| s.set_name(i, &text));
+                    } />
+            </td>
+            <td>
+                <select aria-label=format!("Link {} joint type", i + 1)
+                    on:change=move |ev| {
+                        let j = if event_target_value(&ev) == "prismatic" { JointType::Prismatic } else { JointType::Revolute };
+                        ctx.act(|s| s.set_joint_type(i, j));
+                    }>
+                    <option value="revolute" selected=joint == JointType::Revolute>"revolute"</option>
+                    <option value="prismatic" selected=joint == JointType::Prismatic>"prismatic"</option>
+                </select>
+            </td>
+            {cells}
+        </tr>
+    }
+}

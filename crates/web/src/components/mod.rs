@@ -1,0 +1,7 @@
+//! The Leptos components. They read the store through [`crate::app::Ctx`] and change it only
+//! through `Store` actions; they hold no maths.
+
+pub mod joints;
+pub mod link_table;
+pub mod matrices;
+pub mod viewport;

@@ -1,0 +1,285 @@
+//! The 3D viewport: a canvas drawn by linklab-render (WebGPU, else WebGL2), orbit / pan / zoom,
+//! standard views, picking. Redraws only when something changed, at most once per frame.
+
+use std::cell::RefCell;
+use std::rc::Rc;
+
+use leptos::prelude::*;
+use leptos::task::spawn_local;
+use linklab_kin::scene::{self, Scene, SceneOptions};
+use linklab_render::camera::{Camera, StandardView};
+use linklab_render::pick;
+use linklab_render::web::CanvasView;
+use wasm_bindgen::JsCast;
+use web_sys::HtmlCanvasElement;
+
+use crate::app::Ctx;
+
+/// Pointer travel (px) below which a press-release is a click (picking), not a drag.
+const CLICK_SLOP_PX: f64 = 4.0;
+
+#[derive(Default)]
+struct ViewState {
+    canvas: Option<HtmlCanvasElement>,
+    view: Option<CanvasView>,
+    camera: Camera,
+    scene: Scene,
+    /// Design revision the camera was last fitted to.
+    fitted: Option<u64>,
+    frames_drawn: u64,
+    frame_pending: bool,
+    /// Pointer down: start and last position (css px), pan instead of orbit.
+    drag: Option<((f64, f64), (f64, f64), bool)>,
+    /// Active touch pointers for pinch zoom: (id, x, y).
+    touches: Vec<(i32, f64, f64)>,
+}
+
+type Shared = Rc<RefCell<ViewState>>;
+
+fn aspect(canvas: &HtmlCanvasElement) -> f32 {
+    let (w, h) = (canvas.width().max(1), canvas.height().max(1));
+    w as f32 / h as f32
+}
+
+/// Matches the canvas's pixel size to its CSS size × devicePixelRatio.
+fn sync_size(st: &mut ViewState) {
+    let Some(canvas) = st.canvas.clone() else { return };
+    let dpr = web_sys::window().map(|w| w.device_pixel_ratio()).unwrap_or(1.0);
+    let w = ((canvas.client_width().max(1) as f64) * dpr).round() as u32;
+    let h = ((canvas.client_height().max(1) as f64) * dpr).round() as u32;
+    if canvas.width() != w || canvas.height() != h {
+        canvas.set_width(w);
+        canvas.set_height(h);
+        if let Some(v) = st.view.as_mut() {
+            v.resize(w, h);
+        }
+    }
+}
+
+fn draw_now(shared: &Shared) {
+    let mut st = shared.borrow_mut();
+    st.frame_pending = false;
+    sync_size(&mut st);
+    let ViewState { view, camera, scene, canvas, frames_drawn, .. } = &mut *st;
+    let (Some(view), Some(canvas)) = (view.as_mut(), canvas.as_ref()) else { return };
+    match view.draw(scene, camera) {
+        Ok(()) => {
+            *frames_drawn += 1;
+            let _ = canvas.set_attribute("data-frames", &frames_drawn.to_string());
+        }
+        Err(e) => {
+            let _ = canvas.set_attribute("data-error", &e);
+        }
+    }
+}
+
+/// Asks for a redraw on the next animation frame (coalescing repeated requests).
+fn schedule(shared: &Shared) {
+    {
+        let mut st = shared.borrow_mut();
+        if st.frame_pending || st.view.is_none() {
+            return;
+        }
+        st.frame_pending = true;
+    }
+    let s = shared.clone();
+    request_animation_frame(move || draw_now(&s));
+}
+
+#[component]
+pub fn Viewport() -> impl IntoView {
+    let ctx = expect_context::<Ctx>();
+    let canvas_ref = NodeRef::<leptos::html::Canvas>::new();
+    let shared: Shared = Rc::new(RefCell::new(ViewState::default()));
+    let show_frames = RwSignal::new(true);
+    let status = RwSignal::new(String::from("Starting the 3D view…"));
+
+    // Rebuild the scene whenever the pose, design, selection or options change.
+    let rebuild = {
+        let shared = shared.clone();
+        move || {
+            let opts = SceneOptions { show_frames: show_frames.get(), selected: Some(ctx.store.with(|s| s.selected())), ..Default::default() };
+            let revision = ctx.store.with(|s| s.revision());
+            ctx.kin.with(|(_, frames, tool)| {
+                let mut st = shared.borrow_mut();
+                st.scene = ctx.store.with_untracked(|s| scene::build(s.model(), frames, tool, &opts));
+                if st.fitted != Some(revision) {
+                    if let Some(c) = st.canvas.as_ref() {
+                        let (yaw, pitch) = (st.camera.yaw, st.camera.pitch);
+                        st.camera.fit(st.scene.bounds, aspect(c));
+                        if st.fitted.is_some() {
+                            // Keep the user's viewing direction across edits.
+                            st.camera.yaw = yaw;
+                            st.camera.pitch = pitch;
+                            st.camera.fit(st.scene.bounds, aspect(c));
+                        }
+                        st.fitted = Some(revision);
+                    }
+                }
+            });
+            schedule(&shared);
+        }
+    };
+    Effect::new(rebuild.clone());
+
+    // Start the GPU once the canvas is in the page.
+    {
+        let shared = shared.clone();
+        let rebuild = rebuild.clone();
+        Effect::new(move |_| {
+            let Some(canvas) = canvas_ref.get() else { return };
+            let canvas: HtmlCanvasElement = canvas.unchecked_into();
+            shared.borrow_mut().canvas = Some(canvas.clone());
+            let force_gl = web_sys::window()
+                .and_then(|w| w.location().search().ok())
+                .map(|q| q.contains("backend=gl"))
+                .unwrap_or(false);
+            let shared = shared.clone();
+            let rebuild = rebuild.clone();
+            spawn_local(async move {
+                {
+                    let mut st = shared.borrow_mut();
+                    sync_size(&mut st);
+                }
+                match CanvasView::new(canvas.clone(), force_gl).await {
+                    Ok(mut view) => {
+                        let _ = canvas.set_attribute("data-backend", view.backend());
+                        view.resize(canvas.width().max(1), canvas.height().max(1));
+                        status.set(String::new());
+                        shared.borrow_mut().view = Some(view);
+                        shared.borrow_mut().fitted = None;
+                        rebuild();
+                    }
+                    Err(e) => {
+                        let _ = canvas.set_attribute("data-backend", "none");
+                        status.set(format!("The 3D view is unavailable: {e}. Everything else keeps working."));
+                    }
+                }
+            });
+        });
+    }
+
+    let on_resize = {
+        let shared = shared.clone();
+        window_event_listener(leptos::ev::resize, move |_| schedule(&shared))
+    };
+    on_cleanup(move || on_resize.remove());
+
+    let pointer_down = {
+        let shared = shared.clone();
+        move |ev: web_sys::PointerEvent| {
+            let mut st = shared.borrow_mut();
+            let p = (ev.offset_x() as f64, ev.offset_y() as f64);
+            if ev.pointer_type() == "touch" {
+                st.touches.push((ev.pointer_id(), p.0, p.1));
+            }
+            st.drag = Some((p, p, ev.button() == 2 || ev.shift_key()));
+            if let Some(c) = st.canvas.as_ref() {
+                let _ = c.set_pointer_capture(ev.pointer_id());
+            }
+        }
+    };
+    let pointer_move = {
+        let shared = shared.clone();
+        move |ev: web_sys::PointerEvent| {
+            let p = (ev.offset_x() as f64, ev.offset_y() as f64);
+            {
+                let mut st = shared.borrow_mut();
+                if ev.pointer_type() == "touch" && st.touches.len() == 2 {
+                    // Pinch: zoom by the change of finger spacing.
+                    let spread = |t: &[(i32, f64, f64)]| ((t[0].1 - t[1].1).powi(2) + (t[0].2 - t[1].2).powi(2)).sqrt();
+                    let before = spread(&st.touches);
+                    if let Some(t) = st.touches.iter_mut().find(|t| t.0 == ev.pointer_id()) {
+                        *t = (t.0, p.0, p.1);
+                    }
+                    let after = spread(&st.touches);
+                    if before > 1.0 && after > 1.0 {
+                        st.camera.zoom((before / after) as f32);
+                    }
+                    st.drag = None;
+                } else if let Some((start, last, pan)) = st.drag {
+                    let (dx, dy) = ((p.0 - last.0) as f32, (p.1 - last.1) as f32);
+                    let h = st.canvas.as_ref().map(|c| c.client_height() as f32).unwrap_or(1.0);
+                    if pan {
+                        st.camera.pan(dx, dy, h);
+                    } else {
+                        st.camera.orbit(dx, dy);
+                    }
+                    st.drag = Some((start, p, pan));
+                } else {
+                    return;
+                }
+            }
+            schedule(&shared);
+        }
+    };
+    let pointer_up = {
+        let shared = shared.clone();
+        move |ev: web_sys::PointerEvent| {
+            let mut st = shared.borrow_mut();
+            st.touches.retain(|t| t.0 != ev.pointer_id());
+            let Some((start, _, _)) = st.drag.take() else { return };
+            let p = (ev.offset_x() as f64, ev.offset_y() as f64);
+            if ((p.0 - start.0).powi(2) + (p.1 - start.1).powi(2)).sqrt() < CLICK_SLOP_PX {
+                if let Some(c) = st.canvas.as_ref() {
+                    let (w, h) = (c.client_width() as f32, c.client_height() as f32);
+                    if let Some(link) = pick::pick(&st.scene, &st.camera, p.0 as f32, p.1 as f32, w, h) {
+                        drop(st);
+                        ctx.store.update(|s| s.select(link as usize));
+                    }
+                }
+            }
+        }
+    };
+    let wheel = {
+        let shared = shared.clone();
+        move |ev: web_sys::WheelEvent| {
+            ev.prevent_default();
+            let factor = (ev.delta_y() * 0.0015).exp() as f32;
+            shared.borrow_mut().camera.zoom(factor);
+            schedule(&shared);
+        }
+    };
+    let set_view = {
+        let shared = shared.clone();
+        move |v: Option<StandardView>| {
+            {
+                let mut st = shared.borrow_mut();
+                let a = st.canvas.as_ref().map(aspect).unwrap_or(1.0);
+                if let Some(v) = v {
+                    st.camera.set_view(v);
+                }
+                let bounds = st.scene.bounds;
+                st.camera.fit(bounds, a);
+            }
+            schedule(&shared);
+        }
+    };
+    let view_button = move |label: &'static str, v: Option<StandardView>| {
+        let set_view = set_view.clone();
+        view! { <button on:click=move |_| set_view(v)>{label}</button> }
+    };
+
+    view! {
+        <div class="view-tools" role="toolbar" aria-label="View">
+            {view_button("Fit arm", None)}
+            {view_button("Front", Some(StandardView::Front))}
+            {view_button("Side", Some(StandardView::Side))}
+            {view_button("Top", Some(StandardView::Top))}
+            {view_button("Iso", Some(StandardView::Iso))}
+            <label>
+                <input type="checkbox" prop:checked=move || show_frames.get()
+                    on:change=move |ev| show_frames.set(event_target_checked(&ev)) />
+                " Show frames"
+            </label>
+        </div>
+        <div class="canvas-wrap">
+            <canvas node_ref=canvas_ref data-testid="viewport" data-backend="pending" data-frames="0"
+                aria-label="3D view of the arm (drag to orbit, shift-drag to pan, wheel to zoom, click a link to select it)"
+                role="img" tabindex="0"
+                on:pointerdown=pointer_down on:pointermove=pointer_move on:pointerup=pointer_up
+                on:wheel=wheel on:contextmenu=|ev| ev.prevent_default()></canvas>
+            <p class="canvas-status" hidden=move || status.with(String::is_empty)>{move || status.get()}</p>
+        </div>
+    }
+}

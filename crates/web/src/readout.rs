@@ -1,0 +1,100 @@
+//! What the matrix viewer shows for the current joint values, computed from the store.
+
+use linklab_kin::jacobian::{self, Axes};
+use linklab_kin::model::pose_to_rows;
+use linklab_kin::{dh, fk, Pose};
+use nalgebra::Matrix6xX;
+
+use crate::state::Store;
+use crate::units::format_number;
+
+/// The kinematic readout of one configuration.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Readout {
+    /// Selected link's transform relative to the previous frame, `A_i`.
+    pub t_prev_sel: [[f64; 4]; 4],
+    /// Selected link's frame in the world, `base · A_1 ⋯ A_i`.
+    pub t_world_sel: [[f64; 4]; 4],
+    /// End-effector (tool) pose in the world.
+    pub t_world_tool: [[f64; 4]; 4],
+    /// Tool position (m).
+    pub position_m: [f64; 3],
+    /// Tool roll, pitch, yaw (rad): `R = Rz(yaw) Ry(pitch) Rx(roll)`.
+    pub rpy_rad: [f64; 3],
+    /// 6×n world-frame Jacobian, row-major, rows `[vx vy vz wx wy wz]`.
+    pub jacob0: Vec<Vec<f64>>,
+    /// Yoshikawa manipulability (all six rows).
+    pub manipulability: f64,
+    pub condition_number: f64,
+    /// Plain-words singularity warning.
+    pub singularity: &'static str,
+    /// Whether the configuration is near-singular (for styling the warning).
+    pub near_singular: bool,
+}
+
+/// Computes the readout and the link frames (n+1) for the store's current configuration.
+pub fn compute(store: &Store) -> (Readout, Vec<Pose>, Pose) {
+    let model = store.model();
+    let n = model.dof();
+    let mut frames = vec![Pose::identity(); n + 1];
+    let mut j0 = Matrix6xX::zeros(n);
+    let t_tool = jacobian::jacob0(model, store.q(), &mut frames, &mut j0);
+    let sel = store.selected().min(n - 1);
+    let a_sel = dh::link_transform(model.convention(), &model.links()[sel], store.q()[sel]);
+    let cond = jacobian::conditioning(&j0);
+    let (roll, pitch, yaw) = t_tool.rotation.euler_angles();
+    let p = t_tool.translation.vector;
+    let readout = Readout {
+        t_prev_sel: pose_to_rows(&a_sel),
+        t_world_sel: pose_to_rows(&frames[sel + 1]),
+        t_world_tool: pose_to_rows(&t_tool),
+        position_m: [p.x, p.y, p.z],
+        rpy_rad: [roll, pitch, yaw],
+        jacob0: (0..6).map(|r| (0..n).map(|c| j0[(r, c)]).collect()).collect(),
+        manipulability: jacobian::manipulability(&j0, Axes::All),
+        condition_number: cond.condition_number,
+        singularity: jacobian::singularity_words(&cond, n),
+        near_singular: n >= 6 && cond.inverse_condition < 0.05,
+    };
+    (readout, frames, t_tool)
+}
+
+/// The tool pose alone (for hot paths that need no matrices).
+pub fn tool_pose(store: &Store) -> Pose {
+    fk::end_effector(store.model(), store.q())
+}
+
+/// A matrix as tab-separated text rows (for "Copy").
+pub fn matrix_text<R: AsRef<[f64]>>(rows: &[R]) -> String {
+    rows.iter()
+        .map(|r| r.as_ref().iter().map(|v| format_number(*v)).collect::<Vec<_>>().join("\t"))
+        .collect::<Vec<_>>()
+        .join("\n")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use linklab_kin::presets;
+
+    #[test]
+    fn readout_matches_fk_and_updates_with_the_joints() {
+        let mut store = Store::new(presets::robot("puma560").unwrap()).unwrap();
+        let (r0, frames, _) = compute(&store);
+        assert_eq!(frames.len(), 7);
+        assert_eq!(r0.jacob0.len(), 6);
+        assert_eq!(r0.jacob0[0].len(), 6);
+        let t = tool_pose(&store);
+        assert_eq!(r0.position_m, [t.translation.x, t.translation.y, t.translation.z]);
+        store.set_joint(0, 0.5);
+        let (r1, _, _) = compute(&store);
+        assert_ne!(r0.position_m, r1.position_m);
+        // Rotating joint 1 (a vertical axis) keeps the height.
+        assert!((r0.position_m[2] - r1.position_m[2]).abs() < 1e-12);
+    }
+
+    #[test]
+    fn matrix_text_is_tab_separated() {
+        assert_eq!(matrix_text(&[[1.0, 0.5], [0.0, -2.0]]), "1\t0.5\n0\t-2");
+    }
+}

@@ -1,0 +1,35 @@
+#!/usr/bin/env bash
+# Set up, build the site in release mode and serve it on http://127.0.0.1:8080
+# (loopback only). Ctrl-C stops the server.
+#
+#   LINKLAB_PORT=8080     port to serve on
+#   LINKLAB_SKIP_SETUP=1  don't run scripts/setup.sh
+#   LINKLAB_WATCH=1       use `trunk serve` instead (rebuilds and reloads on changes)
+set -euo pipefail
+
+ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+cd "$ROOT"
+
+PORT="${LINKLAB_PORT:-8080}"
+CARGO_BIN="${CARGO_HOME:-$HOME/.cargo}/bin"
+# wasm-opt 132 from npm's binaryen must come first (Debian's binaryen 108 breaks the build).
+export PATH="$ROOT/tests/e2e/node_modules/.bin:$CARGO_BIN:$PATH"
+# Never let trunk download tools; no update check.
+export TRUNK_OFFLINE=true
+
+if [ "${LINKLAB_SKIP_SETUP:-0}" != 1 ]; then
+  bash scripts/setup.sh
+fi
+
+echo "serve: cargo fetch"
+cargo fetch # trunk runs cargo --offline
+
+if [ "${LINKLAB_WATCH:-0}" = 1 ]; then
+  echo "serve: trunk serve --release on http://127.0.0.1:$PORT/"
+  exec trunk serve --release --address 127.0.0.1 --port "$PORT"
+fi
+
+echo "serve: trunk build --release"
+trunk build --release
+echo "serve: serving dist/ on http://127.0.0.1:$PORT/ (Ctrl-C to stop)"
+exec node tests/e2e/serve.mjs --dir dist --host 127.0.0.1 --port "$PORT"

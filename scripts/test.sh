@@ -1,0 +1,158 @@
+#!/usr/bin/env bash
+# Set up, then run every LinkLab test layer, stopping at the first failure:
+#
+#   1. native   cargo test --workspace
+#   2. wasm     wasm-bindgen tests in headless Chromium, for linklab-kin and linklab-web
+#   3. e2e      trunk build --release, the gzip size budget, then tests/e2e/*.spec.mjs
+#               (node:test + playwright-core) against dist/ served on 127.0.0.1
+#
+# Everything runs by default. Knobs (all optional):
+#   LINKLAB_SKIP_SETUP=1    don't run scripts/setup.sh
+#   LINKLAB_SKIP_NATIVE=1   skip layer 1
+#   LINKLAB_SKIP_WASM=1     skip layer 2
+#   LINKLAB_SKIP_E2E=1      skip layer 3
+#   LINKLAB_GZIP_BUDGET=N   bytes allowed for gzip -9 of the .wasm + .js (default 1 MiB)
+set -euo pipefail
+
+ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+cd "$ROOT"
+
+E2E_DIR="tests/e2e"
+GZIP_BUDGET="${LINKLAB_GZIP_BUDGET:-1048576}"
+CARGO_BIN="${CARGO_HOME:-$HOME/.cargo}/bin"
+export PATH="$ROOT/$E2E_DIR/node_modules/.bin:$CARGO_BIN:$PATH"
+# Trunk: never download tools (wasm-bindgen and wasm-opt come from PATH) and no update check.
+export TRUNK_OFFLINE=true
+export CHROMEDRIVER="${CHROMEDRIVER:-/usr/bin/chromedriver}"
+export WASM_BINDGEN_TEST_TIMEOUT="${WASM_BINDGEN_TEST_TIMEOUT:-120}"
+export WASM_BINDGEN_TEST_WEBDRIVER_JSON="${WASM_BINDGEN_TEST_WEBDRIVER_JSON:-$ROOT/.cargo/webdriver.json}"
+
+LOG_DIR="$(mktemp -d "${TMPDIR:-/tmp}/linklab-test.XXXXXX")"
+LAYERS=(native wasm e2e)
+declare -A STATUS=([native]="not run" [wasm]="not run" [e2e]="not run")
+declare -A PASSED=([native]=0 [wasm]=0 [e2e]=0)
+CURRENT=""
+SERVER_PID=""
+SIZE_LINE=""
+START=$SECONDS
+
+banner() { printf '\n==> %s\n' "$*"; }
+
+finish() {
+  local rc=$?
+  if [ -n "$SERVER_PID" ]; then
+    kill "$SERVER_PID" 2>/dev/null || true
+    wait "$SERVER_PID" 2>/dev/null || true
+  fi
+  if [ "$rc" -ne 0 ] && [ -n "$CURRENT" ]; then STATUS[$CURRENT]="FAILED"; fi
+  printf '\n==> summary (%ss)\n' "$((SECONDS - START))"
+  local layer
+  for layer in "${LAYERS[@]}"; do
+    printf '  %-8s %-8s %s tests passed\n' "$layer" "${STATUS[$layer]}" "${PASSED[$layer]}"
+  done
+  if [ -n "$SIZE_LINE" ]; then printf '  %s\n' "$SIZE_LINE"; fi
+  if [ "$rc" -eq 0 ]; then
+    printf 'ALL TESTS PASSED\n'
+    rm -rf "$LOG_DIR"
+  else
+    printf 'FAILED (exit %s) in layer: %s; logs in %s\n' "$rc" "${CURRENT:-setup}" "$LOG_DIR"
+  fi
+  exit "$rc"
+}
+trap finish EXIT
+trap 'exit 130' INT
+trap 'exit 143' TERM
+
+# Sum the "N passed" of every libtest-style "test result:" line in a log
+# (cargo test and wasm-bindgen-test-runner both print them).
+cargo_passed() {
+  awk '/^test result:/ { for (i = 2; i <= NF; i++) if ($i ~ /^passed/) s += $(i - 1) } END { print s + 0 }' "$1"
+}
+
+skip() { # skip LAYER VAR
+  STATUS[$1]="skipped"
+  printf '\n==> %s: skipped (%s=1)\n' "$1" "$2"
+}
+
+# --- setup --------------------------------------------------------------------
+if [ "${LINKLAB_SKIP_SETUP:-0}" = 1 ]; then
+  banner "setup: skipped (LINKLAB_SKIP_SETUP=1)"
+else
+  banner "setup"
+  bash scripts/setup.sh
+fi
+
+# --- 1. native ----------------------------------------------------------------
+if [ "${LINKLAB_SKIP_NATIVE:-0}" = 1 ]; then
+  skip native LINKLAB_SKIP_NATIVE
+else
+  CURRENT=native
+  banner "native: cargo test --workspace"
+  cargo test --workspace 2>&1 | tee "$LOG_DIR/native.log"
+  PASSED[native]="$(cargo_passed "$LOG_DIR/native.log")"
+  STATUS[native]="ok"
+fi
+
+# --- 2. wasm in the browser ------------------------------------------------------
+if [ "${LINKLAB_SKIP_WASM:-0}" = 1 ]; then
+  skip wasm LINKLAB_SKIP_WASM
+else
+  CURRENT=wasm
+  for crate in linklab-kin linklab-web; do
+    banner "wasm: cargo test --target wasm32-unknown-unknown -p $crate --tests (headless chromium)"
+    cargo test --target wasm32-unknown-unknown -p "$crate" --tests 2>&1 | tee "$LOG_DIR/wasm-$crate.log"
+    n="$(cargo_passed "$LOG_DIR/wasm-$crate.log")"
+    PASSED[wasm]=$((PASSED[wasm] + n))
+    if [ "$n" -eq 0 ]; then printf 'wasm: warning: no test passed in %s (no wasm_bindgen_test?)\n' "$crate"; fi
+  done
+  STATUS[wasm]="ok"
+fi
+
+# --- 3. e2e -------------------------------------------------------------------
+if [ "${LINKLAB_SKIP_E2E:-0}" = 1 ]; then
+  skip e2e LINKLAB_SKIP_E2E
+else
+  CURRENT=e2e
+  banner "e2e: trunk build --release"
+  cargo fetch # trunk runs cargo --offline: make sure every crate is in the local registry
+  trunk build --release
+
+  shopt -s nullglob
+  wasm_files=(dist/*.wasm)
+  js_files=(dist/*.js)
+  shopt -u nullglob
+  [ "${#wasm_files[@]}" -gt 0 ] || { echo "e2e: no .wasm in dist/" >&2; exit 1; }
+  gz() { local total=0 f; for f in "$@"; do total=$((total + $(gzip -9 -c "$f" | wc -c))); done; echo "$total"; }
+  raw() { local total=0 f; for f in "$@"; do total=$((total + $(wc -c <"$f"))); done; echo "$total"; }
+  wasm_gz="$(gz "${wasm_files[@]}")"
+  js_gz="$(gz "${js_files[@]}")"
+  total_gz=$((wasm_gz + js_gz))
+  SIZE_LINE="size: wasm $(raw "${wasm_files[@]}") B raw / ${wasm_gz} B gzip -9, js $(raw "${js_files[@]}") B raw / ${js_gz} B gzip -9, total gzip ${total_gz} B (budget ${GZIP_BUDGET} B)"
+  echo "e2e: $SIZE_LINE"
+  if [ "$total_gz" -gt "$GZIP_BUDGET" ]; then
+    echo "e2e: wasm+js gzip size ${total_gz} B is over the budget of ${GZIP_BUDGET} B" >&2
+    exit 1
+  fi
+
+  banner "e2e: serving dist/ on 127.0.0.1"
+  node "$E2E_DIR/serve.mjs" --dir dist --port 0 --host 127.0.0.1 >"$LOG_DIR/serve.log" 2>&1 &
+  SERVER_PID=$!
+  LINKLAB_URL=""
+  for _ in $(seq 1 100); do
+    LINKLAB_URL="$(sed -n 's/^LISTENING //p' "$LOG_DIR/serve.log")"
+    [ -n "$LINKLAB_URL" ] && break
+    kill -0 "$SERVER_PID" 2>/dev/null || { cat "$LOG_DIR/serve.log" >&2; echo "e2e: server died" >&2; exit 1; }
+    sleep 0.1
+  done
+  [ -n "$LINKLAB_URL" ] || { cat "$LOG_DIR/serve.log" >&2; echo "e2e: server did not start" >&2; exit 1; }
+  export LINKLAB_URL
+  echo "e2e: $LINKLAB_URL"
+
+  banner "e2e: node --test $E2E_DIR/*.spec.mjs"
+  specs=("$E2E_DIR"/*.spec.mjs)
+  node --test --test-reporter=spec --test-reporter-destination=stdout "${specs[@]}" 2>&1 | tee "$LOG_DIR/e2e.log"
+  PASSED[e2e]="$(sed -n 's/^[^a-z]* pass \([0-9][0-9]*\)$/\1/p' "$LOG_DIR/e2e.log" | tail -n1)"
+  PASSED[e2e]="${PASSED[e2e]:-0}"
+  STATUS[e2e]="ok"
+fi
+CURRENT=""
