@@ -1,1 +1,26 @@
+//! LinkLab's renderer: draws a [`linklab_kin::scene::Scene`] seen through an orbit
+//! [`Camera`] into any `wgpu::TextureView` — a canvas surface in the browser ([`web`], wasm
+//! only) or an offscreen texture in native tests.
+//!
+//! - [`Renderer`]: instanced unit cylinders and cubes (Lambert + ambient), frame triads as
+//!   thin cylinders, a ground grid and the trajectory path as lines, way-point cubes, depth
+//!   buffer and 4× MSAA where the format allows ([`supported_sample_count`]).
+//! - [`camera`]: the z-up orbit camera, standard views, fit-to-bounds, pointer gestures.
+//! - [`pick`]: which link is under a pixel (CPU ray casts, no GPU read-back).
+//!
+//! Scene colours are sRGB (`#rrggbb` / 255); lighting runs in linear RGB and the output is
+//! encoded for the target, whether its format is sRGB or not.
 
+pub mod camera;
+mod gpu;
+mod mesh;
+pub mod pick;
+mod renderer;
+#[cfg(target_family = "wasm")]
+pub mod web;
+
+pub use camera::{scene_bounds, Camera, Ray, StandardView};
+pub use pick::{nearest_hit, pick, Hit};
+pub use renderer::{
+    supported_sample_count, Renderer, AXIS_COLORS, DEPTH_FORMAT, PATH_COLOR, WAYPOINT_COLOR,
+};

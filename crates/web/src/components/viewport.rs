@@ -104,14 +104,16 @@ pub fn Viewport() -> impl IntoView {
                 let mut st = shared.borrow_mut();
                 st.scene = ctx.store.with_untracked(|s| scene::build(s.model(), frames, tool, &opts));
                 if st.fitted != Some(revision) {
-                    if let Some(c) = st.canvas.as_ref() {
-                        let (yaw, pitch) = (st.camera.yaw, st.camera.pitch);
-                        st.camera.fit(st.scene.bounds, aspect(c));
-                        if st.fitted.is_some() {
+                    if let Some(a) = st.canvas.as_ref().map(aspect) {
+                        let first = st.fitted.is_none();
+                        let ViewState { camera, scene, .. } = &mut *st;
+                        let (yaw, pitch) = (camera.yaw, camera.pitch);
+                        camera.fit_scene(scene, a);
+                        if !first {
                             // Keep the user's viewing direction across edits.
-                            st.camera.yaw = yaw;
-                            st.camera.pitch = pitch;
-                            st.camera.fit(st.scene.bounds, aspect(c));
+                            camera.yaw = yaw;
+                            camera.pitch = pitch;
+                            camera.fit_scene(scene, a);
                         }
                         st.fitted = Some(revision);
                     }
@@ -249,8 +251,8 @@ pub fn Viewport() -> impl IntoView {
                 if let Some(v) = v {
                     st.camera.set_view(v);
                 }
-                let bounds = st.scene.bounds;
-                st.camera.fit(bounds, a);
+                let ViewState { camera, scene, .. } = &mut *st;
+                camera.fit_scene(scene, a);
             }
             schedule(&shared);
         }

@@ -1,0 +1,392 @@
+//! An orbit camera for a z-up world: it circles a target point at a distance, with a yaw about
+//! world z and a pitch above the xy plane. Right-handed view, depth 0..1 (wgpu clip space).
+
+use linklab_kin::scene::Scene;
+use nalgebra::{Matrix4, Vector3};
+
+/// Radians of orbit per pixel of pointer motion.
+pub const ORBIT_RAD_PER_PX: f32 = 0.008;
+/// Closest and farthest the camera may get to its target (m).
+pub const MIN_DISTANCE: f32 = 1e-3;
+pub const MAX_DISTANCE: f32 = 1e4;
+
+/// The named views of the toolbar.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum StandardView {
+    /// Looking along +y (camera on −y): x to the right, z up.
+    Front,
+    /// Looking along −x (camera on +x): y to the right, z up.
+    Side,
+    /// Looking down −z: x to the right, y up.
+    Top,
+    /// From (+x, −y, +z), equal angles to the three axes.
+    Iso,
+}
+
+impl StandardView {
+    /// (yaw, pitch) in radians for this view.
+    pub fn angles(self) -> (f32, f32) {
+        use std::f32::consts::FRAC_PI_2;
+        match self {
+            StandardView::Front => (-FRAC_PI_2, 0.0),
+            StandardView::Side => (0.0, 0.0),
+            StandardView::Top => (-FRAC_PI_2, FRAC_PI_2),
+            // atan(1/√2) = 35.26°: the direction (1, −1, 1).
+            StandardView::Iso => (
+                -std::f32::consts::FRAC_PI_4,
+                (1.0f32 / 2.0f32.sqrt()).atan(),
+            ),
+        }
+    }
+}
+
+/// A ray in world space (m); `dir` is a unit vector.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Ray {
+    pub origin: Vector3<f32>,
+    pub dir: Vector3<f32>,
+}
+
+/// Orbit camera. The eye sits at `target + distance · (cos p cos y, cos p sin y, sin p)`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Camera {
+    /// The point the camera looks at and orbits about (world, m).
+    pub target: [f32; 3],
+    /// Angle of the eye about world z, from +x (rad).
+    pub yaw: f32,
+    /// Elevation of the eye above the xy plane (rad), within ±π/2.
+    pub pitch: f32,
+    /// Eye-to-target distance (m).
+    pub distance: f32,
+    /// Vertical field of view (rad).
+    pub fov_y: f32,
+}
+
+impl Default for Camera {
+    fn default() -> Self {
+        Camera::standard(StandardView::Iso)
+    }
+}
+
+impl Camera {
+    /// A camera in a standard view of the origin from 2 m, 45° vertical field of view.
+    pub fn standard(view: StandardView) -> Camera {
+        let (yaw, pitch) = view.angles();
+        Camera {
+            target: [0.0; 3],
+            yaw,
+            pitch,
+            distance: 2.0,
+            fov_y: 45f32.to_radians(),
+        }
+    }
+
+    /// A camera in `view` that fits `bounds` (see [`Camera::fit`]).
+    pub fn fitted(view: StandardView, bounds: ([f32; 3], [f32; 3]), aspect: f32) -> Camera {
+        let mut c = Camera::standard(view);
+        c.fit(bounds, aspect);
+        c
+    }
+
+    /// Turns to a standard view, keeping target and distance.
+    pub fn set_view(&mut self, view: StandardView) {
+        let (yaw, pitch) = view.angles();
+        self.yaw = yaw;
+        self.pitch = pitch;
+    }
+
+    /// Aims at the centre of `bounds` (world AABB min, max) and backs off until the bounding
+    /// sphere fits the narrower of the two fields of view (`aspect` = width / height), with a
+    /// small margin, so the box fits from any direction.
+    pub fn fit(&mut self, bounds: ([f32; 3], [f32; 3]), aspect: f32) {
+        let (lo, hi) = bounds;
+        let ok = lo.iter().chain(hi.iter()).all(|v| v.is_finite());
+        let (lo, hi) = if ok { (lo, hi) } else { ([-0.5; 3], [0.5; 3]) };
+        let center = [0, 1, 2].map(|k| 0.5 * (lo[k] + hi[k]));
+        let radius = 0.5 * (0..3).map(|k| (hi[k] - lo[k]).powi(2)).sum::<f32>().sqrt();
+        let radius = radius.max(1e-3);
+        let aspect = if aspect.is_finite() && aspect > 0.0 {
+            aspect
+        } else {
+            1.0
+        };
+        let half_v = 0.5 * self.fov_y;
+        let half_h = (half_v.tan() * aspect).atan();
+        let half = half_v.min(half_h).max(1e-3);
+        self.target = center;
+        self.distance = (1.08 * radius / half.sin()).clamp(MIN_DISTANCE, MAX_DISTANCE);
+    }
+
+    /// Like [`Camera::fit`] for everything the scene draws ([`scene_bounds`]: solids with their
+    /// radii, triad tips, path and way-points), not only the arm's frame origins.
+    pub fn fit_scene(&mut self, scene: &Scene, aspect: f32) {
+        self.fit(scene_bounds(scene), aspect);
+    }
+
+    /// Unit vector from the target towards the eye.
+    pub fn back(&self) -> Vector3<f32> {
+        let (sp, cp) = self.pitch.sin_cos();
+        let (sy, cy) = self.yaw.sin_cos();
+        Vector3::new(cp * cy, cp * sy, sp)
+    }
+
+    /// Camera basis (world): right, up, forward (unit, right-handed: right × up = −forward).
+    /// Right depends on yaw only, so the top view (pitch = π/2) is well defined.
+    pub fn basis(&self) -> (Vector3<f32>, Vector3<f32>, Vector3<f32>) {
+        let forward = -self.back();
+        let (sy, cy) = self.yaw.sin_cos();
+        let right = Vector3::new(-sy, cy, 0.0);
+        let up = right.cross(&forward);
+        (right, up, forward)
+    }
+
+    /// Eye position (world, m).
+    pub fn eye(&self) -> Vector3<f32> {
+        Vector3::from(self.target) + self.back() * self.distance
+    }
+
+    /// Near and far clip distances (m), scaled with the orbit distance.
+    pub fn clip_range(&self) -> (f32, f32) {
+        (self.distance * 0.01, self.distance * 50.0)
+    }
+
+    /// World → view (camera looks down −z, y up).
+    pub fn view_matrix(&self) -> Matrix4<f32> {
+        let (r, u, f) = self.basis();
+        let e = self.eye();
+        #[rustfmt::skip]
+        let m = Matrix4::new(
+            r.x, r.y, r.z, -r.dot(&e),
+            u.x, u.y, u.z, -u.dot(&e),
+            -f.x, -f.y, -f.z, f.dot(&e),
+            0.0, 0.0, 0.0, 1.0,
+        );
+        m
+    }
+
+    /// View → clip: right-handed perspective, depth 0 at near, 1 at far.
+    pub fn projection_matrix(&self, aspect: f32) -> Matrix4<f32> {
+        let aspect = if aspect.is_finite() && aspect > 0.0 {
+            aspect
+        } else {
+            1.0
+        };
+        let (n, fa) = self.clip_range();
+        let f = 1.0 / (0.5 * self.fov_y).tan();
+        #[rustfmt::skip]
+        let m = Matrix4::new(
+            f / aspect, 0.0, 0.0, 0.0,
+            0.0, f, 0.0, 0.0,
+            0.0, 0.0, fa / (n - fa), n * fa / (n - fa),
+            0.0, 0.0, -1.0, 0.0,
+        );
+        m
+    }
+
+    /// World → clip for a viewport of `aspect` = width / height.
+    pub fn view_proj(&self, aspect: f32) -> Matrix4<f32> {
+        self.projection_matrix(aspect) * self.view_matrix()
+    }
+
+    /// Orbits by a pointer drag of (dx, dy) pixels: right drags turn the scene right, down
+    /// drags tilt it towards the viewer. Pitch stays within ±π/2.
+    pub fn orbit(&mut self, dx_px: f32, dy_px: f32) {
+        use std::f32::consts::{FRAC_PI_2, TAU};
+        self.yaw = (self.yaw - dx_px * ORBIT_RAD_PER_PX).rem_euclid(TAU);
+        self.pitch = (self.pitch + dy_px * ORBIT_RAD_PER_PX).clamp(-FRAC_PI_2, FRAC_PI_2);
+    }
+
+    /// Pans by a pointer drag of (dx, dy) pixels in a viewport `viewport_height_px` tall: the
+    /// point under the pointer at the target's depth follows the pointer.
+    pub fn pan(&mut self, dx_px: f32, dy_px: f32, viewport_height_px: f32) {
+        let h = viewport_height_px.max(1.0);
+        let m_per_px = 2.0 * self.distance * (0.5 * self.fov_y).tan() / h;
+        let (r, u, _) = self.basis();
+        let shift = (-r * dx_px + u * dy_px) * m_per_px;
+        for k in 0..3 {
+            self.target[k] += shift[k];
+        }
+    }
+
+    /// Zooms by `factor`: > 1 moves closer (distance / factor), < 1 backs off.
+    pub fn zoom(&mut self, factor: f32) {
+        if factor.is_finite() && factor > 0.0 {
+            self.distance = (self.distance / factor).clamp(MIN_DISTANCE, MAX_DISTANCE);
+        }
+    }
+
+    /// The ray through pixel (x, y) (origin top-left, in the same units as width/height).
+    pub fn ray(&self, x: f32, y: f32, width: f32, height: f32) -> Ray {
+        let w = width.max(1.0);
+        let h = height.max(1.0);
+        let ndc_x = 2.0 * x / w - 1.0;
+        let ndc_y = 1.0 - 2.0 * y / h;
+        let t = (0.5 * self.fov_y).tan();
+        let (r, u, f) = self.basis();
+        let dir = (f + r * (ndc_x * t * w / h) + u * (ndc_y * t)).normalize();
+        Ray {
+            origin: self.eye(),
+            dir,
+        }
+    }
+}
+
+/// World AABB (min, max) of everything `scene` draws except the grid: cylinders (ends ±
+/// radius), cuboids (corners), triad tips, path points and way-points, merged with
+/// `scene.bounds`. Non-finite values are ignored; an empty scene gives `scene.bounds`.
+pub fn scene_bounds(scene: &Scene) -> ([f32; 3], [f32; 3]) {
+    let mut lo = [f32::INFINITY; 3];
+    let mut hi = [f32::NEG_INFINITY; 3];
+    let mut add = |p: [f32; 3], pad: f32| {
+        for k in 0..3 {
+            if p[k].is_finite() && pad.is_finite() {
+                lo[k] = lo[k].min(p[k] - pad);
+                hi[k] = hi[k].max(p[k] + pad);
+            }
+        }
+    };
+    add(scene.bounds.0, 0.0);
+    add(scene.bounds.1, 0.0);
+    for c in &scene.cylinders {
+        add(c.from, c.radius.abs());
+        add(c.to, c.radius.abs());
+    }
+    for b in &scene.cuboids {
+        let pad = b
+            .half_axes
+            .iter()
+            .map(|a| a.iter().map(|v| v.abs()).fold(0.0, f32::max))
+            .sum::<f32>();
+        add(b.center, pad);
+    }
+    for t in &scene.triads {
+        add(t.origin, 0.0);
+        for axis in &t.axes {
+            add([0, 1, 2].map(|k| t.origin[k] + axis[k] * t.scale), 0.0);
+        }
+    }
+    for p in scene.path.iter().chain(&scene.waypoints) {
+        add(*p, 0.0);
+    }
+    if lo.iter().zip(&hi).all(|(l, h)| l <= h) {
+        (lo, hi)
+    } else {
+        scene.bounds
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use nalgebra::Vector4;
+
+    fn to_ndc(m: &Matrix4<f32>, p: [f32; 3]) -> Vector3<f32> {
+        let c = m * Vector4::new(p[0], p[1], p[2], 1.0);
+        Vector3::new(c.x / c.w, c.y / c.w, c.z / c.w)
+    }
+
+    #[test]
+    fn target_projects_to_centre_with_depth_in_range() {
+        for view in [
+            StandardView::Front,
+            StandardView::Side,
+            StandardView::Top,
+            StandardView::Iso,
+        ] {
+            let mut cam = Camera::standard(view);
+            cam.target = [0.3, -0.2, 0.5];
+            let p = to_ndc(&cam.view_proj(1.5), cam.target);
+            assert!(p.x.abs() < 1e-5 && p.y.abs() < 1e-5, "{view:?}: {p:?}");
+            assert!(p.z > 0.0 && p.z < 1.0, "{view:?}: depth {}", p.z);
+        }
+    }
+
+    #[test]
+    fn near_and_far_map_to_zero_and_one() {
+        let cam = Camera::standard(StandardView::Side);
+        let (n, f) = cam.clip_range();
+        let eye = cam.eye();
+        let fwd = cam.basis().2;
+        let m = cam.view_proj(1.0);
+        let pn = eye + fwd * n;
+        let pf = eye + fwd * f;
+        assert!(to_ndc(&m, pn.into()).z.abs() < 1e-4);
+        assert!((to_ndc(&m, pf.into()).z - 1.0).abs() < 1e-4);
+    }
+
+    #[test]
+    fn front_view_has_x_right_z_up_and_top_view_x_right_y_up() {
+        let cam = Camera::standard(StandardView::Front);
+        let m = cam.view_proj(1.0);
+        assert!(to_ndc(&m, [0.5, 0.0, 0.0]).x > 0.1);
+        assert!(to_ndc(&m, [0.0, 0.0, 0.5]).y > 0.1);
+        let cam = Camera::standard(StandardView::Top);
+        let m = cam.view_proj(1.0);
+        let px = to_ndc(&m, [0.5, 0.0, 0.0]);
+        let py = to_ndc(&m, [0.0, 0.5, 0.0]);
+        assert!(px.x > 0.1 && px.y.abs() < 1e-4, "{px:?}");
+        assert!(py.y > 0.1 && py.x.abs() < 1e-4, "{py:?}");
+    }
+
+    #[test]
+    fn fit_keeps_every_corner_inside_the_viewport() {
+        let bounds = ([-0.2, -0.9, 0.0], [1.1, 0.4, 1.6]);
+        for aspect in [0.4, 1.0, 2.5] {
+            for view in [
+                StandardView::Front,
+                StandardView::Side,
+                StandardView::Top,
+                StandardView::Iso,
+            ] {
+                let cam = Camera::fitted(view, bounds, aspect);
+                let m = cam.view_proj(aspect);
+                for i in 0..8 {
+                    let p = [0, 1, 2].map(|k| {
+                        if i >> k & 1 == 1 {
+                            bounds.1[k]
+                        } else {
+                            bounds.0[k]
+                        }
+                    });
+                    let q = to_ndc(&m, p);
+                    assert!(
+                        q.x.abs() <= 1.0 && q.y.abs() <= 1.0,
+                        "{view:?} {aspect}: {q:?}"
+                    );
+                    assert!(q.z > 0.0 && q.z < 1.0);
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn orbit_pan_zoom() {
+        let mut cam = Camera::standard(StandardView::Front);
+        cam.orbit(0.0, 1e6);
+        assert!((cam.pitch - std::f32::consts::FRAC_PI_2).abs() < 1e-6);
+        let d = cam.distance;
+        cam.zoom(2.0);
+        assert!((cam.distance - d / 2.0).abs() < 1e-6);
+        cam.zoom(0.0);
+        assert!((cam.distance - d / 2.0).abs() < 1e-6);
+        // Panning right by half the viewport moves the target left by half the visible width.
+        let mut cam = Camera::standard(StandardView::Front);
+        let half_h = cam.distance * (0.5 * cam.fov_y).tan();
+        cam.pan(100.0, 0.0, 200.0);
+        assert!((cam.target[0] + half_h).abs() < 1e-5, "{:?}", cam.target);
+    }
+
+    #[test]
+    fn centre_ray_points_at_target() {
+        let cam = Camera::standard(StandardView::Iso);
+        let ray = cam.ray(160.0, 120.0, 320.0, 240.0);
+        let to_target = (Vector3::from(cam.target) - ray.origin).normalize();
+        assert!((ray.dir - to_target).norm() < 1e-5);
+        // A pixel ray projects back to that pixel.
+        let ray = cam.ray(40.0, 200.0, 320.0, 240.0);
+        let p = ray.origin + ray.dir * 1.7;
+        let q = to_ndc(&cam.view_proj(320.0 / 240.0), p.into());
+        assert!((q.x - (2.0 * 40.0 / 320.0 - 1.0)).abs() < 1e-4);
+        assert!((q.y - (1.0 - 2.0 * 200.0 / 240.0)).abs() < 1e-4);
+    }
+}

@@ -1,0 +1,433 @@
+//! Golden-image tests: real wgpu rendering on Vulkan (lavapipe on CI, any Vulkan GPU
+//! elsewhere), offscreen at 320×240 with 4× MSAA, read back and compared with the reference
+//! PNGs in `tests/golden/` at the workspace root.
+//!
+//! `LINKLAB_BLESS=1 cargo test -p linklab-render --test golden` rewrites the references.
+//! A mismatch writes the actual image next to the test binary's temp dir and says where.
+//! No Vulkan adapter is a failure, not a skip: install mesa-vulkan-drivers.
+
+use std::path::PathBuf;
+use std::sync::OnceLock;
+
+use linklab_kin::scene::{self, Scene, SceneOptions};
+use linklab_kin::{fk, presets, JointType, Link, Model, Pose, Robot};
+use linklab_render::{Camera, Renderer, StandardView};
+
+const WIDTH: u32 = 320;
+const HEIGHT: u32 = 240;
+const FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8UnormSrgb;
+/// A pixel differs when any channel differs by more than this…
+const CHANNEL_TOLERANCE: u8 = 8;
+/// …and an image differs when more than this fraction of its pixels do.
+const PIXEL_FRACTION_TOLERANCE: f64 = 0.005;
+
+struct Gpu {
+    device: wgpu::Device,
+    queue: wgpu::Queue,
+    sample_count: u32,
+}
+
+fn gpu() -> &'static Gpu {
+    static GPU: OnceLock<Result<Gpu, String>> = OnceLock::new();
+    let gpu = GPU.get_or_init(|| {
+        pollster::block_on(async {
+            let instance = wgpu::Instance::new(wgpu::InstanceDescriptor {
+                backends: wgpu::Backends::VULKAN,
+                ..wgpu::InstanceDescriptor::new_without_display_handle()
+            });
+            let adapter = instance
+                .request_adapter(&wgpu::RequestAdapterOptions::default())
+                .await
+                .map_err(|e| format!("{e}"))?;
+            let info = adapter.get_info();
+            eprintln!(
+                "golden: adapter {} ({:?}, {:?})",
+                info.name, info.backend, info.device_type
+            );
+            let sample_count = linklab_render::supported_sample_count(&adapter, FORMAT);
+            let (device, queue) = adapter
+                .request_device(&wgpu::DeviceDescriptor {
+                    label: Some("golden"),
+                    required_limits: wgpu::Limits::downlevel_webgl2_defaults()
+                        .using_resolution(adapter.limits()),
+                    ..Default::default()
+                })
+                .await
+                .map_err(|e| format!("request_device: {e}"))?;
+            Ok(Gpu {
+                device,
+                queue,
+                sample_count,
+            })
+        })
+    });
+    match gpu {
+        Ok(g) => g,
+        Err(e) => panic!(
+            "no Vulkan adapter for the golden-image tests ({e}). Install a Vulkan driver, e.g. \
+             `apt-get install mesa-vulkan-drivers libvulkan1` (lavapipe, CPU); these tests never skip."
+        ),
+    }
+}
+
+/// Renders with a fresh or given renderer and reads back tightly packed RGBA8 rows.
+fn render_with(renderer: &mut Renderer, scene: &Scene, camera: &Camera) -> Vec<u8> {
+    let g = gpu();
+    let texture = g.device.create_texture(&wgpu::TextureDescriptor {
+        label: Some("golden target"),
+        size: wgpu::Extent3d {
+            width: WIDTH,
+            height: HEIGHT,
+            depth_or_array_layers: 1,
+        },
+        mip_level_count: 1,
+        sample_count: 1,
+        dimension: wgpu::TextureDimension::D2,
+        format: FORMAT,
+        usage: wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
+        view_formats: &[],
+    });
+    let view = texture.create_view(&Default::default());
+    let unpadded = WIDTH * 4;
+    let align = wgpu::COPY_BYTES_PER_ROW_ALIGNMENT;
+    let padded = unpadded.div_ceil(align) * align;
+    let readback = g.device.create_buffer(&wgpu::BufferDescriptor {
+        label: Some("golden readback"),
+        size: (padded * HEIGHT) as u64,
+        usage: wgpu::BufferUsages::MAP_READ | wgpu::BufferUsages::COPY_DST,
+        mapped_at_creation: false,
+    });
+    let mut encoder = g.device.create_command_encoder(&Default::default());
+    renderer.encode(&g.device, &g.queue, &mut encoder, &view, scene, camera);
+    encoder.copy_texture_to_buffer(
+        texture.as_image_copy(),
+        wgpu::TexelCopyBufferInfo {
+            buffer: &readback,
+            layout: wgpu::TexelCopyBufferLayout {
+                offset: 0,
+                bytes_per_row: Some(padded),
+                rows_per_image: Some(HEIGHT),
+            },
+        },
+        wgpu::Extent3d {
+            width: WIDTH,
+            height: HEIGHT,
+            depth_or_array_layers: 1,
+        },
+    );
+    g.queue.submit(Some(encoder.finish()));
+    readback.map_async(wgpu::MapMode::Read, .., |r| r.expect("map readback"));
+    g.device
+        .poll(wgpu::PollType::wait_indefinitely())
+        .expect("poll");
+    let data = readback.get_mapped_range(..).expect("mapped range");
+    let mut out = Vec::with_capacity((unpadded * HEIGHT) as usize);
+    for row in data.chunks(padded as usize) {
+        out.extend_from_slice(&row[..unpadded as usize]);
+    }
+    out
+}
+
+fn render(scene: &Scene, camera: &Camera) -> Vec<u8> {
+    let mut renderer = Renderer::new(&gpu().device, FORMAT, gpu().sample_count);
+    render_with(&mut renderer, scene, camera)
+}
+
+fn golden_dir() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../tests/golden")
+}
+
+fn write_png(path: &std::path::Path, rgba: &[u8]) {
+    let file =
+        std::fs::File::create(path).unwrap_or_else(|e| panic!("create {}: {e}", path.display()));
+    let mut enc = png::Encoder::new(std::io::BufWriter::new(file), WIDTH, HEIGHT);
+    enc.set_color(png::ColorType::Rgba);
+    enc.set_depth(png::BitDepth::Eight);
+    let mut w = enc.write_header().expect("png header");
+    w.write_image_data(rgba).expect("png data");
+}
+
+fn read_png(path: &std::path::Path) -> Result<Vec<u8>, String> {
+    let file = std::fs::File::open(path).map_err(|e| format!("{}: {e}", path.display()))?;
+    let mut reader = png::Decoder::new(std::io::BufReader::new(file))
+        .read_info()
+        .map_err(|e| e.to_string())?;
+    let mut buf = vec![0; reader.output_buffer_size()];
+    let info = reader.next_frame(&mut buf).map_err(|e| e.to_string())?;
+    if (info.width, info.height, info.color_type, info.bit_depth)
+        != (WIDTH, HEIGHT, png::ColorType::Rgba, png::BitDepth::Eight)
+    {
+        return Err(format!(
+            "{}: expected {WIDTH}×{HEIGHT} RGBA8, got {info:?}",
+            path.display()
+        ));
+    }
+    buf.truncate(info.buffer_size());
+    Ok(buf)
+}
+
+/// Pixels whose largest channel difference exceeds the tolerance, and the largest difference.
+fn differing(a: &[u8], b: &[u8]) -> (usize, u8) {
+    let mut bad = 0;
+    let mut max = 0;
+    for (p, q) in a.chunks(4).zip(b.chunks(4)) {
+        let d = p
+            .iter()
+            .zip(q)
+            .map(|(x, y)| x.abs_diff(*y))
+            .max()
+            .unwrap_or(0);
+        max = max.max(d);
+        if d > CHANNEL_TOLERANCE {
+            bad += 1;
+        }
+    }
+    (bad, max)
+}
+
+fn matches(a: &[u8], b: &[u8]) -> Result<(), String> {
+    let (bad, max) = differing(a, b);
+    let limit = (PIXEL_FRACTION_TOLERANCE * (WIDTH * HEIGHT) as f64) as usize;
+    if bad > limit {
+        Err(format!(
+            "{bad} of {} pixels ({:.2} %) differ by more than {CHANNEL_TOLERANCE} (max {max}); allowed {limit}",
+            WIDTH * HEIGHT,
+            100.0 * bad as f64 / (WIDTH * HEIGHT) as f64
+        ))
+    } else {
+        Ok(())
+    }
+}
+
+/// Compares with (or, under LINKLAB_BLESS=1, writes) `tests/golden/NAME.png`.
+fn check_golden(name: &str, rgba: &[u8]) {
+    let path = golden_dir().join(format!("{name}.png"));
+    if std::env::var("LINKLAB_BLESS").is_ok_and(|v| v == "1") {
+        std::fs::create_dir_all(golden_dir()).expect("create tests/golden");
+        write_png(&path, rgba);
+        eprintln!("golden: blessed {}", path.display());
+        return;
+    }
+    let reference = read_png(&path).unwrap_or_else(|e| {
+        panic!("missing or unreadable reference ({e}); run with LINKLAB_BLESS=1 to create it")
+    });
+    if let Err(e) = matches(rgba, &reference) {
+        let actual = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(format!("{name}.actual.png"));
+        write_png(&actual, rgba);
+        panic!(
+            "{name}: rendering differs from {}: {e}; actual image: {}",
+            path.display(),
+            actual.display()
+        );
+    }
+}
+
+fn scene_for(robot: Robot, q: Option<Vec<f64>>, opts: &SceneOptions) -> Scene {
+    let q = q.unwrap_or_else(|| robot.q_home());
+    let model = Model::new(robot).expect("valid robot");
+    let (frames, t_tool) = fk::all_frames(&model, &q);
+    scene::build(&model, &frames, &t_tool, opts)
+}
+
+fn frames_opts() -> SceneOptions {
+    SceneOptions {
+        show_frames: true,
+        ..Default::default()
+    }
+}
+
+fn preset(key: &str) -> Robot {
+    presets::robot(key).unwrap_or_else(|| panic!("preset {key}"))
+}
+
+/// Twelve revolute links, a = 0.1 m, twists alternating ±π/2.
+fn snake12() -> Robot {
+    let links = (0..12)
+        .map(|i| {
+            let alpha = if i % 2 == 0 {
+                std::f64::consts::FRAC_PI_2
+            } else {
+                -std::f64::consts::FRAC_PI_2
+            };
+            Link::new(
+                format!("S{}", i + 1),
+                JointType::Revolute,
+                0.1,
+                alpha,
+                0.0,
+                0.0,
+            )
+        })
+        .collect();
+    Robot::new("snake12", linklab_kin::Convention::Standard, links)
+}
+
+/// The snake, posed, with everything a scene can hold: frames, a selected link, a path with
+/// way-points and an IK target ghost.
+fn snake_scene() -> Scene {
+    let q: Vec<f64> = (0..12).map(|i| 0.25 + 0.02 * i as f64).collect();
+    let path: Vec<[f64; 3]> = (0..=40)
+        .map(|k| {
+            let s = k as f64 / 40.0;
+            let a = s * std::f64::consts::PI;
+            [0.3 + 0.35 * a.cos(), 0.35 * a.sin(), 0.15 + 0.3 * s]
+        })
+        .collect();
+    let waypoints = vec![path[0], path[20], path[40]];
+    let target = Pose::from_parts(
+        nalgebra::Translation3::new(0.2, -0.3, 0.4),
+        nalgebra::Rotation3::from_euler_angles(0.3, -0.4, 0.8),
+    );
+    let opts = SceneOptions {
+        show_frames: true,
+        selected: Some(5),
+        path,
+        waypoints,
+        target: Some(target),
+    };
+    scene_for(snake12(), Some(q), &opts)
+}
+
+fn camera(view: StandardView, scene: &Scene) -> Camera {
+    let mut cam = Camera::standard(view);
+    cam.fit_scene(scene, WIDTH as f32 / HEIGHT as f32);
+    cam
+}
+
+fn golden_case(name: &str, scene: &Scene, view: StandardView) {
+    let t = std::time::Instant::now();
+    let img = render(scene, &camera(view, scene));
+    eprintln!("golden: {name} rendered in {:?}", t.elapsed());
+    check_golden(name, &img);
+}
+
+#[test]
+fn puma560_iso() {
+    golden_case(
+        "puma560_iso",
+        &scene_for(preset("puma560"), None, &frames_opts()),
+        StandardView::Iso,
+    );
+}
+
+#[test]
+fn puma560_front() {
+    golden_case(
+        "puma560_front",
+        &scene_for(preset("puma560"), None, &frames_opts()),
+        StandardView::Front,
+    );
+}
+
+#[test]
+fn scara_iso() {
+    golden_case(
+        "scara_iso",
+        &scene_for(preset("scara"), None, &frames_opts()),
+        StandardView::Iso,
+    );
+}
+
+#[test]
+fn scara_front() {
+    golden_case(
+        "scara_front",
+        &scene_for(preset("scara"), None, &frames_opts()),
+        StandardView::Front,
+    );
+}
+
+#[test]
+fn snake12_iso() {
+    golden_case("snake12_iso", &snake_scene(), StandardView::Iso);
+}
+
+#[test]
+fn snake12_front() {
+    golden_case("snake12_front", &snake_scene(), StandardView::Front);
+}
+
+/// The comparison has teeth: doubling link 2's length a must fail against the Puma reference
+/// seen from the same camera.
+#[test]
+fn changed_geometry_fails_the_comparison() {
+    if std::env::var("LINKLAB_BLESS").is_ok_and(|v| v == "1") {
+        return;
+    }
+    let reference_scene = scene_for(preset("puma560"), None, &frames_opts());
+    let cam = camera(StandardView::Iso, &reference_scene);
+    let mut robot = preset("puma560");
+    robot.links[1].a *= 2.0;
+    let changed = render(&scene_for(robot, None, &frames_opts()), &cam);
+    let reference = read_png(&golden_dir().join("puma560_iso.png")).expect("puma560_iso reference");
+    let (bad, _) = differing(&changed, &reference);
+    eprintln!("golden: doubled link 2 differs in {bad} pixels");
+    assert!(
+        matches(&changed, &reference).is_err(),
+        "a doubled link 2 still matched the reference ({bad} pixels differ)"
+    );
+    // And the unchanged arm does match, from the same renderer code path.
+    assert!(matches(&render(&reference_scene, &cam), &reference).is_ok());
+}
+
+/// One renderer across scenes of different sizes (its buffers grow and are reused) gives the
+/// same images as fresh renderers, and the same frame twice is identical.
+#[test]
+fn renderer_reuse_is_stable() {
+    let g = gpu();
+    let mut renderer = Renderer::new(&g.device, FORMAT, g.sample_count);
+    let puma = scene_for(preset("puma560"), None, &frames_opts());
+    let snake = snake_scene();
+    let a = render_with(&mut renderer, &puma, &camera(StandardView::Iso, &puma));
+    let b = render_with(&mut renderer, &snake, &camera(StandardView::Iso, &snake));
+    let c = render_with(&mut renderer, &puma, &camera(StandardView::Iso, &puma));
+    assert_eq!(a, c, "the same frame rendered twice differs");
+    assert!(matches(&b, &render(&snake, &camera(StandardView::Iso, &snake))).is_ok());
+    // An empty scene draws only the background and grid and does not fail.
+    let empty = Scene {
+        scale: 1.0,
+        background: [0.1, 0.1, 0.12, 1.0],
+        grid: [0.3; 4],
+        ..Scene::default()
+    };
+    let img = render_with(&mut renderer, &empty, &Camera::default());
+    assert_eq!(img.len(), (WIDTH * HEIGHT * 4) as usize);
+}
+
+/// Selecting a link changes only pixels of that link (brighter), and the arm is lit: the
+/// rendering is not flat background.
+#[test]
+fn selection_brightens_and_scene_is_visible() {
+    let robot = preset("puma560");
+    let plain = scene_for(robot.clone(), None, &frames_opts());
+    let cam = camera(StandardView::Iso, &plain);
+    let selected = scene_for(
+        robot,
+        None,
+        &SceneOptions {
+            selected: Some(1),
+            ..frames_opts()
+        },
+    );
+    let a = render(&plain, &cam);
+    let b = render(&selected, &cam);
+    let brighter = a
+        .chunks(4)
+        .zip(b.chunks(4))
+        .filter(|(p, q)| lum(q) > lum(p) + 10.0)
+        .count();
+    assert!(
+        brighter > 200,
+        "selection brightened only {brighter} pixels"
+    );
+    let bg = a[..4].to_vec();
+    let non_bg = a.chunks(4).filter(|p| differing(p, &bg).0 > 0).count();
+    assert!(
+        non_bg > (WIDTH * HEIGHT / 20) as usize,
+        "only {non_bg} non-background pixels"
+    );
+}
+
+fn lum(p: &[u8]) -> f32 {
+    0.3 * p[0] as f32 + 0.59 * p[1] as f32 + 0.11 * p[2] as f32
+}
