@@ -37,10 +37,12 @@ fn awkward_numbers_survive_bit_for_bit() {
 #[test]
 fn puma_share_link_is_short() {
     let robot = presets::robot("puma560").unwrap();
-    let frag = share::encode(&robot, Some(&robot.q_home()));
-    // The app's URL is origin + "/#d=" + fragment; this bounds the fragment.
-    println!("Puma 560 share fragment: {} characters", frag.len());
-    assert!(frag.len() < 1200, "fragment is {} characters", frag.len());
+    let q = [0.1, -0.2, 0.3, -0.4, 0.5, -0.6];
+    let frag = share::encode(&robot, Some(&q));
+    // The app's URL is origin + "/#d=" + fragment: "http://127.0.0.1:8080/#d=" is 25 characters.
+    let url_len = "http://127.0.0.1:8080/#d=".len() + frag.len();
+    println!("Puma 560 share URL with joint values: {url_len} characters");
+    assert!(url_len < 600, "URL is {url_len} characters");
 }
 
 #[test]

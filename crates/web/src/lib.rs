@@ -3,6 +3,7 @@
 
 pub mod readout;
 pub mod state;
+pub mod storage;
 pub mod units;
 
 #[cfg(target_family = "wasm")]
