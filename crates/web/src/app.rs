@@ -2,9 +2,12 @@
 
 use leptos::prelude::*;
 use linklab_kin::presets::{self, PRESETS};
-use linklab_kin::Convention;
+use linklab_kin::{share, Convention};
 
+use crate::browser::{self, LocalStorage};
+use crate::components::library::{install_drop_target, Library};
 use crate::components::{joints::JointSliders, link_table::LinkTable, matrices::Matrices, viewport::Viewport};
+use crate::storage::{self, KeyValue, Stored};
 use crate::readout::{self, Readout};
 use crate::state::Store;
 use crate::units::Units;
@@ -16,6 +19,8 @@ pub struct Ctx {
     pub units: RwSignal<Units>,
     /// The last error, shown where it happened (`None` when all is well).
     pub error: RwSignal<Option<String>>,
+    /// The last piece of good news or advice (saved, copied, opened a shared link…).
+    pub notice: RwSignal<Option<String>>,
     /// The design (changes only on edits, not on slider moves).
     pub robot: Memo<linklab_kin::Robot>,
     /// Frames, tool pose and matrices for the current joint values.
@@ -33,14 +38,74 @@ impl Ctx {
 
 pub const DEFAULT_PRESET: &str = "puma560";
 
+/// Where the design at start-up comes from: a shared link, the autosaved working copy, or the
+/// default preset. Returns the store and what to tell the user.
+fn initial_store() -> (Store, Option<String>, Option<String>) {
+    let default = || Store::new(presets::robot(DEFAULT_PRESET).unwrap_or_else(|| PRESETS[0].robot())).expect("presets are valid (checked by tests)");
+    let mut error = None;
+    let fragment = browser::fragment();
+    if let Some(code) = fragment.strip_prefix("d=") {
+        match share::decode(code).and_then(|s| Store::with_joints(s.robot.clone(), s.q.unwrap_or_else(|| s.robot.q_home()))) {
+            Ok(store) => {
+                let notice = format!("Opened a shared design, “{}”. It is not in your library: Save design to keep it.", store.robot().name);
+                return (store, Some(notice), None);
+            }
+            Err(e) => error = Some(format!("The shared link could not be opened, so nothing was loaded from it:\n{e}")),
+        }
+    }
+    let mut kv = LocalStorage::open();
+    match storage::load_working(&kv) {
+        Some(Ok(s)) => match Store::with_joints(s.robot, s.q) {
+            Ok(store) => (store, None, error),
+            Err(e) => (default(), None, Some(format!("The autosaved design is invalid ({e}); starting from the {DEFAULT_PRESET} preset."))),
+        },
+        Some(Err(e)) => {
+            // Keep the damaged copy under its own key before autosave replaces the working copy.
+            let raw = kv.get(storage::WORKING_KEY).unwrap_or_default();
+            let rescue = format!("linklab.v1.rescued.{}", browser::now_ms() as u64);
+            let kept = kv.set(&rescue, &raw).is_ok();
+            let where_ = if kept { format!("it was kept as {rescue}") } else { "it could not be copied aside".to_string() };
+            (default(), None, Some(format!("The autosaved design was corrupted ({e}); {where_}. Starting from the {DEFAULT_PRESET} preset.")))
+        }
+        None => (default(), None, error),
+    }
+}
+
+/// Milliseconds of quiet before the working copy is autosaved.
+const AUTOSAVE_DELAY_MS: u64 = 300;
+
 #[component]
 pub fn App() -> impl IntoView {
-    let robot = presets::robot(DEFAULT_PRESET).unwrap_or_else(|| PRESETS[0].robot());
-    let store = RwSignal::new(Store::new(robot).expect("presets are valid (checked by tests)"));
+    let (store, notice, error) = initial_store();
+    let store = RwSignal::new(store);
     let robot = Memo::new(move |_| store.with(|s| s.robot().clone()));
     let kin = Memo::new(move |_| store.with(readout::compute));
-    let ctx = Ctx { store, units: RwSignal::new(Units::default()), error: RwSignal::new(None), robot, kin };
+    let ctx = Ctx { store, units: RwSignal::new(Units::default()), error: RwSignal::new(error), notice: RwSignal::new(notice), robot, kin };
     provide_context(ctx);
+    install_drop_target(ctx);
+
+    // Autosave after the first change made in this tab (opening a link alone saves nothing).
+    let pending = StoredValue::new(None::<TimeoutHandle>);
+    Effect::new(move |first: Option<()>| {
+        store.track();
+        if first.is_none() {
+            return;
+        }
+        if let Some(h) = pending.get_value() {
+            h.clear();
+        }
+        let handle = set_timeout_with_handle(
+            move || {
+                let s = store.with_untracked(|s| Stored { robot: s.robot().clone(), q: s.q().to_vec() });
+                if let Err(e) = storage::save_working(&mut LocalStorage::open(), &s, browser::now_ms()) {
+                    ctx.error.set(Some(e));
+                }
+            },
+            std::time::Duration::from_millis(AUTOSAVE_DELAY_MS),
+        )
+        .ok();
+        pending.set_value(handle);
+    });
 
     // Ctrl+Z / Ctrl+Shift+Z (and Ctrl+Y) anywhere but in a text field.
     let _keys = window_event_listener(leptos::ev::keydown, move |ev| {
@@ -104,6 +169,9 @@ pub fn App() -> impl IntoView {
         <p class="error" role="alert" hidden=move || ctx.error.with(Option::is_none)>
             {move || ctx.error.get().unwrap_or_default()}
         </p>
+        <p class="notice" role="status" hidden=move || ctx.notice.with(Option::is_none)>
+            {move || ctx.notice.get().unwrap_or_default()}
+        </p>
         <main class="layout">
             <section class="panel table-panel">
                 <LinkTable />
@@ -114,6 +182,7 @@ pub fn App() -> impl IntoView {
             <section class="panel side-panel">
                 <JointSliders />
                 <Matrices />
+                <Library />
             </section>
         </main>
     }

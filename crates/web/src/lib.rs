@@ -9,4 +9,6 @@ pub mod units;
 #[cfg(target_family = "wasm")]
 pub mod app;
 #[cfg(target_family = "wasm")]
+pub mod browser;
+#[cfg(target_family = "wasm")]
 pub mod components;

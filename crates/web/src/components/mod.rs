@@ -2,6 +2,7 @@
 //! through `Store` actions; they hold no maths.
 
 pub mod joints;
+pub mod library;
 pub mod link_table;
 pub mod matrices;
 pub mod viewport;
