@@ -62,9 +62,19 @@ fn draw_now(shared: &Shared) {
     sync_size(&mut st);
     let ViewState { view, camera, scene, canvas, frames_drawn, .. } = &mut *st;
     let (Some(view), Some(canvas)) = (view.as_mut(), canvas.as_ref()) else { return };
+    let performance = web_sys::window().and_then(|w| w.performance());
+    let t0 = performance.as_ref().map(|p| p.now());
     match view.draw(scene, camera) {
         Ok(()) => {
             *frames_drawn += 1;
+            // Main-thread time of this frame (scene upload + encoding + submit), for the e2e
+            // frame-time measurement, and a mark at the first frame for time-to-first-draw.
+            if let (Some(p), Some(t0)) = (performance.as_ref(), t0) {
+                let _ = canvas.set_attribute("data-frame-ms", &format!("{:.3}", p.now() - t0));
+                if *frames_drawn == 1 {
+                    let _ = p.mark("linklab-first-frame");
+                }
+            }
             let _ = canvas.set_attribute("data-frames", &frames_drawn.to_string());
         }
         Err(e) => {
