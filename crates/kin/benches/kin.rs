@@ -27,7 +27,18 @@ fn pool(model: &Model, seed: u64) -> Vec<Vec<f64>> {
 fn chain(n: usize) -> Model {
     let links = (0..n)
         .map(|i| {
-            let mut l = Link::new(format!("L{i}"), JointType::Revolute, 0.05, if i % 2 == 0 { 1.5707963267948966 } else { -1.5707963267948966 }, 0.02, 0.0);
+            let mut l = Link::new(
+                format!("L{i}"),
+                JointType::Revolute,
+                0.05,
+                if i % 2 == 0 {
+                    1.5707963267948966
+                } else {
+                    -1.5707963267948966
+                },
+                0.02,
+                0.0,
+            );
             l.mass = 1.0;
             l.com = [0.01, 0.0, 0.02];
             l.inertia = [[0.01, 0.0, 0.0], [0.0, 0.02, 0.0], [0.0, 0.0, 0.01]];
@@ -53,14 +64,31 @@ fn hot_paths(c: &mut Criterion) {
             k = (k + 1) % POOL;
             k
         };
-        c.bench_function(&format!("{key}/fk"), |b| b.iter(|| black_box(fk::end_effector(&model, black_box(&qs[next()])))));
+        c.bench_function(&format!("{key}/fk"), |b| {
+            b.iter(|| black_box(fk::end_effector(&model, black_box(&qs[next()]))))
+        });
         c.bench_function(&format!("{key}/fk_jacobian"), |b| {
-            b.iter(|| black_box(jacobian::jacob0(&model, black_box(&qs[next()]), &mut frames, &mut j0)))
+            b.iter(|| {
+                black_box(jacobian::jacob0(
+                    &model,
+                    black_box(&qs[next()]),
+                    &mut frames,
+                    &mut j0,
+                ))
+            })
         });
         c.bench_function(&format!("{key}/rne"), |b| {
             b.iter(|| {
                 let i = next();
-                rne(&model, &mut ws.rne, black_box(&qs[i]), &qs[(i + 1) % POOL], &qs[(i + 2) % POOL], terms, &mut tau);
+                rne(
+                    &model,
+                    &mut ws.rne,
+                    black_box(&qs[i]),
+                    &qs[(i + 1) % POOL],
+                    &qs[(i + 2) % POOL],
+                    terms,
+                    &mut tau,
+                );
                 black_box(&tau);
             })
         });
@@ -81,10 +109,20 @@ fn scaling(c: &mut Criterion) {
         let mut ws = Workspace::new(&model);
         let mut tau = vec![0.0; n];
         let terms = RneTerms::full(&model);
-        group.bench_with_input(BenchmarkId::new("fk", n), &n, |b, _| b.iter(|| black_box(fk::end_effector(&model, black_box(&qs[3])))));
+        group.bench_with_input(BenchmarkId::new("fk", n), &n, |b, _| {
+            b.iter(|| black_box(fk::end_effector(&model, black_box(&qs[3]))))
+        });
         group.bench_with_input(BenchmarkId::new("rne", n), &n, |b, _| {
             b.iter(|| {
-                rne(&model, &mut ws.rne, black_box(&qs[4]), &qs[5], &qs[6], terms, &mut tau);
+                rne(
+                    &model,
+                    &mut ws.rne,
+                    black_box(&qs[4]),
+                    &qs[5],
+                    &qs[6],
+                    terms,
+                    &mut tau,
+                );
                 black_box(&tau);
             })
         });

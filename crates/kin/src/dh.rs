@@ -36,3 +36,37 @@ pub fn joint_theta_d(link: &LinkConst, q: f64) -> (f64, f64) {
         (link.theta, q + link.offset)
     }
 }
+
+/// `t ← t · A_i(q)` in place, using the DH structure (24 multiplies for the rotation instead of
+/// a general 3×3 product, and no intermediate matrix). The hot loop of FK and IK.
+#[inline(always)]
+pub fn accumulate(convention: Convention, link: &LinkConst, q: f64, t: &mut Pose) {
+    let (theta, d) = joint_theta_d(link, q);
+    let (st, ct) = crate::trig::sin_cos(theta);
+    let (sa, ca) = (link.sin_alpha, link.cos_alpha);
+    let m = t.rotation.matrix_mut_unchecked();
+    let c0 = m.column(0).into_owned();
+    let c1 = m.column(1).into_owned();
+    let c2 = m.column(2).into_owned();
+    let p = &mut t.translation.vector;
+    match convention {
+        Convention::Standard => {
+            // R·Rz(θ)·Rx(α); p += R·(a cθ, a sθ, d)
+            let x = c0 * ct + c1 * st;
+            let v = c1 * ct - c0 * st;
+            *p += x * link.a + c2 * d;
+            m.set_column(0, &x);
+            m.set_column(1, &(v * ca + c2 * sa));
+            m.set_column(2, &(c2 * ca - v * sa));
+        }
+        Convention::Modified => {
+            // R·Rx(α)·Rz(θ); p += R·(a, −sα d, cα d)
+            let w = c1 * ca + c2 * sa;
+            let z = c2 * ca - c1 * sa;
+            *p += c0 * link.a + z * d;
+            m.set_column(0, &(c0 * ct + w * st));
+            m.set_column(1, &(w * ct - c0 * st));
+            m.set_column(2, &z);
+        }
+    }
+}

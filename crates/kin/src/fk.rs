@@ -1,6 +1,6 @@
 //! Forward kinematics: every link frame and the end-effector (tool) pose.
 
-use crate::dh::link_transform;
+use crate::dh::accumulate;
 use crate::model::Model;
 use crate::Pose;
 
@@ -19,7 +19,7 @@ pub fn link_frames(model: &Model, q: &[f64], t_world_frames: &mut [Pose]) -> Pos
     let mut t = *model.t_world_base();
     t_world_frames[0] = t;
     for (i, (link, &qi)) in model.links().iter().zip(q).enumerate() {
-        t *= link_transform(conv, link, qi);
+        accumulate(conv, link, qi, &mut t);
         t_world_frames[i + 1] = t;
     }
     t * model.t_flange_tool()
@@ -31,7 +31,7 @@ pub fn end_effector(model: &Model, q: &[f64]) -> Pose {
     let conv = model.convention();
     let mut t = *model.t_world_base();
     for (link, &qi) in model.links().iter().zip(q) {
-        t *= link_transform(conv, link, qi);
+        accumulate(conv, link, qi, &mut t);
     }
     t * model.t_flange_tool()
 }

@@ -46,10 +46,13 @@ pub fn sin_cos(x: f64) -> (f64, f64) {
     if !(x.abs() < REDUCTION_LIMIT) {
         return x.sin_cos();
     }
-    let k = (x * TWO_OVER_PI).round();
+    // Round to nearest by truncation (f64::round is a libm call on baseline x86-64).
+    let y = x * TWO_OVER_PI;
+    let ki = (y + 0.5f64.copysign(y)) as i64;
+    let k = ki as f64;
     let r = ((x - k * PIO2_1) - k * PIO2_2) - k * PIO2_3;
     let (s, c) = (kernel_sin(r), kernel_cos(r));
-    match (k as i64) & 3 {
+    match ki & 3 {
         0 => (s, c),
         1 => (c, -s),
         2 => (-s, -c),
@@ -71,9 +74,20 @@ mod tests {
             x += 0.0137;
         }
         assert!(worst < 4e-16, "worst error {worst:e}");
-        for x in [0.0, -0.0, std::f64::consts::FRAC_PI_2, std::f64::consts::PI, 1e-300, 5e5, -7.5e6] {
+        for x in [
+            0.0,
+            -0.0,
+            std::f64::consts::FRAC_PI_2,
+            std::f64::consts::PI,
+            1e-300,
+            5e5,
+            -7.5e6,
+        ] {
             let (s, c) = sin_cos(x);
-            assert!((s - x.sin()).abs() < 1e-15 && (c - x.cos()).abs() < 1e-15, "x = {x}");
+            assert!(
+                (s - x.sin()).abs() < 1e-15 && (c - x.cos()).abs() < 1e-15,
+                "x = {x}"
+            );
         }
         let (s, c) = sin_cos(f64::NAN);
         assert!(s.is_nan() && c.is_nan());

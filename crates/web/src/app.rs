@@ -6,10 +6,12 @@ use linklab_kin::{share, Convention};
 
 use crate::browser::{self, LocalStorage};
 use crate::components::library::{install_drop_target, Library};
-use crate::components::{joints::JointSliders, link_table::LinkTable, matrices::Matrices, viewport::Viewport};
-use crate::storage::{self, KeyValue, Stored};
+use crate::components::{
+    joints::JointSliders, link_table::LinkTable, matrices::Matrices, viewport::Viewport,
+};
 use crate::readout::{self, Readout};
 use crate::state::Store;
+use crate::storage::{self, KeyValue, Stored};
 use crate::units::Units;
 
 /// Everything the components share, provided through context.
@@ -41,16 +43,25 @@ pub const DEFAULT_PRESET: &str = "puma560";
 /// Where the design at start-up comes from: a shared link, the autosaved working copy, or the
 /// default preset. Returns the store and what to tell the user.
 fn initial_store() -> (Store, Option<String>, Option<String>) {
-    let default = || Store::new(presets::robot(DEFAULT_PRESET).unwrap_or_else(|| PRESETS[0].robot())).expect("presets are valid (checked by tests)");
+    let default = || {
+        Store::new(presets::robot(DEFAULT_PRESET).unwrap_or_else(|| PRESETS[0].robot()))
+            .expect("presets are valid (checked by tests)")
+    };
     let mut error = None;
     let fragment = browser::fragment();
     if let Some(code) = fragment.strip_prefix("d=") {
-        match share::decode(code).and_then(|s| Store::with_joints(s.robot.clone(), s.q.unwrap_or_else(|| s.robot.q_home()))) {
+        match share::decode(code).and_then(|s| {
+            Store::with_joints(s.robot.clone(), s.q.unwrap_or_else(|| s.robot.q_home()))
+        }) {
             Ok(store) => {
                 let notice = format!("Opened a shared design, “{}”. It is not in your library: Save design to keep it.", store.robot().name);
                 return (store, Some(notice), None);
             }
-            Err(e) => error = Some(format!("The shared link could not be opened, so nothing was loaded from it:\n{e}")),
+            Err(e) => {
+                error = Some(format!(
+                    "The shared link could not be opened, so nothing was loaded from it:\n{e}"
+                ))
+            }
         }
     }
     let mut kv = LocalStorage::open();
@@ -80,7 +91,14 @@ pub fn App() -> impl IntoView {
     let store = RwSignal::new(store);
     let robot = Memo::new(move |_| store.with(|s| s.robot().clone()));
     let kin = Memo::new(move |_| store.with(readout::compute));
-    let ctx = Ctx { store, units: RwSignal::new(Units::default()), error: RwSignal::new(error), notice: RwSignal::new(notice), robot, kin };
+    let ctx = Ctx {
+        store,
+        units: RwSignal::new(Units::default()),
+        error: RwSignal::new(error),
+        notice: RwSignal::new(notice),
+        robot,
+        kin,
+    };
     provide_context(ctx);
     install_drop_target(ctx);
 
@@ -96,8 +114,13 @@ pub fn App() -> impl IntoView {
         }
         let handle = set_timeout_with_handle(
             move || {
-                let s = store.with_untracked(|s| Stored { robot: s.robot().clone(), q: s.q().to_vec() });
-                if let Err(e) = storage::save_working(&mut LocalStorage::open(), &s, browser::now_ms()) {
+                let s = store.with_untracked(|s| Stored {
+                    robot: s.robot().clone(),
+                    q: s.q().to_vec(),
+                });
+                if let Err(e) =
+                    storage::save_working(&mut LocalStorage::open(), &s, browser::now_ms())
+                {
                     ctx.error.set(Some(e));
                 }
             },

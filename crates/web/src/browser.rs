@@ -26,7 +26,10 @@ impl KeyValue for LocalStorage {
         self.0.as_ref()?.get_item(key).ok().flatten()
     }
     fn set(&mut self, key: &str, value: &str) -> Result<(), String> {
-        let s = self.0.as_ref().ok_or("localStorage is not available in this browser or mode")?;
+        let s = self
+            .0
+            .as_ref()
+            .ok_or("localStorage is not available in this browser or mode")?;
         s.set_item(key, value).map_err(js_error_text)
     }
     fn remove(&mut self, key: &str) {
@@ -51,7 +54,10 @@ pub fn local_date(ms: f64) -> String {
     if ms <= 0.0 {
         return "unknown date".into();
     }
-    String::from(js_sys::Date::new(&wasm_bindgen::JsValue::from_f64(ms)).to_locale_string("default", &wasm_bindgen::JsValue::UNDEFINED))
+    String::from(
+        js_sys::Date::new(&wasm_bindgen::JsValue::from_f64(ms))
+            .to_locale_string("default", &wasm_bindgen::JsValue::UNDEFINED),
+    )
 }
 
 /// Offers `text` as a file download named `file_name`.
@@ -60,10 +66,16 @@ pub fn download(file_name: &str, text: &str, mime: &str) -> Result<(), String> {
     let parts = js_sys::Array::of1(&wasm_bindgen::JsValue::from_str(text));
     let opts = web_sys::BlobPropertyBag::new();
     opts.set_type(mime);
-    let blob = web_sys::Blob::new_with_str_sequence_and_options(&parts, &opts).map_err(|_| fail("blob"))?;
+    let blob = web_sys::Blob::new_with_str_sequence_and_options(&parts, &opts)
+        .map_err(|_| fail("blob"))?;
     let url = web_sys::Url::create_object_url_with_blob(&blob).map_err(|_| fail("object URL"))?;
-    let document = web_sys::window().and_then(|w| w.document()).ok_or_else(|| fail("no document"))?;
-    let a: web_sys::HtmlAnchorElement = document.create_element("a").map_err(|_| fail("link"))?.unchecked_into();
+    let document = web_sys::window()
+        .and_then(|w| w.document())
+        .ok_or_else(|| fail("no document"))?;
+    let a: web_sys::HtmlAnchorElement = document
+        .create_element("a")
+        .map_err(|_| fail("link"))?
+        .unchecked_into();
     a.set_href(&url);
     a.set_download(file_name);
     a.click();
@@ -84,7 +96,11 @@ pub fn page_url() -> String {
     web_sys::window()
         .map(|w| {
             let l = w.location();
-            format!("{}{}", l.origin().unwrap_or_default(), l.pathname().unwrap_or_default())
+            format!(
+                "{}{}",
+                l.origin().unwrap_or_default(),
+                l.pathname().unwrap_or_default()
+            )
         })
         .unwrap_or_default()
 }

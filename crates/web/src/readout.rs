@@ -50,7 +50,9 @@ pub fn compute(store: &Store) -> (Readout, Vec<Pose>, Pose) {
         t_world_tool: pose_to_rows(&t_tool),
         position_m: [p.x, p.y, p.z],
         rpy_rad: [roll, pitch, yaw],
-        jacob0: (0..6).map(|r| (0..n).map(|c| j0[(r, c)]).collect()).collect(),
+        jacob0: (0..6)
+            .map(|r| (0..n).map(|c| j0[(r, c)]).collect())
+            .collect(),
         manipulability: jacobian::manipulability(&j0, Axes::All),
         condition_number: cond.condition_number,
         singularity: jacobian::singularity_words(&cond, n),
@@ -67,7 +69,13 @@ pub fn tool_pose(store: &Store) -> Pose {
 /// A matrix as tab-separated text rows (for "Copy").
 pub fn matrix_text<R: AsRef<[f64]>>(rows: &[R]) -> String {
     rows.iter()
-        .map(|r| r.as_ref().iter().map(|v| format_number(*v)).collect::<Vec<_>>().join("\t"))
+        .map(|r| {
+            r.as_ref()
+                .iter()
+                .map(|v| format_number(*v))
+                .collect::<Vec<_>>()
+                .join("\t")
+        })
         .collect::<Vec<_>>()
         .join("\n")
 }
@@ -85,7 +93,10 @@ mod tests {
         assert_eq!(r0.jacob0.len(), 6);
         assert_eq!(r0.jacob0[0].len(), 6);
         let t = tool_pose(&store);
-        assert_eq!(r0.position_m, [t.translation.x, t.translation.y, t.translation.z]);
+        assert_eq!(
+            r0.position_m,
+            [t.translation.x, t.translation.y, t.translation.z]
+        );
         store.set_joint(0, 0.5);
         let (r1, _, _) = compute(&store);
         assert_ne!(r0.position_m, r1.position_m);

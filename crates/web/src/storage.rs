@@ -63,7 +63,8 @@ fn decode(text: &str) -> (Option<String>, f64, Result<Stored, String>) {
             Some(s) if s > SCHEMA => return Err(format!("saved by a newer LinkLab (schema {s})")),
             _ => return Err("not a LinkLab entry (no schema)".to_string()),
         }
-        let robot = robot_from_value(v.get("design").ok_or("no design in the entry")?).map_err(|e| e.to_string())?;
+        let robot = robot_from_value(v.get("design").ok_or("no design in the entry")?)
+            .map_err(|e| e.to_string())?;
         let q: Vec<f64> = v
             .get("q")
             .and_then(Value::as_array)
@@ -77,7 +78,8 @@ fn decode(text: &str) -> (Option<String>, f64, Result<Stored, String>) {
 
 /// Autosaves the working copy.
 pub fn save_working(kv: &mut dyn KeyValue, s: &Stored, now_ms: f64) -> Result<(), String> {
-    kv.set(WORKING_KEY, &encode(&s.robot.name, now_ms, s)).map_err(full_message)
+    kv.set(WORKING_KEY, &encode(&s.robot.name, now_ms, s))
+        .map_err(full_message)
 }
 
 /// The autosaved working copy: `None` when there is none, `Some(Err)` when it is corrupted
@@ -91,29 +93,61 @@ pub fn list(kv: &dyn KeyValue) -> Vec<Entry> {
     let mut out: Vec<Entry> = kv
         .keys()
         .into_iter()
-        .filter_map(|k| k.strip_prefix(DESIGN_PREFIX).map(|id| (id.to_string(), k.clone())))
+        .filter_map(|k| {
+            k.strip_prefix(DESIGN_PREFIX)
+                .map(|id| (id.to_string(), k.clone()))
+        })
         .filter_map(|(id, key)| {
             let text = kv.get(&key)?;
             let (name, modified_ms, content) = decode(&text);
-            Some(Entry { name: name.unwrap_or_else(|| key.clone()), id, modified_ms, content })
+            Some(Entry {
+                name: name.unwrap_or_else(|| key.clone()),
+                id,
+                modified_ms,
+                content,
+            })
         })
         .collect();
-    out.sort_by(|a, b| b.modified_ms.total_cmp(&a.modified_ms).then_with(|| a.id.cmp(&b.id)));
+    out.sort_by(|a, b| {
+        b.modified_ms
+            .total_cmp(&a.modified_ms)
+            .then_with(|| a.id.cmp(&b.id))
+    });
     out
 }
 
 /// Saves a new library entry under a fresh id (never reusing a key, corrupted or not).
-pub fn save_as(kv: &mut dyn KeyValue, name: &str, s: &Stored, now_ms: f64) -> Result<String, String> {
+pub fn save_as(
+    kv: &mut dyn KeyValue,
+    name: &str,
+    s: &Stored,
+    now_ms: f64,
+) -> Result<String, String> {
     let name = name.trim();
     if name.is_empty() {
         return Err("give the design a name".into());
     }
     let taken = kv.keys();
     let id = (0u64..)
-        .map(|k| format!("{:x}{}", now_ms as u64, if k == 0 { String::new() } else { format!("-{k}") }))
-        .find(|id| !taken.iter().any(|t| t.strip_prefix(DESIGN_PREFIX) == Some(id)))
+        .map(|k| {
+            format!(
+                "{:x}{}",
+                now_ms as u64,
+                if k == 0 {
+                    String::new()
+                } else {
+                    format!("-{k}")
+                }
+            )
+        })
+        .find(|id| {
+            !taken
+                .iter()
+                .any(|t| t.strip_prefix(DESIGN_PREFIX) == Some(id))
+        })
         .expect("an unused id exists");
-    kv.set(&format!("{DESIGN_PREFIX}{id}"), &encode(name, now_ms, s)).map_err(full_message)?;
+    kv.set(&format!("{DESIGN_PREFIX}{id}"), &encode(name, now_ms, s))
+        .map_err(full_message)?;
     Ok(id)
 }
 
@@ -122,7 +156,8 @@ pub fn update(kv: &mut dyn KeyValue, id: &str, s: &Stored, now_ms: f64) -> Resul
     let key = format!("{DESIGN_PREFIX}{id}");
     let (name, _, content) = decode(&kv.get(&key).ok_or("that design is no longer saved")?);
     content.map_err(|e| format!("that entry is corrupted and is left as it is: {e}"))?;
-    kv.set(&key, &encode(name.as_deref().unwrap_or(id), now_ms, s)).map_err(full_message)
+    kv.set(&key, &encode(name.as_deref().unwrap_or(id), now_ms, s))
+        .map_err(full_message)
 }
 
 /// Renames a readable entry.
@@ -133,8 +168,10 @@ pub fn rename(kv: &mut dyn KeyValue, id: &str, new_name: &str, now_ms: f64) -> R
     }
     let key = format!("{DESIGN_PREFIX}{id}");
     let (_, _, content) = decode(&kv.get(&key).ok_or("that design is no longer saved")?);
-    let stored = content.map_err(|e| format!("that entry is corrupted and is left as it is: {e}"))?;
-    kv.set(&key, &encode(new_name, now_ms, &stored)).map_err(full_message)
+    let stored =
+        content.map_err(|e| format!("that entry is corrupted and is left as it is: {e}"))?;
+    kv.set(&key, &encode(new_name, now_ms, &stored))
+        .map_err(full_message)
 }
 
 /// Deletes an entry; returns its raw value so the deletion can be undone with [`restore`].
@@ -147,7 +184,8 @@ pub fn delete(kv: &mut dyn KeyValue, id: &str) -> Option<String> {
 
 /// Puts a deleted entry back exactly as it was.
 pub fn restore(kv: &mut dyn KeyValue, id: &str, raw: &str) -> Result<(), String> {
-    kv.set(&format!("{DESIGN_PREFIX}{id}"), raw).map_err(full_message)
+    kv.set(&format!("{DESIGN_PREFIX}{id}"), raw)
+        .map_err(full_message)
 }
 
 fn full_message(browser: String) -> String {
@@ -173,8 +211,16 @@ mod tests {
             self.map.get(key).cloned()
         }
         fn set(&mut self, key: &str, value: &str) -> Result<(), String> {
-            let used: usize = self.map.iter().filter(|(k, _)| *k != key).map(|(k, v)| k.len() + v.len()).sum();
-            if self.quota.is_some_and(|q| used + key.len() + value.len() > q) {
+            let used: usize = self
+                .map
+                .iter()
+                .filter(|(k, _)| *k != key)
+                .map(|(k, v)| k.len() + v.len())
+                .sum();
+            if self
+                .quota
+                .is_some_and(|q| used + key.len() + value.len() > q)
+            {
                 return Err("QuotaExceededError".into());
             }
             self.map.insert(key.into(), value.into());
@@ -190,7 +236,10 @@ mod tests {
 
     fn puma() -> Stored {
         let robot = presets::robot("puma560").unwrap();
-        Stored { q: vec![0.1, 0.2, -0.3, 0.4, 0.5, 0.6], robot }
+        Stored {
+            q: vec![0.1, 0.2, -0.3, 0.4, 0.5, 0.6],
+            robot,
+        }
     }
 
     #[test]
@@ -222,20 +271,39 @@ mod tests {
     fn corrupted_and_foreign_entries_are_listed_and_never_touched() {
         let mut kv = Mem::default();
         let good = save_as(&mut kv, "good", &puma(), 10.0).unwrap();
-        kv.map.insert(format!("{DESIGN_PREFIX}broken"), "{not json".into());
-        kv.map.insert(format!("{DESIGN_PREFIX}future"), r#"{"schema":9,"name":"x"}"#.into());
+        kv.map
+            .insert(format!("{DESIGN_PREFIX}broken"), "{not json".into());
+        kv.map.insert(
+            format!("{DESIGN_PREFIX}future"),
+            r#"{"schema":9,"name":"x"}"#.into(),
+        );
         kv.map.insert("someone.else".into(), "hello".into());
         let entries = list(&kv);
         assert_eq!(entries.len(), 3);
         let broken = entries.iter().find(|e| e.id == "broken").unwrap();
-        assert!(broken.content.as_ref().unwrap_err().contains("not valid JSON"));
+        assert!(broken
+            .content
+            .as_ref()
+            .unwrap_err()
+            .contains("not valid JSON"));
         let future = entries.iter().find(|e| e.id == "future").unwrap();
-        assert!(future.content.as_ref().unwrap_err().contains("newer LinkLab"));
-        assert!(rename(&mut kv, "broken", "x", 1.0).unwrap_err().contains("corrupted"));
+        assert!(future
+            .content
+            .as_ref()
+            .unwrap_err()
+            .contains("newer LinkLab"));
+        assert!(rename(&mut kv, "broken", "x", 1.0)
+            .unwrap_err()
+            .contains("corrupted"));
         assert!(update(&mut kv, "broken", &puma(), 1.0).is_err());
         assert_eq!(kv.map[&format!("{DESIGN_PREFIX}broken")], "{not json");
         assert_eq!(kv.map["someone.else"], "hello");
-        assert!(entries.iter().find(|e| e.id == good).unwrap().content.is_ok());
+        assert!(entries
+            .iter()
+            .find(|e| e.id == good)
+            .unwrap()
+            .content
+            .is_ok());
         kv.map.insert(WORKING_KEY.into(), "garbage".into());
         assert!(load_working(&kv).unwrap().is_err());
     }

@@ -18,7 +18,10 @@ pub struct Units {
 
 impl Default for Units {
     fn default() -> Self {
-        Units { degrees: true, millimetres: false }
+        Units {
+            degrees: true,
+            millimetres: false,
+        }
     }
 }
 
@@ -55,7 +58,11 @@ impl Units {
         }
         if let Some(rad) = parse_pi(t) {
             // "pi" always means radians, whatever the display unit.
-            return if q == Quantity::Angle { Ok(rad) } else { Err(format!("{t:?} is an angle, not a {}", self.symbol(q))) };
+            return if q == Quantity::Angle {
+                Ok(rad)
+            } else {
+                Err(format!("{t:?} is an angle, not a {}", self.symbol(q)))
+            };
         }
         let v: f64 = t.parse().map_err(|_| format!("{t:?} is not a number"))?;
         if !v.is_finite() {
@@ -88,7 +95,11 @@ pub fn format_number(v: f64) -> String {
     }
     let s = format!("{v:.6}");
     let s = s.trim_end_matches('0').trim_end_matches('.');
-    if s == "-0" { "0".into() } else { s.into() }
+    if s == "-0" {
+        "0".into()
+    } else {
+        s.into()
+    }
 }
 
 #[cfg(test)]
@@ -99,13 +110,27 @@ mod tests {
     fn degrees_round_trip_and_pi_forms() {
         let u = Units::default();
         assert_eq!(u.show(Quantity::Angle, std::f64::consts::FRAC_PI_2), "90");
-        assert!((u.parse(Quantity::Angle, "90").unwrap() - std::f64::consts::FRAC_PI_2).abs() < 1e-15);
-        assert_eq!(u.parse(Quantity::Angle, "-pi/2").unwrap(), -std::f64::consts::FRAC_PI_2);
-        assert_eq!(u.parse(Quantity::Angle, "2pi").unwrap(), 2.0 * std::f64::consts::PI);
+        assert!(
+            (u.parse(Quantity::Angle, "90").unwrap() - std::f64::consts::FRAC_PI_2).abs() < 1e-15
+        );
+        assert_eq!(
+            u.parse(Quantity::Angle, "-pi/2").unwrap(),
+            -std::f64::consts::FRAC_PI_2
+        );
+        assert_eq!(
+            u.parse(Quantity::Angle, "2pi").unwrap(),
+            2.0 * std::f64::consts::PI
+        );
         assert!(u.parse(Quantity::Length, "pi").is_err());
-        assert!(u.parse(Quantity::Angle, "abc").unwrap_err().contains("not a number"));
+        assert!(u
+            .parse(Quantity::Angle, "abc")
+            .unwrap_err()
+            .contains("not a number"));
         assert!(u.parse(Quantity::Angle, "inf").is_err());
-        let mm = Units { degrees: false, millimetres: true };
+        let mm = Units {
+            degrees: false,
+            millimetres: true,
+        };
         assert_eq!(mm.parse(Quantity::Length, "431.8").unwrap(), 0.4318);
         assert_eq!(mm.show(Quantity::Length, 0.4318), "431.8");
         assert_eq!(format_number(-0.0000001), "0");

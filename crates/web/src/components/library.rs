@@ -16,7 +16,8 @@ pub fn import_file(ctx: Ctx, file: web_sys::File) {
         let text = match wasm_bindgen_futures::JsFuture::from(file.text()).await {
             Ok(t) => t.as_string().unwrap_or_default(),
             Err(_) => {
-                ctx.error.set(Some(format!("{name}: the file could not be read")));
+                ctx.error
+                    .set(Some(format!("{name}: the file could not be read")));
                 return;
             }
         };
@@ -25,7 +26,9 @@ pub fn import_file(ctx: Ctx, file: web_sys::File) {
                 ctx.act(|s| s.replace(robot, None).map_err(|e| e.to_string()));
                 ctx.notice.set(Some(format!("Imported {name}.")));
             }
-            Err(e) => ctx.error.set(Some(format!("{name} was not imported; nothing changed:\n{e}"))),
+            Err(e) => ctx.error.set(Some(format!(
+                "{name} was not imported; nothing changed:\n{e}"
+            ))),
         }
     });
 }
@@ -41,14 +44,29 @@ pub fn Library() -> impl IntoView {
     let share_url = RwSignal::new(None::<String>);
     let file_input = NodeRef::<leptos::html::Input>::new();
 
-    let stored = move || ctx.store.with_untracked(|s| Stored { robot: s.robot().clone(), q: s.q().to_vec() });
+    let stored = move || {
+        ctx.store.with_untracked(|s| Stored {
+            robot: s.robot().clone(),
+            q: s.q().to_vec(),
+        })
+    };
 
     let save = move |_| {
         let name = save_name.get_untracked();
-        let name = if name.trim().is_empty() { ctx.robot.with_untracked(|r| r.name.clone()) } else { name };
-        match storage::save_as(&mut LocalStorage::open(), &name, &stored(), browser::now_ms()) {
+        let name = if name.trim().is_empty() {
+            ctx.robot.with_untracked(|r| r.name.clone())
+        } else {
+            name
+        };
+        match storage::save_as(
+            &mut LocalStorage::open(),
+            &name,
+            &stored(),
+            browser::now_ms(),
+        ) {
             Ok(_) => {
-                ctx.notice.set(Some(format!("Saved “{name}” in this browser.")));
+                ctx.notice
+                    .set(Some(format!("Saved “{name}” in this browser.")));
                 ctx.error.set(None);
                 save_name.set(String::new());
                 refresh();
@@ -58,24 +76,41 @@ pub fn Library() -> impl IntoView {
     };
     let export = move |_| {
         let robot = ctx.robot.get_untracked();
-        let file = format!("{}.json", if robot.name.trim().is_empty() { "design" } else { robot.name.trim() });
-        if let Err(e) = browser::download(&file, &codec::robot_to_json(&robot), "application/json") {
+        let file = format!(
+            "{}.json",
+            if robot.name.trim().is_empty() {
+                "design"
+            } else {
+                robot.name.trim()
+            }
+        );
+        if let Err(e) = browser::download(&file, &codec::robot_to_json(&robot), "application/json")
+        {
             ctx.error.set(Some(e));
         }
     };
     let copy_link = move |_| {
         let s = stored();
-        let url = format!("{}#d={}", browser::page_url(), share::encode(&s.robot, Some(&s.q)));
-        let Some(window) = web_sys::window() else { return };
+        let url = format!(
+            "{}#d={}",
+            browser::page_url(),
+            share::encode(&s.robot, Some(&s.q))
+        );
+        let Some(window) = web_sys::window() else {
+            return;
+        };
         let promise = window.navigator().clipboard().write_text(&url);
         spawn_local(async move {
             match wasm_bindgen_futures::JsFuture::from(promise).await {
                 Ok(_) => {
-                    ctx.notice.set(Some(format!("Link copied ({} characters).", url.len())));
+                    ctx.notice
+                        .set(Some(format!("Link copied ({} characters).", url.len())));
                     share_url.set(Some(url));
                 }
                 Err(_) => {
-                    ctx.notice.set(Some("The clipboard was refused: copy the link from the field below.".into()));
+                    ctx.notice.set(Some(
+                        "The clipboard was refused: copy the link from the field below.".into(),
+                    ));
                     share_url.set(Some(url));
                 }
             }
@@ -86,7 +121,14 @@ pub fn Library() -> impl IntoView {
         let id = e.id.clone();
         let name = e.name.clone();
         let (status, readable) = match &e.content {
-            Ok(s) => (format!("{} links · {}", s.robot.links.len(), browser::local_date(e.modified_ms)), true),
+            Ok(s) => (
+                format!(
+                    "{} links · {}",
+                    s.robot.links.len(),
+                    browser::local_date(e.modified_ms)
+                ),
+                true,
+            ),
             Err(msg) => (format!("corrupted, left untouched: {msg}"), false),
         };
         let content = e.content.clone();
@@ -101,7 +143,12 @@ pub fn Library() -> impl IntoView {
             move |_| {
                 let Some(w) = web_sys::window() else { return };
                 if let Ok(Some(new_name)) = w.prompt_with_message_and_default("New name", &name) {
-                    match storage::rename(&mut LocalStorage::open(), &id, &new_name, browser::now_ms()) {
+                    match storage::rename(
+                        &mut LocalStorage::open(),
+                        &id,
+                        &new_name,
+                        browser::now_ms(),
+                    ) {
                         Ok(()) => refresh(),
                         Err(e) => ctx.error.set(Some(e)),
                     }
@@ -179,7 +226,10 @@ pub fn install_drop_target(ctx: Ctx) {
     let over = window_event_listener(leptos::ev::dragover, |ev| ev.prevent_default());
     let drop = window_event_listener(leptos::ev::drop, move |ev| {
         ev.prevent_default();
-        let file = ev.data_transfer().and_then(|d| d.files()).and_then(|f| f.get(0));
+        let file = ev
+            .data_transfer()
+            .and_then(|d| d.files())
+            .and_then(|f| f.get(0));
         if let Some(file) = file {
             import_file(ctx, file);
         }

@@ -12,13 +12,22 @@ pub fn LinkTable() -> impl IntoView {
     let sel = move || ctx.store.with(|s| s.selected());
     let rows = move || {
         let units = ctx.units.get();
-        ctx.robot.with(|r| r.links.iter().enumerate().map(|(i, l)| link_row(ctx, i, l, units)).collect_view())
+        ctx.robot.with(|r| {
+            r.links
+                .iter()
+                .enumerate()
+                .map(|(i, l)| link_row(ctx, i, l, units))
+                .collect_view()
+        })
     };
     let heading = move |f: Field| {
         let u = ctx.units.get();
         let q = f.quantity(JointType::Revolute);
         let unit = u.symbol(q);
-        let unit = if matches!(f, Field::Offset | Field::QlimLo | Field::QlimHi | Field::Home) {
+        let unit = if matches!(
+            f,
+            Field::Offset | Field::QlimLo | Field::QlimHi | Field::Home
+        ) {
             format!("{unit} | {}", u.symbol(f.quantity(JointType::Prismatic)))
         } else {
             unit.to_string()

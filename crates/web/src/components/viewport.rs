@@ -43,8 +43,12 @@ fn aspect(canvas: &HtmlCanvasElement) -> f32 {
 
 /// Matches the canvas's pixel size to its CSS size × devicePixelRatio.
 fn sync_size(st: &mut ViewState) {
-    let Some(canvas) = st.canvas.clone() else { return };
-    let dpr = web_sys::window().map(|w| w.device_pixel_ratio()).unwrap_or(1.0);
+    let Some(canvas) = st.canvas.clone() else {
+        return;
+    };
+    let dpr = web_sys::window()
+        .map(|w| w.device_pixel_ratio())
+        .unwrap_or(1.0);
     let w = ((canvas.client_width().max(1) as f64) * dpr).round() as u32;
     let h = ((canvas.client_height().max(1) as f64) * dpr).round() as u32;
     if canvas.width() != w || canvas.height() != h {
@@ -60,8 +64,17 @@ fn draw_now(shared: &Shared) {
     let mut st = shared.borrow_mut();
     st.frame_pending = false;
     sync_size(&mut st);
-    let ViewState { view, camera, scene, canvas, frames_drawn, .. } = &mut *st;
-    let (Some(view), Some(canvas)) = (view.as_mut(), canvas.as_ref()) else { return };
+    let ViewState {
+        view,
+        camera,
+        scene,
+        canvas,
+        frames_drawn,
+        ..
+    } = &mut *st;
+    let (Some(view), Some(canvas)) = (view.as_mut(), canvas.as_ref()) else {
+        return;
+    };
     let performance = web_sys::window().and_then(|w| w.performance());
     let t0 = performance.as_ref().map(|p| p.now());
     match view.draw(scene, camera) {
@@ -108,11 +121,17 @@ pub fn Viewport() -> impl IntoView {
     let rebuild = {
         let shared = shared.clone();
         move || {
-            let opts = SceneOptions { show_frames: show_frames.get(), selected: Some(ctx.store.with(|s| s.selected())), ..Default::default() };
+            let opts = SceneOptions {
+                show_frames: show_frames.get(),
+                selected: Some(ctx.store.with(|s| s.selected())),
+                ..Default::default()
+            };
             let revision = ctx.store.with(|s| s.revision());
             ctx.kin.with(|(_, frames, tool)| {
                 let mut st = shared.borrow_mut();
-                st.scene = ctx.store.with_untracked(|s| scene::build(s.model(), frames, tool, &opts));
+                st.scene = ctx
+                    .store
+                    .with_untracked(|s| scene::build(s.model(), frames, tool, &opts));
                 if st.fitted != Some(revision) {
                     if let Some(a) = st.canvas.as_ref().map(aspect) {
                         let first = st.fitted.is_none();
@@ -139,7 +158,9 @@ pub fn Viewport() -> impl IntoView {
         let shared = shared.clone();
         let rebuild = rebuild.clone();
         Effect::new(move |_| {
-            let Some(canvas) = canvas_ref.get() else { return };
+            let Some(canvas) = canvas_ref.get() else {
+                return;
+            };
             let canvas: HtmlCanvasElement = canvas.unchecked_into();
             shared.borrow_mut().canvas = Some(canvas.clone());
             let force_gl = web_sys::window()
@@ -164,7 +185,9 @@ pub fn Viewport() -> impl IntoView {
                     }
                     Err(e) => {
                         let _ = canvas.set_attribute("data-backend", "none");
-                        status.set(format!("The 3D view is unavailable: {e}. Everything else keeps working."));
+                        status.set(format!(
+                            "The 3D view is unavailable: {e}. Everything else keeps working."
+                        ));
                     }
                 }
             });
@@ -199,7 +222,9 @@ pub fn Viewport() -> impl IntoView {
                 let mut st = shared.borrow_mut();
                 if ev.pointer_type() == "touch" && st.touches.len() == 2 {
                     // Pinch: zoom by the change of finger spacing.
-                    let spread = |t: &[(i32, f64, f64)]| ((t[0].1 - t[1].1).powi(2) + (t[0].2 - t[1].2).powi(2)).sqrt();
+                    let spread = |t: &[(i32, f64, f64)]| {
+                        ((t[0].1 - t[1].1).powi(2) + (t[0].2 - t[1].2).powi(2)).sqrt()
+                    };
                     let before = spread(&st.touches);
                     if let Some(t) = st.touches.iter_mut().find(|t| t.0 == ev.pointer_id()) {
                         *t = (t.0, p.0, p.1);
@@ -211,7 +236,11 @@ pub fn Viewport() -> impl IntoView {
                     st.drag = None;
                 } else if let Some((start, last, pan)) = st.drag {
                     let (dx, dy) = ((p.0 - last.0) as f32, (p.1 - last.1) as f32);
-                    let h = st.canvas.as_ref().map(|c| c.client_height() as f32).unwrap_or(1.0);
+                    let h = st
+                        .canvas
+                        .as_ref()
+                        .map(|c| c.client_height() as f32)
+                        .unwrap_or(1.0);
                     if pan {
                         st.camera.pan(dx, dy, h);
                     } else {
@@ -230,12 +259,16 @@ pub fn Viewport() -> impl IntoView {
         move |ev: web_sys::PointerEvent| {
             let mut st = shared.borrow_mut();
             st.touches.retain(|t| t.0 != ev.pointer_id());
-            let Some((start, _, _)) = st.drag.take() else { return };
+            let Some((start, _, _)) = st.drag.take() else {
+                return;
+            };
             let p = (ev.offset_x() as f64, ev.offset_y() as f64);
             if ((p.0 - start.0).powi(2) + (p.1 - start.1).powi(2)).sqrt() < CLICK_SLOP_PX {
                 if let Some(c) = st.canvas.as_ref() {
                     let (w, h) = (c.client_width() as f32, c.client_height() as f32);
-                    if let Some(link) = pick::pick(&st.scene, &st.camera, p.0 as f32, p.1 as f32, w, h) {
+                    if let Some(link) =
+                        pick::pick(&st.scene, &st.camera, p.0 as f32, p.1 as f32, w, h)
+                    {
                         drop(st);
                         ctx.store.update(|s| s.select(link as usize));
                     }

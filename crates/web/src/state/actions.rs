@@ -19,7 +19,16 @@ pub enum Field {
 }
 
 impl Field {
-    pub const ALL: [Field; 8] = [Field::A, Field::Alpha, Field::D, Field::Theta, Field::Offset, Field::QlimLo, Field::QlimHi, Field::Home];
+    pub const ALL: [Field; 8] = [
+        Field::A,
+        Field::Alpha,
+        Field::D,
+        Field::Theta,
+        Field::Offset,
+        Field::QlimLo,
+        Field::QlimHi,
+        Field::Home,
+    ];
 
     /// Column heading.
     pub fn label(self) -> &'static str {
@@ -51,7 +60,11 @@ impl Field {
 
     /// The quantity this cell holds for a joint type (offset, limits and home follow the joint).
     pub fn quantity(self, joint: JointType) -> Quantity {
-        let joint_q = if joint == JointType::Revolute { Quantity::Angle } else { Quantity::Length };
+        let joint_q = if joint == JointType::Revolute {
+            Quantity::Angle
+        } else {
+            Quantity::Length
+        };
         match self {
             Field::A | Field::D => Quantity::Length,
             Field::Alpha | Field::Theta => Quantity::Angle,
@@ -88,7 +101,10 @@ impl Field {
     /// Whether the cell is used for this joint type (θ is the variable of a revolute joint, d of
     /// a prismatic one).
     pub fn applies(self, joint: JointType) -> bool {
-        !matches!((self, joint), (Field::Theta, JointType::Revolute) | (Field::D, JointType::Prismatic))
+        !matches!(
+            (self, joint),
+            (Field::Theta, JointType::Revolute) | (Field::D, JointType::Prismatic)
+        )
     }
 }
 
@@ -99,17 +115,32 @@ fn messages(e: linklab_kin::ValidationError) -> String {
 impl Store {
     /// Sets one cell from typed text in display units. An unparsable or invalid value changes
     /// nothing and returns the message with its place (`links[2].alpha: …`).
-    pub fn set_field(&mut self, link: usize, field: Field, text: &str, units: Units) -> Result<(), String> {
-        let joint = self.robot().links.get(link).ok_or_else(|| format!("there is no link {}", link + 1))?.joint;
-        let v = units.parse(field.quantity(joint), text).map_err(|m| format!("links[{link}].{}: {m}", field.key()))?;
-        self.edit(None, |r| field.set(&mut r.links[link], v)).map_err(messages)
+    pub fn set_field(
+        &mut self,
+        link: usize,
+        field: Field,
+        text: &str,
+        units: Units,
+    ) -> Result<(), String> {
+        let joint = self
+            .robot()
+            .links
+            .get(link)
+            .ok_or_else(|| format!("there is no link {}", link + 1))?
+            .joint;
+        let v = units
+            .parse(field.quantity(joint), text)
+            .map_err(|m| format!("links[{link}].{}: {m}", field.key()))?;
+        self.edit(None, |r| field.set(&mut r.links[link], v))
+            .map_err(messages)
     }
 
     pub fn set_name(&mut self, link: usize, name: &str) -> Result<(), String> {
         if link >= self.robot().links.len() {
             return Err(format!("there is no link {}", link + 1));
         }
-        self.edit(None, |r| r.links[link].name = name.to_string()).map_err(messages)
+        self.edit(None, |r| r.links[link].name = name.to_string())
+            .map_err(messages)
     }
 
     /// Changes a joint's type; its limits, home and offset reset to that type's defaults.
@@ -136,15 +167,30 @@ impl Store {
     /// A fresh link named after its position, sized like the arm's last link.
     fn new_link(&self, index: usize) -> Link {
         let template = self.robot().links.last();
-        let a = template.map(|l| l.a.abs().max(l.d.abs())).filter(|&x| x > 0.0).unwrap_or(0.3);
-        let mut link = Link::new(self.unique_name(index), JointType::Revolute, a, 0.0, 0.0, 0.0);
-        link.color = Some(linklab_kin::scene::PALETTE[index % linklab_kin::scene::PALETTE.len()].to_string());
+        let a = template
+            .map(|l| l.a.abs().max(l.d.abs()))
+            .filter(|&x| x > 0.0)
+            .unwrap_or(0.3);
+        let mut link = Link::new(
+            self.unique_name(index),
+            JointType::Revolute,
+            a,
+            0.0,
+            0.0,
+            0.0,
+        );
+        link.color = Some(
+            linklab_kin::scene::PALETTE[index % linklab_kin::scene::PALETTE.len()].to_string(),
+        );
         link
     }
 
     fn unique_name(&self, index: usize) -> String {
         let taken = |n: &str| self.robot().links.iter().any(|l| l.name == n);
-        (index + 1..).map(|k| format!("L{k}")).find(|n| !taken(n)).unwrap_or_default()
+        (index + 1..)
+            .map(|k| format!("L{k}"))
+            .find(|n| !taken(n))
+            .unwrap_or_default()
     }
 
     /// Adds a link at the end and selects it.
@@ -159,7 +205,8 @@ impl Store {
         let link = self.new_link(index);
         let mut q = self.q().to_vec();
         q.insert(index, link.home);
-        self.edit(Some(index), |r| r.links.insert(index, link)).map_err(messages)?;
+        self.edit(Some(index), |r| r.links.insert(index, link))
+            .map_err(messages)?;
         self.set_joints(&q);
         Ok(())
     }
@@ -185,12 +232,16 @@ impl Store {
     /// Swaps link `index` with its neighbour `index + delta` (delta = ±1).
     pub fn move_link(&mut self, index: usize, delta: isize) -> Result<(), String> {
         let n = self.robot().links.len();
-        let Some(other) = index.checked_add_signed(delta).filter(|&o| o < n && index < n) else {
+        let Some(other) = index
+            .checked_add_signed(delta)
+            .filter(|&o| o < n && index < n)
+        else {
             return Ok(());
         };
         let mut q = self.q().to_vec();
         q.swap(index, other);
-        self.edit(Some(other), |r| r.links.swap(index, other)).map_err(messages)?;
+        self.edit(Some(other), |r| r.links.swap(index, other))
+            .map_err(messages)?;
         self.set_joints(&q);
         Ok(())
     }
@@ -203,7 +254,8 @@ impl Store {
         link.name = format!("{} copy", link.name);
         let mut q = self.q().to_vec();
         q.insert(index + 1, q[index]);
-        self.edit(Some(index + 1), |r| r.links.insert(index + 1, link)).map_err(messages)?;
+        self.edit(Some(index + 1), |r| r.links.insert(index + 1, link))
+            .map_err(messages)?;
         self.set_joints(&q);
         Ok(())
     }
@@ -224,7 +276,8 @@ mod tests {
         let before = s.robot().links[1].a;
         s.set_field(1, Field::A, "0.5", Units::default()).unwrap();
         assert_eq!(s.robot().links[1].a, 0.5);
-        s.set_field(1, Field::Alpha, "90", Units::default()).unwrap();
+        s.set_field(1, Field::Alpha, "90", Units::default())
+            .unwrap();
         assert!((s.robot().links[1].alpha - std::f64::consts::FRAC_PI_2).abs() < 1e-15);
         s.undo();
         s.undo();
@@ -237,9 +290,13 @@ mod tests {
     fn invalid_cell_is_rejected_with_its_place_and_changes_nothing() {
         let mut s = puma();
         let robot = s.robot().clone();
-        let e = s.set_field(2, Field::Alpha, "NaN", Units::default()).unwrap_err();
+        let e = s
+            .set_field(2, Field::Alpha, "NaN", Units::default())
+            .unwrap_err();
         assert!(e.starts_with("links[2].alpha"), "{e}");
-        let e = s.set_field(0, Field::QlimLo, "500", Units::default()).unwrap_err();
+        let e = s
+            .set_field(0, Field::QlimLo, "500", Units::default())
+            .unwrap_err();
         assert!(e.contains("links[0]"), "{e}");
         assert_eq!(s.robot(), &robot);
         assert!(!s.can_undo());

@@ -43,7 +43,15 @@ impl Store {
     /// A store for a design and joint values (clamped into the limits).
     pub fn with_joints(robot: Robot, q: Vec<f64>) -> Result<Store, ValidationError> {
         let model = Model::new(robot.clone())?;
-        let mut store = Store { robot, model, q: Vec::new(), selected: 0, undo: Vec::new(), redo: Vec::new(), revision: 0 };
+        let mut store = Store {
+            robot,
+            model,
+            q: Vec::new(),
+            selected: 0,
+            undo: Vec::new(),
+            redo: Vec::new(),
+            revision: 0,
+        };
         store.q = store.fit_joints(&q);
         Ok(store)
     }
@@ -72,7 +80,11 @@ impl Store {
     }
 
     fn snapshot(&self) -> Snapshot {
-        Snapshot { robot: self.robot.clone(), q: self.q.clone(), selected: self.selected }
+        Snapshot {
+            robot: self.robot.clone(),
+            q: self.q.clone(),
+            selected: self.selected,
+        }
     }
 
     fn restore(&mut self, s: Snapshot) {
@@ -94,7 +106,11 @@ impl Store {
             .iter()
             .enumerate()
             .map(|(i, l)| {
-                let v = q.get(i).copied().filter(|v| v.is_finite()).unwrap_or(l.home);
+                let v = q
+                    .get(i)
+                    .copied()
+                    .filter(|v| v.is_finite())
+                    .unwrap_or(l.home);
                 v.clamp(l.qlim[0], l.qlim[1])
             })
             .collect()
@@ -102,7 +118,11 @@ impl Store {
 
     /// Applies a design edit if the result is valid; records it for undo. `selected` is the
     /// link to select afterwards (clamped).
-    pub fn edit(&mut self, selected: Option<usize>, f: impl FnOnce(&mut Robot)) -> Result<(), ValidationError> {
+    pub fn edit(
+        &mut self,
+        selected: Option<usize>,
+        f: impl FnOnce(&mut Robot),
+    ) -> Result<(), ValidationError> {
         let mut robot = self.robot.clone();
         f(&mut robot);
         if robot == self.robot {
