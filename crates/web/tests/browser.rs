@@ -12,7 +12,10 @@ wasm_bindgen_test_configure!(run_in_browser);
 /// Lets effects and the renderer's microtasks run.
 async fn settle() {
     let promise = js_sys::Promise::new(&mut |resolve, _| {
-        web_sys::window().unwrap().set_timeout_with_callback_and_timeout_and_arguments_0(&resolve, 30).unwrap();
+        web_sys::window()
+            .unwrap()
+            .set_timeout_with_callback_and_timeout_and_arguments_0(&resolve, 30)
+            .unwrap();
     });
     wasm_bindgen_futures::JsFuture::from(promise).await.unwrap();
 }
@@ -27,7 +30,9 @@ fn mount() -> Element {
 }
 
 fn q(root: &Element, selector: &str) -> Element {
-    root.query_selector(selector).unwrap().unwrap_or_else(|| panic!("no element matches {selector}"))
+    root.query_selector(selector)
+        .unwrap()
+        .unwrap_or_else(|| panic!("no element matches {selector}"))
 }
 
 fn text(root: &Element, selector: &str) -> String {
@@ -45,7 +50,11 @@ async fn mounts_with_the_links_table_and_edits_change_the_matrices() {
     let root = mount();
     settle().await;
     let table = q(&root, "table[aria-label=Links]");
-    assert_eq!(table.query_selector_all("tbody tr").unwrap().length(), 6, "Puma 560 has six links");
+    assert_eq!(
+        table.query_selector_all("tbody tr").unwrap().length(),
+        6,
+        "Puma 560 has six links"
+    );
     let z_before = text(&root, "[data-testid=ee-z]");
 
     // Link 1's d is the shoulder height: raising it raises the tool by the same amount.
@@ -53,10 +62,17 @@ async fn mounts_with_the_links_table_and_edits_change_the_matrices() {
     settle().await;
     let z_after = text(&root, "[data-testid=ee-z]");
     let dz: f64 = z_after.parse::<f64>().unwrap() - z_before.parse::<f64>().unwrap();
-    assert!((dz - (1.0 - 0.67183)).abs() < 1e-4, "z went from {z_before} to {z_after}");
+    assert!(
+        (dz - (1.0 - 0.67183)).abs() < 1e-4,
+        "z went from {z_before} to {z_after}"
+    );
 
     // An invalid value is refused with its place, and nothing changes.
-    set_input(&q(&root, "input[aria-label='L2 a (m)']"), "banana", "change");
+    set_input(
+        &q(&root, "input[aria-label='L2 a (m)']"),
+        "banana",
+        "change",
+    );
     settle().await;
     let alert = text(&root, "[role=alert]");
     assert!(alert.contains("links[1].a"), "alert was {alert:?}");
@@ -81,11 +97,22 @@ async fn a_joint_slider_moves_the_tool_and_names_stay_text() {
     let x_before = text(&root, "[data-testid=ee-x]");
     set_input(&q(&root, "input[type=range][aria-label=L1]"), "90", "input");
     settle().await;
-    assert_ne!(text(&root, "[data-testid=ee-x]"), x_before, "turning joint 1 by 90° moves the tool in x");
+    assert_ne!(
+        text(&root, "[data-testid=ee-x]"),
+        x_before,
+        "turning joint 1 by 90° moves the tool in x"
+    );
 
-    set_input(&q(&root, "input[aria-label='Link 1 name']"), "<img src=x onerror=alert(1)>", "change");
+    set_input(
+        &q(&root, "input[aria-label='Link 1 name']"),
+        "<img src=x onerror=alert(1)>",
+        "change",
+    );
     settle().await;
-    assert!(root.query_selector("img").unwrap().is_none(), "a typed name must never become HTML");
+    assert!(
+        root.query_selector("img").unwrap().is_none(),
+        "a typed name must never become HTML"
+    );
     let label = q(&root, "label[for=joint-0]").text_content().unwrap();
     assert_eq!(label, "<img src=x onerror=alert(1)>");
 }

@@ -10,6 +10,7 @@ use crate::state::Field;
 pub fn LinkTable() -> impl IntoView {
     let ctx = expect_context::<Ctx>();
     let sel = move || ctx.store.with(|s| s.selected());
+    let paste = RwSignal::new(String::new());
     let rows = move || {
         let units = ctx.units.get();
         ctx.robot.with(|r| {
@@ -59,6 +60,16 @@ pub fn LinkTable() -> impl IntoView {
             </table>
         </div>
         <p class="hint">"Selected: link " {move || sel() + 1} ". Type a value and press Enter; angles accept pi/2."</p>
+        <details class="paste">
+            <summary>"Paste a DH table"</summary>
+            <textarea aria-label="DH table to paste" rows="5" placeholder="a\tα\td\tθ\t[R|P] — one row per link, or a header row naming the columns"
+                prop:value=move || paste.get() on:input=move |ev| paste.set(event_target_value(&ev))></textarea>
+            <button on:click=move |_| {
+                let units = ctx.units.get_untracked();
+                let text = paste.get_untracked();
+                ctx.act(|s| crate::state::parse_dh_table(&text, units).and_then(|links| s.replace_links(links)));
+            }>"Create links from table"</button>
+        </details>
     }
 }
 

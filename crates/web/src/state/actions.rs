@@ -164,6 +164,14 @@ impl Store {
         self.edit(None, |r| r.convention = c).map_err(messages)
     }
 
+    /// Replaces every link with `links` (a pasted table), joints at home; one undoable edit.
+    pub fn replace_links(&mut self, links: Vec<Link>) -> Result<(), String> {
+        self.edit(Some(0), |r| r.links = links).map_err(messages)?;
+        let home = self.robot().q_home();
+        self.set_joints(&home);
+        Ok(())
+    }
+
     /// A fresh link named after its position, sized like the arm's last link.
     fn new_link(&self, index: usize) -> Link {
         let template = self.robot().links.last();

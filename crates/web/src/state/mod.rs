@@ -5,8 +5,10 @@
 //! valid design; a rejected edit changes nothing and says what was wrong and where.
 
 mod actions;
+mod paste;
 
 pub use actions::Field;
+pub use paste::parse_dh_table;
 
 use linklab_kin::{Model, Robot, ValidationError};
 
