@@ -51,7 +51,9 @@ pub fn run(model: &Model, json: bool) {
             q
         })
         .collect();
-    let qd: Vec<Vec<f64>> = (0..POOL).map(|_| (0..n).map(|_| rng.uniform(-1.0, 1.0)).collect()).collect();
+    let qd: Vec<Vec<f64>> = (0..POOL)
+        .map(|_| (0..n).map(|_| rng.uniform(-1.0, 1.0)).collect())
+        .collect();
     let mut frames = vec![Pose::identity(); n + 1];
     let mut j0 = Matrix6xX::zeros(n);
     let mut ws = Workspace::new(model);
@@ -66,26 +68,63 @@ pub fn run(model: &Model, json: bool) {
             println!("{name:<24} {op:<12} median {median:>10.1} ns   min {min:>10.1} ns{extra}");
         }
     };
-    report("fk", time_op(|k| {
-        black_box(fk::end_effector(model, black_box(&pool[k % POOL])));
-    }), String::new());
-    report("fk_jacobian", time_op(|k| {
-        black_box(jacobian::jacob0(model, black_box(&pool[k % POOL]), &mut frames, &mut j0));
-    }), String::new());
-    report("rne", time_op(|k| {
-        let q = &pool[k % POOL];
-        rne(model, &mut ws.rne, black_box(q), &qd[k % POOL], &qd[(k + 1) % POOL], terms, &mut tau);
-        black_box(&tau);
-    }), String::new());
-    report("inertia", time_op(|k| {
-        inertia_matrix(model, &mut ws.crba, black_box(&pool[k % POOL]), &mut m);
-        black_box(&m);
-    }), String::new());
+    report(
+        "fk",
+        time_op(|k| {
+            black_box(fk::end_effector(model, black_box(&pool[k % POOL])));
+        }),
+        String::new(),
+    );
+    report(
+        "fk_jacobian",
+        time_op(|k| {
+            black_box(jacobian::jacob0(
+                model,
+                black_box(&pool[k % POOL]),
+                &mut frames,
+                &mut j0,
+            ));
+        }),
+        String::new(),
+    );
+    report(
+        "rne",
+        time_op(|k| {
+            let q = &pool[k % POOL];
+            rne(
+                model,
+                &mut ws.rne,
+                black_box(q),
+                &qd[k % POOL],
+                &qd[(k + 1) % POOL],
+                terms,
+                &mut tau,
+            );
+            black_box(&tau);
+        }),
+        String::new(),
+    );
+    report(
+        "inertia",
+        time_op(|k| {
+            inertia_matrix(model, &mut ws.crba, black_box(&pool[k % POOL]), &mut m);
+            black_box(&m);
+        }),
+        String::new(),
+    );
     let stats = ik::trac_ik_protocol(model, IK_SAMPLES, 7);
     let extra = if json {
-        format!(",\"success_rate\":{:.5},\"ns_mean\":{:.1},\"samples\":{}", stats.success_rate, stats.ns_mean, stats.samples)
+        format!(
+            ",\"success_rate\":{:.5},\"ns_mean\":{:.1},\"samples\":{}",
+            stats.success_rate, stats.ns_mean, stats.samples
+        )
     } else {
-        format!("   mean {:.1} ns   success {:.2} % of {}", stats.ns_mean, 100.0 * stats.success_rate, stats.samples)
+        format!(
+            "   mean {:.1} ns   success {:.2} % of {}",
+            stats.ns_mean,
+            100.0 * stats.success_rate,
+            stats.samples
+        )
     };
     report("ik", (stats.ns_median, stats.ns_min), extra);
 }

@@ -30,7 +30,9 @@ fn main() -> ExitCode {
 }
 
 fn run(args: &[String]) -> Result<(), String> {
-    let Some(cmd) = args.first() else { return Err(USAGE.into()) };
+    let Some(cmd) = args.first() else {
+        return Err(USAGE.into());
+    };
     match cmd.as_str() {
         "-h" | "--help" | "help" => {
             println!("{USAGE}");
@@ -57,14 +59,20 @@ fn run(args: &[String]) -> Result<(), String> {
 }
 
 fn robot_arg(args: &[String]) -> Result<String, String> {
-    let i = args.iter().position(|a| a == "--robot").ok_or("missing --robot FILE|preset:NAME")?;
-    args.get(i + 1).cloned().ok_or_else(|| "--robot needs FILE or preset:NAME".into())
+    let i = args
+        .iter()
+        .position(|a| a == "--robot")
+        .ok_or("missing --robot FILE|preset:NAME")?;
+    args.get(i + 1)
+        .cloned()
+        .ok_or_else(|| "--robot needs FILE or preset:NAME".into())
 }
 
 /// Loads `preset:NAME` or a design file; a bad file lists every validation message.
 fn load_model(spec: &str) -> Result<Model, String> {
     let robot = if let Some(key) = spec.strip_prefix("preset:") {
-        presets::robot(key).ok_or_else(|| format!("unknown preset {key:?} (presets: {})", presets::keys()))?
+        presets::robot(key)
+            .ok_or_else(|| format!("unknown preset {key:?} (presets: {})", presets::keys()))?
     } else {
         let text = std::fs::read_to_string(spec).map_err(|e| format!("cannot read {spec}: {e}"))?;
         codec::parse_robot(&text).map_err(|e| format!("{spec} is not a valid design:\n{e}"))?
@@ -83,7 +91,9 @@ fn batch(op: &str, model: &Model) -> Result<(), String> {
             continue;
         }
         let reply = match serde_json::from_str(&line) {
-            Ok(input) => solver.run(op, &input).unwrap_or_else(|e| serde_json::json!({ "error": e })),
+            Ok(input) => solver
+                .run(op, &input)
+                .unwrap_or_else(|e| serde_json::json!({ "error": e })),
             Err(e) => serde_json::json!({ "error": format!("not valid JSON: {e}") }),
         };
         writeln!(out, "{reply}").map_err(|e| format!("writing stdout: {e}"))?;
@@ -93,16 +103,22 @@ fn batch(op: &str, model: &Model) -> Result<(), String> {
 
 fn share_cmd(sub: Option<&str>) -> Result<(), String> {
     let mut input = String::new();
-    io::stdin().read_to_string(&mut input).map_err(|e| format!("reading stdin: {e}"))?;
+    io::stdin()
+        .read_to_string(&mut input)
+        .map_err(|e| format!("reading stdin: {e}"))?;
     match sub {
         Some("encode") => {
-            let robot = codec::parse_robot(&input).map_err(|e| format!("not a valid design:\n{e}"))?;
+            let robot =
+                codec::parse_robot(&input).map_err(|e| format!("not a valid design:\n{e}"))?;
             println!("{}", share::encode(&robot, None));
             Ok(())
         }
         Some("decode") => {
             let fragment = input.trim();
-            let fragment = fragment.rsplit_once("#d=").map(|(_, f)| f).unwrap_or(fragment);
+            let fragment = fragment
+                .rsplit_once("#d=")
+                .map(|(_, f)| f)
+                .unwrap_or(fragment);
             let shared = share::decode(fragment).map_err(|e| e.to_string())?;
             println!("{}", codec::robot_to_json(&shared.robot));
             Ok(())

@@ -7,7 +7,9 @@ use linklab_kin::{fk, jacobian, trajectory, Model};
 use nalgebra::{DMatrix, Matrix6xX, Vector3};
 use serde_json::{json, Value};
 
-pub const OPS: &[&str] = &["fk", "jacobian", "ik", "rne", "inertia", "gravload", "coriolis", "fdyn", "jtraj", "ctraj"];
+pub const OPS: &[&str] = &[
+    "fk", "jacobian", "ik", "rne", "inertia", "gravload", "coriolis", "fdyn", "jtraj", "ctraj",
+];
 
 /// A model with the scratch every operation needs, reused across lines.
 pub struct Ops<'m> {
@@ -18,31 +20,56 @@ pub struct Ops<'m> {
 
 fn vector(input: &Value, key: &str, n: Option<usize>) -> Result<Vec<f64>, String> {
     let v = input.get(key).ok_or_else(|| format!("missing \"{key}\""))?;
-    let items = v.as_array().ok_or_else(|| format!("\"{key}\" must be an array of numbers"))?;
+    let items = v
+        .as_array()
+        .ok_or_else(|| format!("\"{key}\" must be an array of numbers"))?;
     let out: Vec<f64> = items
         .iter()
         .enumerate()
-        .map(|(i, x)| x.as_f64().filter(|x| x.is_finite()).ok_or_else(|| format!("\"{key}\"[{i}] is not a finite number")))
+        .map(|(i, x)| {
+            x.as_f64()
+                .filter(|x| x.is_finite())
+                .ok_or_else(|| format!("\"{key}\"[{i}] is not a finite number"))
+        })
         .collect::<Result<_, _>>()?;
     match n {
-        Some(n) if out.len() != n => Err(format!("\"{key}\" has {} values; the robot has {n} joints", out.len())),
+        Some(n) if out.len() != n => Err(format!(
+            "\"{key}\" has {} values; the robot has {n} joints",
+            out.len()
+        )),
         _ => Ok(out),
     }
 }
 
 fn matrix4(input: &Value, key: &str) -> Result<linklab_kin::Pose, String> {
     let v = input.get(key).ok_or_else(|| format!("missing \"{key}\""))?;
-    let rows = v.as_array().filter(|r| r.len() == 4).ok_or_else(|| format!("\"{key}\" must be a 4×4 matrix (4 rows)"))?;
+    let rows = v
+        .as_array()
+        .filter(|r| r.len() == 4)
+        .ok_or_else(|| format!("\"{key}\" must be a 4×4 matrix (4 rows)"))?;
     let mut m = [[0.0; 4]; 4];
     for (r, row) in rows.iter().enumerate() {
-        let row = row.as_array().filter(|c| c.len() == 4).ok_or_else(|| format!("\"{key}\"[{r}] must have 4 numbers"))?;
+        let row = row
+            .as_array()
+            .filter(|c| c.len() == 4)
+            .ok_or_else(|| format!("\"{key}\"[{r}] must have 4 numbers"))?;
         for (c, x) in row.iter().enumerate() {
-            m[r][c] = x.as_f64().filter(|x| x.is_finite()).ok_or_else(|| format!("\"{key}\"[{r}][{c}] is not a finite number"))?;
+            m[r][c] = x
+                .as_f64()
+                .filter(|x| x.is_finite())
+                .ok_or_else(|| format!("\"{key}\"[{r}][{c}] is not a finite number"))?;
         }
     }
     let rot = nalgebra::Matrix3::from_fn(|i, j| m[i][j]);
-    if (rot.transpose() * rot - nalgebra::Matrix3::identity()).abs().max() > 1e-6 || m[3] != [0.0, 0.0, 0.0, 1.0] {
-        return Err(format!("\"{key}\" is not a rigid transform (orthonormal rotation, last row 0 0 0 1)"));
+    if (rot.transpose() * rot - nalgebra::Matrix3::identity())
+        .abs()
+        .max()
+        > 1e-6
+        || m[3] != [0.0, 0.0, 0.0, 1.0]
+    {
+        return Err(format!(
+            "\"{key}\" is not a rigid transform (orthonormal rotation, last row 0 0 0 1)"
+        ));
     }
     Ok(pose_from_rows(&m))
 }
@@ -59,11 +86,15 @@ fn times(input: &Value) -> Result<Vec<f64>, String> {
 }
 
 fn rows_of(m: &DMatrix<f64>) -> Value {
-    json!((0..m.nrows()).map(|r| (0..m.ncols()).map(|c| m[(r, c)]).collect::<Vec<_>>()).collect::<Vec<_>>())
+    json!((0..m.nrows())
+        .map(|r| (0..m.ncols()).map(|c| m[(r, c)]).collect::<Vec<_>>())
+        .collect::<Vec<_>>())
 }
 
 fn jac_rows(j: &Matrix6xX<f64>) -> Value {
-    json!((0..6).map(|r| (0..j.ncols()).map(|c| j[(r, c)]).collect::<Vec<_>>()).collect::<Vec<_>>())
+    json!((0..6)
+        .map(|r| (0..j.ncols()).map(|c| j[(r, c)]).collect::<Vec<_>>())
+        .collect::<Vec<_>>())
 }
 
 fn traj_json(t: &trajectory::JointTrajectory) -> Value {
@@ -72,7 +103,11 @@ fn traj_json(t: &trajectory::JointTrajectory) -> Value {
 
 impl<'m> Ops<'m> {
     pub fn new(model: &'m Model) -> Self {
-        Ops { model, ws: Workspace::new(model), ik: LevenbergMarquardt::new(model) }
+        Ops {
+            model,
+            ws: Workspace::new(model),
+            ik: LevenbergMarquardt::new(model),
+        }
     }
 
     pub fn run(&mut self, op: &str, input: &Value) -> Result<Value, String> {
@@ -85,7 +120,9 @@ impl<'m> Ops<'m> {
             "fk" => {
                 let q = vector(input, "q", Some(n))?;
                 let (frames, t) = fk::all_frames(model, &q);
-                Ok(json!({ "T": pose_to_rows(&t), "frames": frames.iter().map(pose_to_rows).collect::<Vec<_>>() }))
+                Ok(
+                    json!({ "T": pose_to_rows(&t), "frames": frames.iter().map(pose_to_rows).collect::<Vec<_>>() }),
+                )
             }
             "jacobian" => {
                 let q = vector(input, "q", Some(n))?;
@@ -94,11 +131,17 @@ impl<'m> Ops<'m> {
                 let t = jacobian::jacob0(model, &q, &mut frames, &mut j0);
                 let mut je = j0.clone();
                 jacobian::world_to_tool_axes(&t, &mut je);
-                Ok(json!({ "jacob0": jac_rows(&j0), "jacobe": jac_rows(&je), "manipulability": jacobian::manipulability(&j0, jacobian::Axes::All) }))
+                Ok(
+                    json!({ "jacob0": jac_rows(&j0), "jacobe": jac_rows(&je), "manipulability": jacobian::manipulability(&j0, jacobian::Axes::All) }),
+                )
             }
             "ik" => {
                 let t = matrix4(input, "T")?;
-                let q0 = if input.get("q0").is_some() { vector(input, "q0", Some(n))? } else { model.q_mid() };
+                let q0 = if input.get("q0").is_some() {
+                    vector(input, "q0", Some(n))?
+                } else {
+                    model.q_mid()
+                };
                 let mask = match input.get("mask") {
                     None => [true; 6],
                     Some(Value::Array(m)) if m.len() == 6 => {
@@ -107,18 +150,33 @@ impl<'m> Ops<'m> {
                             out[i] = match v {
                                 Value::Bool(b) => *b,
                                 Value::Number(x) => x.as_f64() != Some(0.0),
-                                _ => return Err(format!("\"mask\"[{i}] must be true/false or 1/0")),
+                                _ => {
+                                    return Err(format!("\"mask\"[{i}] must be true/false or 1/0"))
+                                }
                             };
                         }
                         out
                     }
                     Some(_) => return Err("\"mask\" must be 6 flags [x y z rx ry rz]".into()),
                 };
-                let r = self.ik.solve(&IkTarget { t_world_tool: t, mask }, &q0, &IkOptions::default());
-                Ok(json!({ "q": r.q, "status": r.status.as_str(), "iterations": r.iterations, "pos_err": r.pos_err_m, "rot_err": r.rot_err_rad }))
+                let r = self.ik.solve(
+                    &IkTarget {
+                        t_world_tool: t,
+                        mask,
+                    },
+                    &q0,
+                    &IkOptions::default(),
+                );
+                Ok(
+                    json!({ "q": r.q, "status": r.status.as_str(), "iterations": r.iterations, "pos_err": r.pos_err_m, "rot_err": r.rot_err_rad }),
+                )
             }
             "rne" => {
-                let (q, qd, qdd) = (vector(input, "q", Some(n))?, vector(input, "qd", Some(n))?, vector(input, "qdd", Some(n))?);
+                let (q, qd, qdd) = (
+                    vector(input, "q", Some(n))?,
+                    vector(input, "qd", Some(n))?,
+                    vector(input, "qdd", Some(n))?,
+                );
                 let mut terms = RneTerms::full(model);
                 if input.get("gravity").is_some() {
                     let g = vector(input, "gravity", Some(3))?;
@@ -147,18 +205,31 @@ impl<'m> Ops<'m> {
                 Ok(json!({ "tau": tau }))
             }
             "fdyn" => {
-                let (q, qd, tau) = (vector(input, "q", Some(n))?, vector(input, "qd", Some(n))?, vector(input, "tau", Some(n))?);
+                let (q, qd, tau) = (
+                    vector(input, "q", Some(n))?,
+                    vector(input, "qd", Some(n))?,
+                    vector(input, "tau", Some(n))?,
+                );
                 let mut qdd = vec![0.0; n];
-                dynamics::forward_dynamics(model, &mut self.ws, &q, &qd, &tau, &mut qdd).map_err(|e| e.to_string())?;
+                dynamics::forward_dynamics(model, &mut self.ws, &q, &qd, &tau, &mut qdd)
+                    .map_err(|e| e.to_string())?;
                 Ok(json!({ "qdd": qdd }))
             }
             "jtraj" => {
-                let (q0, qf, t) = (vector(input, "q0", Some(n))?, vector(input, "qf", Some(n))?, times(input)?);
+                let (q0, qf, t) = (
+                    vector(input, "q0", Some(n))?,
+                    vector(input, "qf", Some(n))?,
+                    times(input)?,
+                );
                 Ok(traj_json(&trajectory::jtraj(&q0, &qf, &t)))
             }
             "ctraj" => {
                 let (t0, tf, t) = (matrix4(input, "T0")?, matrix4(input, "Tf")?, times(input)?);
-                let q_seed = if input.get("q0").is_some() { vector(input, "q0", Some(n))? } else { model.q_mid() };
+                let q_seed = if input.get("q0").is_some() {
+                    vector(input, "q0", Some(n))?
+                } else {
+                    model.q_mid()
+                };
                 let opts = IkOptions::default();
                 let ik = &mut self.ik;
                 let path = trajectory::cartesian_path(&t0, &tf, &t, &q_seed, |pose, seed| {
@@ -166,7 +237,10 @@ impl<'m> Ops<'m> {
                     if r.status.reached() {
                         Ok(r.q)
                     } else {
-                        Err(format!("IK ended {} (position error {:.3e} m)", r.status, r.pos_err_m))
+                        Err(format!(
+                            "IK ended {} (position error {:.3e} m)",
+                            r.status, r.pos_err_m
+                        ))
                     }
                 })
                 .map_err(|e| e.to_string())?;

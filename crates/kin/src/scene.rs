@@ -78,7 +78,9 @@ pub struct SceneOptions {
 }
 
 /// Default link colours, cycled.
-pub const PALETTE: [&str; 7] = ["#e07a5f", "#3d85c6", "#81b29a", "#f2cc8f", "#9b72cf", "#5fb0b7", "#e6a23c"];
+pub const PALETTE: [&str; 7] = [
+    "#e07a5f", "#3d85c6", "#81b29a", "#f2cc8f", "#9b72cf", "#5fb0b7", "#e6a23c",
+];
 
 /// Parses `#rrggbb` into linear-ish RGBA (sRGB values / 255; the renderer's surface is sRGB).
 pub fn parse_color(hex: &str) -> Option<Rgba> {
@@ -86,7 +88,11 @@ pub fn parse_color(hex: &str) -> Option<Rgba> {
     if h.len() != 6 {
         return None;
     }
-    let c = |i: usize| u8::from_str_radix(h.get(i..i + 2)?, 16).ok().map(|v| v as f32 / 255.0);
+    let c = |i: usize| {
+        u8::from_str_radix(h.get(i..i + 2)?, 16)
+            .ok()
+            .map(|v| v as f32 / 255.0)
+    };
     Some([c(0)?, c(2)?, c(4)?, 1.0])
 }
 
@@ -105,13 +111,25 @@ pub fn arm_reach(model: &Model) -> f64 {
         .robot()
         .links
         .iter()
-        .map(|l| l.a.abs() + if l.is_revolute() { l.d.abs() } else { l.qlim[0].abs().max(l.qlim[1].abs()) + l.offset.abs() })
+        .map(|l| {
+            l.a.abs()
+                + if l.is_revolute() {
+                    l.d.abs()
+                } else {
+                    l.qlim[0].abs().max(l.qlim[1].abs()) + l.offset.abs()
+                }
+        })
         .sum();
     reach.max(0.1)
 }
 
 /// The scene for link frames `t_world_frames` (n+1, from [`crate::fk::link_frames`]) and tool pose.
-pub fn build(model: &Model, t_world_frames: &[Pose], t_world_tool: &Pose, opts: &SceneOptions) -> Scene {
+pub fn build(
+    model: &Model,
+    t_world_frames: &[Pose],
+    t_world_tool: &Pose,
+    opts: &SceneOptions,
+) -> Scene {
     let reach = arm_reach(model);
     let default_radius = (reach * 0.025).clamp(0.005, 0.2);
     let view = model.robot().view.clone().unwrap_or_default();
@@ -133,7 +151,11 @@ pub fn build(model: &Model, t_world_frames: &[Pose], t_world_tool: &Pose, opts: 
     });
     for (i, link) in model.robot().links.iter().enumerate() {
         let r = link.radius.unwrap_or(default_radius);
-        let color = link.color.as_deref().and_then(parse_color).unwrap_or_else(|| parse_color(PALETTE[i % PALETTE.len()]).unwrap_or([0.8; 4]));
+        let color = link
+            .color
+            .as_deref()
+            .and_then(parse_color)
+            .unwrap_or_else(|| parse_color(PALETTE[i % PALETTE.len()]).unwrap_or([0.8; 4]));
         let prev = &t_world_frames[i];
         let next = &t_world_frames[i + 1];
         let o_prev = prev.translation.vector;
@@ -154,7 +176,13 @@ pub fn build(model: &Model, t_world_frames: &[Pose], t_world_tool: &Pose, opts: 
         let id = Some(i as u32);
         for (a, b) in [(o_prev, corner), (corner, o_next)] {
             if (b - a).norm() > 1e-9 {
-                scene.cylinders.push(Cylinder { from: v32(&a), to: v32(&b), radius: r as f32, color, link: id });
+                scene.cylinders.push(Cylinder {
+                    from: v32(&a),
+                    to: v32(&b),
+                    radius: r as f32,
+                    color,
+                    link: id,
+                });
             }
         }
         let z: Vector3<f64> = axis_pose.rotation.matrix().column(2).into_owned();
@@ -174,7 +202,12 @@ pub fn build(model: &Model, t_world_frames: &[Pose], t_world_tool: &Pose, opts: 
                 let s = if k == 2 { r * 1.2 } else { r * 1.5 };
                 *ax = ax.map(|c| c * s as f32);
             }
-            scene.cuboids.push(Cuboid { center: v32(&corner), half_axes, color: joint_color, link: id });
+            scene.cuboids.push(Cuboid {
+                center: v32(&corner),
+                half_axes,
+                color: joint_color,
+                link: id,
+            });
         }
         if opts.show_frames || opts.selected == Some(i) {
             scene.triads.push(Triad {
@@ -198,7 +231,13 @@ pub fn build(model: &Model, t_world_frames: &[Pose], t_world_tool: &Pose, opts: 
             link: None,
         });
     }
-    scene.triads.push(Triad { origin: v32(&tool_origin), axes: axes32(t_world_tool), scale: (reach * 0.18) as f32, highlighted: false, ghost: false });
+    scene.triads.push(Triad {
+        origin: v32(&tool_origin),
+        axes: axes32(t_world_tool),
+        scale: (reach * 0.18) as f32,
+        highlighted: false,
+        ghost: false,
+    });
     if let Some(target) = &opts.target {
         scene.triads.push(Triad {
             origin: v32(&target.translation.vector),
@@ -213,7 +252,11 @@ pub fn build(model: &Model, t_world_frames: &[Pose], t_world_tool: &Pose, opts: 
     // Bounds over every frame origin and the tool (padded by the base radius).
     let mut lo = [f32::INFINITY; 3];
     let mut hi = [f32::NEG_INFINITY; 3];
-    for p in t_world_frames.iter().map(|f| v32(&f.translation.vector)).chain([v32(&tool_origin)]) {
+    for p in t_world_frames
+        .iter()
+        .map(|f| v32(&f.translation.vector))
+        .chain([v32(&tool_origin)])
+    {
         for k in 0..3 {
             lo[k] = lo[k].min(p[k]);
             hi[k] = hi[k].max(p[k]);

@@ -16,7 +16,9 @@ use base64::engine::general_purpose::URL_SAFE_NO_PAD;
 use base64::Engine;
 use std::f64::consts::PI;
 
-use crate::model::{default_qlim, Convention, JointType, Link, Robot, ViewSettings, DEFAULT_GRAVITY};
+use crate::model::{
+    default_qlim, Convention, JointType, Link, Robot, ViewSettings, DEFAULT_GRAVITY,
+};
 use crate::validate::{self, ValidationError};
 
 /// Tag of the current encoding.
@@ -38,14 +40,36 @@ pub struct Shared {
 pub fn encode(robot: &Robot, q: Option<&[f64]>) -> String {
     let mut fields: Vec<String> = Vec::with_capacity(7 + robot.links.len());
     fields.push(text(&robot.name));
-    fields.push(if robot.convention == Convention::Modified { "m".into() } else { String::new() });
-    fields.push(if robot.gravity == DEFAULT_GRAVITY { String::new() } else { numbers(&robot.gravity) });
+    fields.push(if robot.convention == Convention::Modified {
+        "m".into()
+    } else {
+        String::new()
+    });
+    fields.push(if robot.gravity == DEFAULT_GRAVITY {
+        String::new()
+    } else {
+        numbers(&robot.gravity)
+    });
     for t in [&robot.base, &robot.tool] {
-        fields.push(t.as_ref().map(|m| numbers(&m[..3].concat())).unwrap_or_default());
+        fields.push(
+            t.as_ref()
+                .map(|m| numbers(&m[..3].concat()))
+                .unwrap_or_default(),
+        );
     }
-    fields.push(robot.view.as_ref().map(|v| format!("{},{}", text(&v.background), text(&v.grid))).unwrap_or_default());
+    fields.push(
+        robot
+            .view
+            .as_ref()
+            .map(|v| format!("{},{}", text(&v.background), text(&v.grid)))
+            .unwrap_or_default(),
+    );
     let home = robot.q_home();
-    fields.push(q.filter(|q| q.len() == home.len() && !bits_equal(q, &home)).map(numbers).unwrap_or_default());
+    fields.push(
+        q.filter(|q| q.len() == home.len() && !bits_equal(q, &home))
+            .map(numbers)
+            .unwrap_or_default(),
+    );
     for (i, l) in robot.links.iter().enumerate() {
         fields.push(link_record(i, l));
     }
@@ -55,13 +79,33 @@ pub fn encode(robot: &Robot, q: Option<&[f64]>) -> String {
 }
 
 fn link_record(i: usize, l: &Link) -> String {
-    let zero = |v: f64| if v.to_bits() == 0 { String::new() } else { number(v) };
+    let zero = |v: f64| {
+        if v.to_bits() == 0 {
+            String::new()
+        } else {
+            number(v)
+        }
+    };
     let [lo, hi] = default_qlim(l.joint);
-    let limit = |v: f64, default: f64| if v.to_bits() == default.to_bits() { String::new() } else { number(v) };
+    let limit = |v: f64, default: f64| {
+        if v.to_bits() == default.to_bits() {
+            String::new()
+        } else {
+            number(v)
+        }
+    };
     let m = &l.inertia;
     let mut f = vec![
-        if l.name == format!("L{}", i + 1) { String::new() } else { text(&l.name) },
-        if l.joint == JointType::Prismatic { "p".into() } else { String::new() },
+        if l.name == format!("L{}", i + 1) {
+            String::new()
+        } else {
+            text(&l.name)
+        },
+        if l.joint == JointType::Prismatic {
+            "p".into()
+        } else {
+            String::new()
+        },
         zero(l.a),
         zero(l.alpha),
         zero(l.d),
@@ -88,7 +132,9 @@ fn link_record(i: usize, l: &Link) -> String {
         l.color.as_deref().map(text).unwrap_or_default(),
         l.radius.map(number).unwrap_or_default(),
     ];
-    let symmetric = [(1, 0, 0, 1), (2, 0, 0, 2), (2, 1, 1, 2)].iter().all(|&(r, c, rr, cc)| m[r][c].to_bits() == m[rr][cc].to_bits());
+    let symmetric = [(1, 0, 0, 1), (2, 0, 0, 2), (2, 1, 1, 2)]
+        .iter()
+        .all(|&(r, c, rr, cc)| m[r][c].to_bits() == m[rr][cc].to_bits());
     if !symmetric {
         f.extend([number(m[1][0]), number(m[2][0]), number(m[2][1])]);
     }
@@ -113,7 +159,11 @@ fn number(v: f64) -> String {
         for n in 1..=12i32 {
             let k = (v * n as f64 / PI).round();
             if k.abs() <= 48.0 && k != 0.0 && pi_fraction(k as i32, n).to_bits() == v.to_bits() {
-                return if n == 1 { format!("p{k}") } else { format!("p{k}/{n}") };
+                return if n == 1 {
+                    format!("p{k}")
+                } else {
+                    format!("p{k}/{n}")
+                };
             }
         }
         let k = (v / DEG).round();
@@ -166,8 +216,13 @@ fn unescape(s: &str, place: &str) -> Result<String, Bad> {
     let mut i = 0;
     while i < bytes.len() {
         if bytes[i] == b'%' {
-            let hex = s.get(i + 1..i + 3).ok_or_else(|| Bad(format!("{place}: a broken escape")))?;
-            out.push(u8::from_str_radix(hex, 16).map_err(|_| Bad(format!("{place}: a broken escape")))?);
+            let hex = s
+                .get(i + 1..i + 3)
+                .ok_or_else(|| Bad(format!("{place}: a broken escape")))?;
+            out.push(
+                u8::from_str_radix(hex, 16)
+                    .map_err(|_| Bad(format!("{place}: a broken escape")))?,
+            );
             i += 3;
         } else {
             out.push(bytes[i]);
@@ -192,7 +247,10 @@ fn parse_number(tok: &str, place: &str) -> Result<f64, Bad> {
             return Err(bad());
         }
         k as f64 * DEG
-    } else if tok.bytes().all(|b| b.is_ascii_digit() || matches!(b, b'.' | b'-' | b'+' | b'e' | b'E')) {
+    } else if tok
+        .bytes()
+        .all(|b| b.is_ascii_digit() || matches!(b, b'.' | b'-' | b'+' | b'e' | b'E'))
+    {
         tok.parse::<f64>().map_err(|_| bad())?
     } else {
         return Err(bad());
@@ -203,9 +261,15 @@ fn parse_number(tok: &str, place: &str) -> Result<f64, Bad> {
 fn number_list(field: &str, n: usize, place: &str) -> Result<Vec<f64>, Bad> {
     let toks: Vec<&str> = field.split(',').collect();
     if toks.len() != n {
-        return Err(Bad(format!("{place}: expected {n} numbers, found {}", toks.len())));
+        return Err(Bad(format!(
+            "{place}: expected {n} numbers, found {}",
+            toks.len()
+        )));
     }
-    toks.iter().enumerate().map(|(k, t)| parse_number(t, &format!("{place}[{k}]"))).collect()
+    toks.iter()
+        .enumerate()
+        .map(|(k, t)| parse_number(t, &format!("{place}[{k}]")))
+        .collect()
 }
 
 fn transform(field: &str, place: &str) -> Result<Option<[[f64; 4]; 4]>, Bad> {
@@ -244,14 +308,32 @@ fn read_link(i: usize, record: &str) -> Result<Link, Bad> {
         t => unescape(t, &place)?,
     };
     let [lo, hi] = default_qlim(joint);
-    let mut l = Link::new(name, joint, num(2, 0.0)?, num(3, 0.0)?, num(4, 0.0)?, num(5, 0.0)?);
+    let mut l = Link::new(
+        name,
+        joint,
+        num(2, 0.0)?,
+        num(3, 0.0)?,
+        num(4, 0.0)?,
+        num(5, 0.0)?,
+    );
     l.offset = num(6, 0.0)?;
     l.qlim = [num(7, lo)?, num(8, hi)?];
     l.home = num(9, 0.0)?;
     l.mass = num(10, 0.0)?;
     l.com = [num(11, 0.0)?, num(12, 0.0)?, num(13, 0.0)?];
-    let (ixx, ixy, ixz, iyy, iyz, izz) = (num(14, 0.0)?, num(15, 0.0)?, num(16, 0.0)?, num(17, 0.0)?, num(18, 0.0)?, num(19, 0.0)?);
-    let (iyx, izx, izy) = if f.len() > 27 { (num(27, 0.0)?, num(28, 0.0)?, num(29, 0.0)?) } else { (ixy, ixz, iyz) };
+    let (ixx, ixy, ixz, iyy, iyz, izz) = (
+        num(14, 0.0)?,
+        num(15, 0.0)?,
+        num(16, 0.0)?,
+        num(17, 0.0)?,
+        num(18, 0.0)?,
+        num(19, 0.0)?,
+    );
+    let (iyx, izx, izy) = if f.len() > 27 {
+        (num(27, 0.0)?, num(28, 0.0)?, num(29, 0.0)?)
+    } else {
+        (ixy, ixz, iyz)
+    };
     l.inertia = [[ixx, ixy, ixz], [iyx, iyy, iyz], [izx, izy, izz]];
     l.motor_inertia = num(20, 0.0)?;
     l.gear_ratio = num(21, 1.0)?;
@@ -274,7 +356,10 @@ fn read_payload(payload: &str) -> Result<Shared, Bad> {
         return Err(Bad("the link holds no arm (too few fields)".into()));
     }
     if fields.len() - 7 > validate::MAX_LINKS {
-        return Err(Bad(format!("the link holds more than {} links", validate::MAX_LINKS)));
+        return Err(Bad(format!(
+            "the link holds more than {} links",
+            validate::MAX_LINKS
+        )));
     }
     let name = unescape(fields[0], "name")?;
     let convention = match fields[1] {
@@ -293,16 +378,33 @@ fn read_payload(payload: &str) -> Result<Shared, Bad> {
     let view = match fields[5] {
         "" => None,
         v => {
-            let (bg, grid) = v.split_once(',').ok_or_else(|| Bad("view: expected two colours".into()))?;
-            Some(ViewSettings { background: unescape(bg, "view")?, grid: unescape(grid, "view")? })
+            let (bg, grid) = v
+                .split_once(',')
+                .ok_or_else(|| Bad("view: expected two colours".into()))?;
+            Some(ViewSettings {
+                background: unescape(bg, "view")?,
+                grid: unescape(grid, "view")?,
+            })
         }
     };
-    let links = fields[7..].iter().enumerate().map(|(i, r)| read_link(i, r)).collect::<Result<Vec<_>, _>>()?;
+    let links = fields[7..]
+        .iter()
+        .enumerate()
+        .map(|(i, r)| read_link(i, r))
+        .collect::<Result<Vec<_>, _>>()?;
     let q = match fields[6] {
         "" => None,
         f => Some(number_list(f, links.len(), "q")?),
     };
-    let robot = Robot { name, convention, gravity, base, tool, links, view };
+    let robot = Robot {
+        name,
+        convention,
+        gravity,
+        base,
+        tool,
+        links,
+        view,
+    };
     Ok(Shared { robot, q })
 }
 
@@ -312,27 +414,42 @@ pub fn decode(fragment: &str) -> Result<Shared, ValidationError> {
     let bad = |m: String| ValidationError::single("link", m);
     let fragment = fragment.trim();
     if fragment.len() > MAX_FRAGMENT_CHARS {
-        return Err(bad(format!("the link is {} characters long; the limit is {MAX_FRAGMENT_CHARS}", fragment.len())));
+        return Err(bad(format!(
+            "the link is {} characters long; the limit is {MAX_FRAGMENT_CHARS}",
+            fragment.len()
+        )));
     }
     let Some(body) = fragment.strip_prefix(TAG) else {
         let tag = fragment.split('.').next().unwrap_or("");
-        return Err(bad(if fragment.contains('.') && !tag.is_empty() && tag.chars().all(|c| c.is_ascii_digit()) {
-            format!("this link was made by a newer LinkLab (encoding {tag}); this one reads encoding 1")
-        } else {
-            "this is not a LinkLab design link (it has no format tag)".into()
-        }));
+        return Err(bad(
+            if fragment.contains('.') && !tag.is_empty() && tag.chars().all(|c| c.is_ascii_digit())
+            {
+                format!("this link was made by a newer LinkLab (encoding {tag}); this one reads encoding 1")
+            } else {
+                "this is not a LinkLab design link (it has no format tag)".into()
+            },
+        ));
     };
-    let packed = URL_SAFE_NO_PAD
-        .decode(body)
-        .map_err(|e| bad(format!("the link is damaged (not base64url: {e}); was it cut short when copied?")))?;
+    let packed = URL_SAFE_NO_PAD.decode(body).map_err(|e| {
+        bad(format!(
+            "the link is damaged (not base64url: {e}); was it cut short when copied?"
+        ))
+    })?;
     let bytes = miniz_oxide::inflate::decompress_to_vec_with_limit(&packed, MAX_PAYLOAD_BYTES)
-        .map_err(|_| bad("the link is damaged or truncated (its compressed data does not unpack)".into()))?;
-    let payload = std::str::from_utf8(&bytes).map_err(|_| bad("the link is damaged (its contents are not text)".into()))?;
-    let shared = read_payload(payload).map_err(|Bad(m)| bad(format!("the link is damaged: {m}")))?;
+        .map_err(|_| {
+            bad("the link is damaged or truncated (its compressed data does not unpack)".into())
+        })?;
+    let payload = std::str::from_utf8(&bytes)
+        .map_err(|_| bad("the link is damaged (its contents are not text)".into()))?;
+    let shared =
+        read_payload(payload).map_err(|Bad(m)| bad(format!("the link is damaged: {m}")))?;
     validate::check(&shared.robot)?;
     if let Some(q) = &shared.q {
         if let Some(i) = q.iter().position(|v| !v.is_finite()) {
-            return Err(ValidationError::single(format!("q[{i}]"), "not a finite number"));
+            return Err(ValidationError::single(
+                format!("q[{i}]"),
+                "not a finite number",
+            ));
         }
     }
     Ok(shared)

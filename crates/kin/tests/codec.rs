@@ -9,13 +9,29 @@ fn every_preset_round_trips_through_the_file_and_the_share_link() {
     for p in presets::PRESETS {
         let robot = p.robot();
         let json = robot_to_json(&robot);
-        assert_eq!(parse_robot(&json).unwrap(), robot, "{}: file round trip", p.key);
-        let q: Vec<f64> = robot.links.iter().map(|l| 0.3 * l.qlim[0] + 0.7 * l.qlim[1]).collect();
+        assert_eq!(
+            parse_robot(&json).unwrap(),
+            robot,
+            "{}: file round trip",
+            p.key
+        );
+        let q: Vec<f64> = robot
+            .links
+            .iter()
+            .map(|l| 0.3 * l.qlim[0] + 0.7 * l.qlim[1])
+            .collect();
         let frag = share::encode(&robot, Some(&q));
         let back = share::decode(&frag).unwrap();
         assert_eq!(back.robot, robot, "{}: share round trip", p.key);
         let back_q = back.q.unwrap();
-        assert!(back_q.iter().zip(&q).all(|(a, b)| a.to_bits() == b.to_bits()), "{}: joint values bit for bit", p.key);
+        assert!(
+            back_q
+                .iter()
+                .zip(&q)
+                .all(|(a, b)| a.to_bits() == b.to_bits()),
+            "{}: joint values bit for bit",
+            p.key
+        );
     }
 }
 
@@ -54,7 +70,12 @@ fn validation_reports_every_problem_with_its_path() {
     ]}"#;
     let err = parse_robot(text).unwrap_err();
     let msgs: Vec<String> = err.issues.iter().map(|i| i.to_string()).collect();
-    let has = |needle: &str| assert!(msgs.iter().any(|m| m.contains(needle)), "missing {needle:?} in {msgs:#?}");
+    let has = |needle: &str| {
+        assert!(
+            msgs.iter().any(|m| m.contains(needle)),
+            "missing {needle:?} in {msgs:#?}"
+        )
+    };
     has("links[0].alpha: expected a number");
     has("links[1].alhpa: unknown field");
     has("links[2].joint: expected \"revolute\" or \"prismatic\"");
@@ -66,8 +87,18 @@ fn validation_reports_every_problem_with_its_path() {
         {"home":5},
         {"inertia":[[1,0,0],[0,-1,0],[0,0,1]],"coulomb":[-1,1],"radius":0}
     ]}"#;
-    let msgs: Vec<String> = parse_robot(text).unwrap_err().issues.iter().map(|i| i.to_string()).collect();
-    let has = |needle: &str| assert!(msgs.iter().any(|m| m.contains(needle)), "missing {needle:?} in {msgs:#?}");
+    let msgs: Vec<String> = parse_robot(text)
+        .unwrap_err()
+        .issues
+        .iter()
+        .map(|i| i.to_string())
+        .collect();
+    let has = |needle: &str| {
+        assert!(
+            msgs.iter().any(|m| m.contains(needle)),
+            "missing {needle:?} in {msgs:#?}"
+        )
+    };
     has("links[0].a: 1000000000 is too large");
     has("links[0].qlim: lower limit 1 is above upper limit -1");
     has("links[1].mass: must not be negative");
@@ -87,11 +118,19 @@ fn empty_arm_newer_version_and_garbage_are_refused_clearly() {
     let e = parse_robot(r#"{"format":"linklab.robot","version":7,"links":[]}"#).unwrap_err();
     assert!(e.to_string().contains("newer LinkLab (version 7)"), "{e}");
     let e = parse_robot(r#"{"format":"something.else","version":1}"#).unwrap_err();
-    assert!(e.to_string().starts_with("format: expected \"linklab.robot\""), "{e}");
+    assert!(
+        e.to_string()
+            .starts_with("format: expected \"linklab.robot\""),
+        "{e}"
+    );
     let e = parse_robot("{\"format\": ").unwrap_err();
     assert!(e.to_string().contains("not valid JSON (line 1"), "{e}");
     let e = parse_robot(r#"{"format":"linklab.robot","version":1,"links":[{"a":1}],"base":[[1,0,0,0],[0,1,0,0],[0,0,2,0],[0,0,0,1]]}"#).unwrap_err();
-    assert!(e.to_string().contains("base: the rotation block is not a proper rotation"), "{e}");
+    assert!(
+        e.to_string()
+            .contains("base: the rotation block is not a proper rotation"),
+        "{e}"
+    );
 }
 
 #[test]
@@ -105,11 +144,23 @@ fn tampered_truncated_and_foreign_links_say_so() {
     tampered[mid] = if tampered[mid] == 'A' { 'B' } else { 'A' };
     let tampered: String = tampered.into_iter().collect();
     assert!(share::decode(&tampered).is_err());
-    assert!(share::decode("hello").unwrap_err().to_string().contains("not a LinkLab design link"));
-    assert!(share::decode("9.abcd").unwrap_err().to_string().contains("newer LinkLab"));
-    assert!(share::decode("1.!!!").unwrap_err().to_string().contains("not base64url"));
+    assert!(share::decode("hello")
+        .unwrap_err()
+        .to_string()
+        .contains("not a LinkLab design link"));
+    assert!(share::decode("9.abcd")
+        .unwrap_err()
+        .to_string()
+        .contains("newer LinkLab"));
+    assert!(share::decode("1.!!!")
+        .unwrap_err()
+        .to_string()
+        .contains("not base64url"));
     let huge = format!("1.{}", "A".repeat(share::MAX_FRAGMENT_CHARS));
-    assert!(share::decode(&huge).unwrap_err().to_string().contains("limit"));
+    assert!(share::decode(&huge)
+        .unwrap_err()
+        .to_string()
+        .contains("limit"));
 }
 
 #[test]
@@ -117,7 +168,13 @@ fn a_deflate_bomb_is_refused() {
     use base64::Engine;
     let zeros = vec![b' '; 8 << 20];
     let packed = miniz_oxide::deflate::compress_to_vec(&zeros, 10);
-    let frag = format!("1.{}", base64::engine::general_purpose::URL_SAFE_NO_PAD.encode(packed));
+    let frag = format!(
+        "1.{}",
+        base64::engine::general_purpose::URL_SAFE_NO_PAD.encode(packed)
+    );
     assert!(frag.len() < share::MAX_FRAGMENT_CHARS);
-    assert!(share::decode(&frag).unwrap_err().to_string().contains("damaged or truncated"));
+    assert!(share::decode(&frag)
+        .unwrap_err()
+        .to_string()
+        .contains("damaged or truncated"));
 }

@@ -8,12 +8,29 @@ use linklab_kin::rng::SplitMix64;
 use linklab_kin::{presets, share, Model};
 
 fn cases() -> usize {
-    std::env::var("LINKLAB_FUZZ_CASES").ok().and_then(|v| v.parse().ok()).unwrap_or(20_000)
+    std::env::var("LINKLAB_FUZZ_CASES")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(20_000)
 }
 
 /// One random edit of `bytes`: flip, insert, delete, duplicate a span, or splice a token.
 fn mutate(rng: &mut SplitMix64, bytes: &mut Vec<u8>) {
-    const TOKENS: &[&[u8]] = &[b"NaN", b"1e309", b"-", b"null", b"[]", b"{}", b"\"", b",", b"1e-400", b"99999999999999999999", b"[[[[", b"\\u0000", b"\"links\":[]"];
+    const TOKENS: &[&[u8]] = &[
+        b"NaN",
+        b"1e309",
+        b"-",
+        b"null",
+        b"[]",
+        b"{}",
+        b"\"",
+        b",",
+        b"1e-400",
+        b"99999999999999999999",
+        b"[[[[",
+        b"\\u0000",
+        b"\"links\":[]",
+    ];
     let len = bytes.len().max(1);
     let at = (rng.next_u64() as usize) % len;
     match rng.next_u64() % 6 {
@@ -38,7 +55,10 @@ fn mutate(rng: &mut SplitMix64, bytes: &mut Vec<u8>) {
 
 #[test]
 fn design_file_parser_never_panics() {
-    let seeds: Vec<Vec<u8>> = presets::PRESETS.iter().map(|p| robot_to_json(&p.robot()).into_bytes()).collect();
+    let seeds: Vec<Vec<u8>> = presets::PRESETS
+        .iter()
+        .map(|p| robot_to_json(&p.robot()).into_bytes())
+        .collect();
     let mut rng = SplitMix64::new(1);
     let mut accepted = 0usize;
     for k in 0..cases() {
@@ -51,21 +71,33 @@ fn design_file_parser_never_panics() {
             // Whatever parses must also build a model and survive FK.
             let model = Model::new(robot).expect("a parsed design validates");
             let q = model.robot().q_home();
-            assert!(linklab_kin::fk::end_effector(&model, &q).translation.vector.iter().all(|v| v.is_finite()));
+            assert!(linklab_kin::fk::end_effector(&model, &q)
+                .translation
+                .vector
+                .iter()
+                .all(|v| v.is_finite()));
             accepted += 1;
         }
     }
-    assert!(accepted > 0, "the mutator never produced a valid file: it is too destructive to be useful");
+    assert!(
+        accepted > 0,
+        "the mutator never produced a valid file: it is too destructive to be useful"
+    );
 }
 
 #[test]
 fn share_decoder_never_panics() {
-    let seeds: Vec<String> = presets::PRESETS.iter().map(|p| share::encode(&p.robot(), None)).collect();
+    let seeds: Vec<String> = presets::PRESETS
+        .iter()
+        .map(|p| share::encode(&p.robot(), None))
+        .collect();
     let mut rng = SplitMix64::new(2);
     for k in 0..cases() {
         let mut bytes = seeds[k % seeds.len()].clone().into_bytes();
         if k % 5 == 0 {
-            bytes = (0..rng.next_u64() % 200).map(|_| rng.next_u64() as u8).collect();
+            bytes = (0..rng.next_u64() % 200)
+                .map(|_| rng.next_u64() as u8)
+                .collect();
         } else {
             mutate(&mut rng, &mut bytes);
         }

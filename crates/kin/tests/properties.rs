@@ -23,15 +23,25 @@ fn arb_robot() -> impl Strategy<Value = Robot> {
         -50.0..50.0f64,
     )
         .prop_map(|(prismatic, a, alpha, d, theta, mass, com, diag, jm, g)| {
-            let joint = if prismatic { JointType::Prismatic } else { JointType::Revolute };
+            let joint = if prismatic {
+                JointType::Prismatic
+            } else {
+                JointType::Revolute
+            };
             let mut l = Link::new("L", joint, a, alpha, d, theta);
             l.mass = mass;
             l.com = com;
             // A physically consistent inertia: principal moments from a box, rotated by α.
             let (s, c) = alpha.sin_cos();
             let r = nalgebra::Matrix3::new(1.0, 0.0, 0.0, 0.0, c, -s, 0.0, s, c);
-            let i = r * nalgebra::Matrix3::from_diagonal(&Vector3::new(diag[1] + diag[2], diag[0] + diag[2], diag[0] + diag[1])) * r.transpose();
-            l.inertia = [0, 1, 2].map(|row| [0, 1, 2].map(|col| 0.5 * (i[(row, col)] + i[(col, row)])));
+            let i =
+                r * nalgebra::Matrix3::from_diagonal(&Vector3::new(
+                    diag[1] + diag[2],
+                    diag[0] + diag[2],
+                    diag[0] + diag[1],
+                )) * r.transpose();
+            l.inertia =
+                [0, 1, 2].map(|row| [0, 1, 2].map(|col| 0.5 * (i[(row, col)] + i[(col, row)])));
             l.motor_inertia = jm;
             l.gear_ratio = g;
             l.viscous = 1e-3;
@@ -39,10 +49,28 @@ fn arb_robot() -> impl Strategy<Value = Robot> {
             l
         });
     (prop::collection::vec(link, 1..10), any::<bool>()).prop_map(|(links, modified)| {
-        let mut r = Robot::new("random", if modified { Convention::Modified } else { Convention::Standard }, links);
+        let mut r = Robot::new(
+            "random",
+            if modified {
+                Convention::Modified
+            } else {
+                Convention::Standard
+            },
+            links,
+        );
         r.gravity = [0.3, -0.2, -9.81];
-        r.base = Some([[0.0, -1.0, 0.0, 0.1], [1.0, 0.0, 0.0, 0.2], [0.0, 0.0, 1.0, 0.3], [0.0, 0.0, 0.0, 1.0]]);
-        r.tool = Some([[1.0, 0.0, 0.0, 0.0], [0.0, 0.0, -1.0, 0.05], [0.0, 1.0, 0.0, 0.1], [0.0, 0.0, 0.0, 1.0]]);
+        r.base = Some([
+            [0.0, -1.0, 0.0, 0.1],
+            [1.0, 0.0, 0.0, 0.2],
+            [0.0, 0.0, 1.0, 0.3],
+            [0.0, 0.0, 0.0, 1.0],
+        ]);
+        r.tool = Some([
+            [1.0, 0.0, 0.0, 0.0],
+            [0.0, 0.0, -1.0, 0.05],
+            [0.0, 1.0, 0.0, 0.1],
+            [0.0, 0.0, 0.0, 1.0],
+        ]);
         r
     })
 }
@@ -51,7 +79,12 @@ fn arb_case() -> impl Strategy<Value = (Model, Vec<f64>, Vec<f64>, Vec<f64>)> {
     arb_robot().prop_flat_map(|r| {
         let n = r.links.len();
         let model = Model::new(r).expect("generated robots are valid");
-        (Just(model), prop::collection::vec(-0.9..0.9f64, n), prop::collection::vec(-2.0..2.0f64, n), prop::collection::vec(-3.0..3.0f64, n))
+        (
+            Just(model),
+            prop::collection::vec(-0.9..0.9f64, n),
+            prop::collection::vec(-2.0..2.0f64, n),
+            prop::collection::vec(-3.0..3.0f64, n),
+        )
     })
 }
 
@@ -133,7 +166,9 @@ fn energy(model: &Model, ws: &mut Workspace, q: &[f64], qd: &[f64]) -> f64 {
         .iter()
         .enumerate()
         .map(|(i, l)| {
-            let c = frames[i + 1].transform_point(&nalgebra::Point3::from(l.com)).coords;
+            let c = frames[i + 1]
+                .transform_point(&nalgebra::Point3::from(l.com))
+                .coords;
             -l.mass * g.dot(&c)
         })
         .sum();
@@ -181,7 +216,10 @@ fn frictionless_motion_conserves_energy() {
         let mut ws2 = Workspace::new(&model);
         let e1 = energy(&model, &mut ws2, &q, &qd);
         let drift = (e1 - e0).abs() / e0.abs().max(1.0);
-        assert!(drift < 1e-6, "{key}: energy drifted by {drift:e} (from {e0} J to {e1} J)");
+        assert!(
+            drift < 1e-6,
+            "{key}: energy drifted by {drift:e} (from {e0} J to {e1} J)"
+        );
     }
 }
 
@@ -189,7 +227,14 @@ fn frictionless_motion_conserves_energy() {
 fn cost_is_linear_in_the_number_of_links() {
     // 600 links: FK and RNE stay finite and every frame is rigid.
     let links = (0..600).map(|i| {
-        let mut l = Link::new(format!("L{i}"), JointType::Revolute, 0.01, if i % 2 == 0 { 1.2 } else { -0.7 }, 0.005, 0.0);
+        let mut l = Link::new(
+            format!("L{i}"),
+            JointType::Revolute,
+            0.01,
+            if i % 2 == 0 { 1.2 } else { -0.7 },
+            0.005,
+            0.0,
+        );
         l.mass = 0.1;
         l.inertia = [[1e-4, 0.0, 0.0], [0.0, 1e-4, 0.0], [0.0, 0.0, 1e-4]];
         l
@@ -199,9 +244,22 @@ fn cost_is_linear_in_the_number_of_links() {
     let (frames, t) = fk::all_frames(&model, &q);
     assert_eq!(frames.len(), 601);
     let r = t.rotation.matrix();
-    assert!((r.transpose() * r - nalgebra::Matrix3::identity()).abs().max() < 1e-9);
+    assert!(
+        (r.transpose() * r - nalgebra::Matrix3::identity())
+            .abs()
+            .max()
+            < 1e-9
+    );
     let mut ws = Workspace::new(&model);
     let mut tau = vec![0.0; 600];
-    rne(&model, &mut ws.rne, &q, &q, &q, RneTerms::full(&model), &mut tau);
+    rne(
+        &model,
+        &mut ws.rne,
+        &q,
+        &q,
+        &q,
+        RneTerms::full(&model),
+        &mut tau,
+    );
     assert!(tau.iter().all(|t| t.is_finite()));
 }

@@ -184,6 +184,15 @@ pub fn App() -> impl IntoView {
                 " degrees"
             </label>
             <label>
+                <input type="checkbox" on:change=move |ev| {
+                    let on = event_target_checked(&ev);
+                    if let Some(root) = web_sys::window().and_then(|w| w.document()).and_then(|d| d.document_element()) {
+                        let _ = root.class_list().toggle_with_force("large-text", on);
+                    }
+                } />
+                " large text"
+            </label>
+            <label>
                 <input type="checkbox" prop:checked=move || ctx.units.get().millimetres
                     on:change=move |ev| ctx.units.update(|u| u.millimetres = event_target_checked(&ev)) />
                 " mm"

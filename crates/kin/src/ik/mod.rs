@@ -36,9 +36,9 @@ use crate::Pose;
 
 pub use lm::{LevenbergMarquardt, LmParams};
 pub use newton::NewtonRaphson;
+pub use protocol::ProtocolStats;
 #[cfg(not(target_family = "wasm"))]
 pub use protocol::{protocol_with, trac_ik_protocol};
-pub use protocol::ProtocolStats;
 
 /// What to reach: a tool pose in the world frame and which error rows count.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -53,18 +53,33 @@ pub struct IkTarget {
 impl IkTarget {
     /// The full pose: position and orientation.
     pub fn pose(t: Pose) -> Self {
-        IkTarget { t_world_tool: t, mask: [true; 6] }
+        IkTarget {
+            t_world_tool: t,
+            mask: [true; 6],
+        }
     }
 
     /// Position only: the orientation of `t` is ignored.
     pub fn position_only(t: Pose) -> Self {
-        IkTarget { t_world_tool: t, mask: [true, true, true, false, false, false] }
+        IkTarget {
+            t_world_tool: t,
+            mask: [true, true, true, false, false, false],
+        }
     }
 
     /// Whether every entry of the target transform is finite.
     pub fn is_finite(&self) -> bool {
-        self.t_world_tool.translation.vector.iter().all(|v| v.is_finite())
-            && self.t_world_tool.rotation.matrix().iter().all(|v| v.is_finite())
+        self.t_world_tool
+            .translation
+            .vector
+            .iter()
+            .all(|v| v.is_finite())
+            && self
+                .t_world_tool
+                .rotation
+                .matrix()
+                .iter()
+                .all(|v| v.is_finite())
     }
 }
 
@@ -181,7 +196,10 @@ impl std::fmt::Display for IkInputError {
         match self {
             IkInputError::NonFiniteTarget => write!(f, "the target pose has a non-finite entry"),
             IkInputError::SeedLength { expected, got } => {
-                write!(f, "the seed has {got} joint values, the robot has {expected} joints")
+                write!(
+                    f,
+                    "the seed has {got} joint values, the robot has {expected} joints"
+                )
             }
             IkInputError::NonFiniteSeed => write!(f, "the seed has a non-finite joint value"),
         }
@@ -196,7 +214,10 @@ pub fn check_inputs(model: &Model, target: &IkTarget, q0: &[f64]) -> Result<(), 
         return Err(IkInputError::NonFiniteTarget);
     }
     if q0.len() != model.dof() {
-        return Err(IkInputError::SeedLength { expected: model.dof(), got: q0.len() });
+        return Err(IkInputError::SeedLength {
+            expected: model.dof(),
+            got: q0.len(),
+        });
     }
     if !q0.iter().all(|v| v.is_finite()) {
         return Err(IkInputError::NonFiniteSeed);
@@ -207,7 +228,11 @@ pub fn check_inputs(model: &Model, target: &IkTarget, q0: &[f64]) -> Result<(), 
 /// The IK error of `t_world_tool` against `target`:
 /// `(‖masked position rows‖ (m), ‖masked angle-axis rows‖ (rad))`.
 pub fn pose_error(target: &IkTarget, t_world_tool: &Pose) -> (f64, f64) {
-    let e = common::PoseErr::new(&target.t_world_tool, t_world_tool, &common::weights(&target.mask));
+    let e = common::PoseErr::new(
+        &target.t_world_tool,
+        t_world_tool,
+        &common::weights(&target.mask),
+    );
     (e.pos, e.rot)
 }
 
