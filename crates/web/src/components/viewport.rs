@@ -313,6 +313,18 @@ pub fn Viewport() -> impl IntoView {
             {view_button("Top", Some(StandardView::Top))}
             {view_button("Iso", Some(StandardView::Iso))}
             <label>
+                "Background "
+                <input type="color" aria-label="Background colour"
+                    prop:value=move || ctx.robot.with(|r| r.view.clone().unwrap_or_default().background)
+                    on:change=move |ev| { let c = event_target_value(&ev); ctx.act(|s| s.set_view_colors(Some(&c), None)); } />
+            </label>
+            <label>
+                "Grid "
+                <input type="color" aria-label="Grid colour"
+                    prop:value=move || ctx.robot.with(|r| r.view.clone().unwrap_or_default().grid)
+                    on:change=move |ev| { let c = event_target_value(&ev); ctx.act(|s| s.set_view_colors(None, Some(&c))); } />
+            </label>
+            <label>
                 <input type="checkbox" prop:checked=move || show_frames.get()
                     on:change=move |ev| show_frames.set(event_target_checked(&ev)) />
                 " Show frames"

@@ -164,6 +164,20 @@ impl Store {
         self.edit(None, |r| r.convention = c).map_err(messages)
     }
 
+    /// Sets the viewport colours kept with the design (`#rrggbb`).
+    pub fn set_view_colors(&mut self, background: Option<&str>, grid: Option<&str>) -> Result<(), String> {
+        self.edit(None, |r| {
+            let v = r.view.get_or_insert_with(Default::default);
+            if let Some(b) = background {
+                v.background = b.to_string();
+            }
+            if let Some(g) = grid {
+                v.grid = g.to_string();
+            }
+        })
+        .map_err(messages)
+    }
+
     /// Replaces every link with `links` (a pasted table), joints at home; one undoable edit.
     pub fn replace_links(&mut self, links: Vec<Link>) -> Result<(), String> {
         self.edit(Some(0), |r| r.links = links).map_err(messages)?;
@@ -347,6 +361,14 @@ mod tests {
         let mut s = puma();
         s.set_name(0, "<img src=x onerror=alert(1)>").unwrap();
         assert_eq!(s.robot().links[0].name, "<img src=x onerror=alert(1)>");
+    }
+
+    #[test]
+    fn view_colours_are_validated_and_kept_in_the_design() {
+        let mut s = puma();
+        s.set_view_colors(Some("#ffffff"), None).unwrap();
+        assert_eq!(s.robot().view.as_ref().unwrap().background, "#ffffff");
+        assert!(s.set_view_colors(None, Some("green")).unwrap_err().contains("view.grid"));
     }
 
     #[test]
