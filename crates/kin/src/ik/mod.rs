@@ -14,6 +14,19 @@
 //! judged on the position error (m) and rotation angle (rad) separately, against
 //! [`IkOptions::tol_pos_m`] and [`IkOptions::tol_rot_rad`].
 //!
+//! Status: [`IkStatus::Converged`] when the masked position and rotation errors are within
+//! tolerance and `q` within the limits; [`IkStatus::NearSingular`] when so but the Jacobian's
+//! task-row inverse condition at the solution is below
+//! [`crate::jacobian::NEAR_SINGULAR_INVERSE_CONDITION`] (see [`task_inverse_condition`]: for a
+//! full mask and six or more joints it is [`crate::jacobian::conditioning`]'s measure; for
+//! smaller arms and partial masks it counts only the directions the arm can move in);
+//! [`IkStatus::Unreachable`] when the masked target position is farther from the base than the
+//! sum of the link offsets (known at once), or when the restarts keep ending at the same
+//! non-zero minimum of the error with vanishing gradient `J_wᵀe` (e.g. a planar arm asked for a
+//! point off its plane, an arm stretched towards a point just beyond its reach);
+//! [`IkStatus::Budget`] otherwise. Unsolved results carry the closest pose found, polished to
+//! its local minimum, and its error.
+//!
 //! Every solver owns preallocated scratch: the iterations (FK, Jacobian, normal equations,
 //! Cholesky) never allocate; only the returned [`IkResult::q`] does. Results are a pure
 //! function of the model, target, seed configuration and options (no clocks, no global state).
@@ -87,7 +100,8 @@ impl IkTarget {
 /// ([`protocol::trac_ik_protocol`]).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct IkOptions {
-    /// Iterations (steps tried) per attempt.
+    /// Iterations (steps tried) per attempt. An unsolved target gets one more such run to
+    /// polish the closest pose.
     pub max_iterations: usize,
     /// Attempts after the first (which starts at `q0`); each restarts at a seeded random
     /// configuration within the joint limits.
@@ -125,7 +139,8 @@ pub enum IkStatus {
     /// Within tolerance, but the Jacobian at the solution is near-singular (task-row inverse
     /// condition below [`crate::jacobian::NEAR_SINGULAR_INVERSE_CONDITION`]).
     NearSingular,
-    /// The target is out of reach (or not a finite pose); `q` is the closest pose found.
+    /// The target is out of reach (beyond the reach bound, or every restart ends at the same
+    /// non-zero minimum), or not a finite pose; `q` is the closest pose found.
     Unreachable,
     /// Iterations and restarts ran out (or the seed was unusable); `q` is the closest pose
     /// found.
@@ -160,7 +175,8 @@ pub struct IkResult {
     /// The solution, or the closest configuration found (one value per joint).
     pub q: Vec<f64>,
     pub status: IkStatus,
-    /// Steps tried, over all attempts.
+    /// Steps tried, over all attempts (plus the final polish of the closest pose when the
+    /// target was not reached).
     pub iterations: usize,
     /// Norm of the masked position error at `q` (m).
     pub pos_err_m: f64,
