@@ -6,6 +6,7 @@ use linklab_kin::{share, Convention};
 
 use crate::browser::{self, LocalStorage};
 use crate::components::library::{install_drop_target, Library};
+use crate::components::motion::Motion;
 use crate::components::{
     joints::JointSliders, link_table::LinkTable, matrices::Matrices, viewport::Viewport,
 };
@@ -13,6 +14,16 @@ use crate::readout::{self, Readout};
 use crate::state::Store;
 use crate::storage::{self, KeyValue, Stored};
 use crate::units::Units;
+
+/// What the viewport draws on top of the arm: the IK target and a planned move.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Overlay {
+    pub target: Option<linklab_kin::Pose>,
+    /// End-effector path of the planned move (world, m).
+    pub path: Vec<[f64; 3]>,
+    /// Way-points of the planned move (world, m).
+    pub waypoints: Vec<[f64; 3]>,
+}
 
 /// Everything the components share, provided through context.
 #[derive(Clone, Copy)]
@@ -25,6 +36,7 @@ pub struct Ctx {
     pub notice: RwSignal<Option<String>>,
     /// The design (changes only on edits, not on slider moves).
     pub robot: Memo<linklab_kin::Robot>,
+    pub overlay: RwSignal<Overlay>,
     /// Frames, tool pose and matrices for the current joint values.
     pub kin: Memo<(Readout, Vec<linklab_kin::Pose>, linklab_kin::Pose)>,
 }
@@ -96,6 +108,7 @@ pub fn App() -> impl IntoView {
         units: RwSignal::new(Units::default()),
         error: RwSignal::new(error),
         notice: RwSignal::new(notice),
+        overlay: RwSignal::new(Overlay::default()),
         robot,
         kin,
     };
@@ -214,6 +227,7 @@ pub fn App() -> impl IntoView {
             <section class="panel side-panel">
                 <JointSliders />
                 <Matrices />
+                <Motion />
                 <Library />
             </section>
         </main>

@@ -8,7 +8,10 @@ use nalgebra::{Rotation3, Translation3};
 
 /// A target pose from position (m) and roll-pitch-yaw (rad, `R = Rz(yaw) Ry(pitch) Rx(roll)`).
 pub fn target_pose(p_m: [f64; 3], rpy_rad: [f64; 3]) -> Pose {
-    Pose::from_parts(Translation3::new(p_m[0], p_m[1], p_m[2]), Rotation3::from_euler_angles(rpy_rad[0], rpy_rad[1], rpy_rad[2]))
+    Pose::from_parts(
+        Translation3::new(p_m[0], p_m[1], p_m[2]),
+        Rotation3::from_euler_angles(rpy_rad[0], rpy_rad[1], rpy_rad[2]),
+    )
 }
 
 /// Plain words for an IK outcome.
@@ -30,13 +33,23 @@ pub fn describe(r: &IkResult, length_unit: &str, length_factor: f64) -> String {
 
 /// Solves IK from `q0` (position only when `position_only`).
 pub fn solve(model: &Model, target: Pose, position_only: bool, q0: &[f64]) -> IkResult {
-    let t = if position_only { IkTarget::position_only(target) } else { IkTarget::pose(target) };
+    let t = if position_only {
+        IkTarget::position_only(target)
+    } else {
+        IkTarget::pose(target)
+    };
     ik::solve(model, &t, q0, &IkOptions::default())
 }
 
 /// A quintic joint move from `q0` to `qf` over `duration_s`, sampled at `samples` instants,
 /// and the end-effector path along it (world, m).
-pub fn joint_move(model: &Model, q0: &[f64], qf: &[f64], duration_s: f64, samples: usize) -> (JointTrajectory, Vec<[f64; 3]>) {
+pub fn joint_move(
+    model: &Model,
+    q0: &[f64],
+    qf: &[f64],
+    duration_s: f64,
+    samples: usize,
+) -> (JointTrajectory, Vec<[f64; 3]>) {
     let t = trajectory::linspace(duration_s, samples.max(2));
     let traj = trajectory::jtraj(q0, qf, &t);
     let path = traj
@@ -67,7 +80,13 @@ mod tests {
         assert!((reached.translation.vector - target.translation.vector).norm() < 1e-6);
         let (traj, path) = joint_move(&model, &q0, &r.q, 2.0, 50);
         assert_eq!(path.len(), 50);
-        assert!(traj.q.last().unwrap().iter().zip(&r.q).all(|(a, b)| (a - b).abs() < 1e-12));
+        assert!(traj
+            .q
+            .last()
+            .unwrap()
+            .iter()
+            .zip(&r.q)
+            .all(|(a, b)| (a - b).abs() < 1e-12));
         let end = path.last().unwrap();
         assert!((end[0] - target.translation.x).abs() < 1e-6);
         assert!(describe(&r, "m", 1.0).starts_with("Reached"));
@@ -76,7 +95,12 @@ mod tests {
     #[test]
     fn an_unreachable_target_says_so() {
         let model = Model::new(presets::robot("puma560").unwrap()).unwrap();
-        let r = solve(&model, target_pose([5.0, 0.0, 0.0], [0.0; 3]), false, &model.robot().q_home());
+        let r = solve(
+            &model,
+            target_pose([5.0, 0.0, 0.0], [0.0; 3]),
+            false,
+            &model.robot().q_home(),
+        );
         assert_eq!(r.status, IkStatus::Unreachable);
         assert!(describe(&r, "m", 1.0).contains("out of reach"));
     }

@@ -5,4 +5,5 @@ pub mod joints;
 pub mod library;
 pub mod link_table;
 pub mod matrices;
+pub mod motion;
 pub mod viewport;

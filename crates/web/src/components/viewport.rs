@@ -121,11 +121,13 @@ pub fn Viewport() -> impl IntoView {
     let rebuild = {
         let shared = shared.clone();
         move || {
-            let opts = SceneOptions {
+            let opts = ctx.overlay.with(|o| SceneOptions {
                 show_frames: show_frames.get(),
                 selected: Some(ctx.store.with(|s| s.selected())),
-                ..Default::default()
-            };
+                path: o.path.clone(),
+                waypoints: o.waypoints.clone(),
+                target: o.target,
+            });
             let revision = ctx.store.with(|s| s.revision());
             ctx.kin.with(|(_, frames, tool)| {
                 let mut st = shared.borrow_mut();

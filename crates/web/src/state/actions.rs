@@ -165,7 +165,11 @@ impl Store {
     }
 
     /// Sets the viewport colours kept with the design (`#rrggbb`).
-    pub fn set_view_colors(&mut self, background: Option<&str>, grid: Option<&str>) -> Result<(), String> {
+    pub fn set_view_colors(
+        &mut self,
+        background: Option<&str>,
+        grid: Option<&str>,
+    ) -> Result<(), String> {
         self.edit(None, |r| {
             let v = r.view.get_or_insert_with(Default::default);
             if let Some(b) = background {
@@ -368,7 +372,10 @@ mod tests {
         let mut s = puma();
         s.set_view_colors(Some("#ffffff"), None).unwrap();
         assert_eq!(s.robot().view.as_ref().unwrap().background, "#ffffff");
-        assert!(s.set_view_colors(None, Some("green")).unwrap_err().contains("view.grid"));
+        assert!(s
+            .set_view_colors(None, Some("green"))
+            .unwrap_err()
+            .contains("view.grid"));
     }
 
     #[test]

@@ -37,7 +37,11 @@ fn column(header: &str) -> Option<Col> {
 }
 
 fn split(line: &str) -> Vec<&str> {
-    if line.contains('\t') { line.split('\t').collect() } else { line.split([',', ';']).collect() }
+    if line.contains('\t') {
+        line.split('\t').collect()
+    } else {
+        line.split([',', ';']).collect()
+    }
 }
 
 /// Parses pasted rows into links (values in the display `units`). Every bad cell is reported
@@ -46,24 +50,44 @@ pub fn parse_dh_table(text: &str, units: Units) -> Result<Vec<Link>, String> {
     let rows: Vec<&str> = text.lines().filter(|l| !l.trim().is_empty()).collect();
     let first = rows.first().ok_or("paste at least one row: a, α, d, θ")?;
     let first_cells = split(first);
-    let is_header = first_cells.iter().any(|c| !c.trim().is_empty() && units.parse(Quantity::Plain, c).is_err() && column(c).is_some());
+    let is_header = first_cells.iter().any(|c| {
+        !c.trim().is_empty() && units.parse(Quantity::Plain, c).is_err() && column(c).is_some()
+    });
     let (cols, data) = if is_header {
         let cols: Vec<Option<Col>> = first_cells.iter().map(|c| column(c)).collect();
         (cols, &rows[1..])
     } else {
-        (vec![Some(Col::A), Some(Col::Alpha), Some(Col::D), Some(Col::Theta), Some(Col::Joint)], &rows[..])
+        (
+            vec![
+                Some(Col::A),
+                Some(Col::Alpha),
+                Some(Col::D),
+                Some(Col::Theta),
+                Some(Col::Joint),
+            ],
+            &rows[..],
+        )
     };
     if data.is_empty() {
         return Err("the table has a header but no rows".into());
     }
     if data.len() > 1000 {
-        return Err(format!("{} rows is more than a pasted table may have (1000)", data.len()));
+        return Err(format!(
+            "{} rows is more than a pasted table may have (1000)",
+            data.len()
+        ));
     }
     let mut errors = Vec::new();
     let mut links = Vec::new();
     for (r, row) in data.iter().enumerate() {
         let cells = split(row);
-        let get = |c: Col| cols.iter().position(|&k| k == Some(c)).and_then(|i| cells.get(i)).map(|s| s.trim()).filter(|s| !s.is_empty());
+        let get = |c: Col| {
+            cols.iter()
+                .position(|&k| k == Some(c))
+                .and_then(|i| cells.get(i))
+                .map(|s| s.trim())
+                .filter(|s| !s.is_empty())
+        };
         let joint = match get(Col::Joint).map(|s| s.to_ascii_lowercase()) {
             None => JointType::Revolute,
             Some(s) if s.starts_with('r') || s == "0" => JointType::Revolute,
@@ -73,7 +97,11 @@ pub fn parse_dh_table(text: &str, units: Units) -> Result<Vec<Link>, String> {
                 JointType::Revolute
             }
         };
-        let joint_q = if joint == JointType::Revolute { Quantity::Angle } else { Quantity::Length };
+        let joint_q = if joint == JointType::Revolute {
+            Quantity::Angle
+        } else {
+            Quantity::Length
+        };
         let mut num = |c: Col, q: Quantity, label: &str| -> Option<f64> {
             let cell = get(c)?;
             match units.parse(q, cell) {
@@ -90,16 +118,26 @@ pub fn parse_dh_table(text: &str, units: Units) -> Result<Vec<Link>, String> {
         let theta = num(Col::Theta, Quantity::Angle, "θ").unwrap_or(0.0);
         let offset = num(Col::Offset, joint_q, "offset").unwrap_or(0.0);
         let [lo, hi] = default_qlim(joint);
-        let qlim = [num(Col::Min, joint_q, "min").unwrap_or(lo), num(Col::Max, joint_q, "max").unwrap_or(hi)];
-        let name = get(Col::Name).map(str::to_string).unwrap_or_else(|| format!("L{}", r + 1));
+        let qlim = [
+            num(Col::Min, joint_q, "min").unwrap_or(lo),
+            num(Col::Max, joint_q, "max").unwrap_or(hi),
+        ];
+        let name = get(Col::Name)
+            .map(str::to_string)
+            .unwrap_or_else(|| format!("L{}", r + 1));
         let mut link = Link::new(name, joint, a, alpha, d, theta);
         link.offset = offset;
         link.qlim = qlim;
         link.home = 0.0f64.clamp(qlim[0].min(qlim[1]), qlim[1].max(qlim[0]));
-        link.color = Some(linklab_kin::scene::PALETTE[r % linklab_kin::scene::PALETTE.len()].to_string());
+        link.color =
+            Some(linklab_kin::scene::PALETTE[r % linklab_kin::scene::PALETTE.len()].to_string());
         links.push(link);
     }
-    if errors.is_empty() { Ok(links) } else { Err(errors.join("\n")) }
+    if errors.is_empty() {
+        Ok(links)
+    } else {
+        Err(errors.join("\n"))
+    }
 }
 
 #[cfg(test)]
@@ -108,7 +146,8 @@ mod tests {
 
     #[test]
     fn plain_rows_in_display_units() {
-        let links = parse_dh_table("0\t90\t0.6718\t0\n0.4318\t0\t0\t0\n", Units::default()).unwrap();
+        let links =
+            parse_dh_table("0\t90\t0.6718\t0\n0.4318\t0\t0\t0\n", Units::default()).unwrap();
         assert_eq!(links.len(), 2);
         assert!((links[0].alpha - std::f64::consts::FRAC_PI_2).abs() < 1e-15);
         assert_eq!(links[0].d, 0.6718);
@@ -117,7 +156,11 @@ mod tests {
 
     #[test]
     fn header_picks_columns_and_joint_types() {
-        let links = parse_dh_table("name,theta,d,a,alpha,type\nbase,0,0.3,0,-90,R\nslide,0,0,0.1,0,P", Units::default()).unwrap();
+        let links = parse_dh_table(
+            "name,theta,d,a,alpha,type\nbase,0,0.3,0,-90,R\nslide,0,0,0.1,0,P",
+            Units::default(),
+        )
+        .unwrap();
         assert_eq!(links[0].name, "base");
         assert_eq!(links[0].d, 0.3);
         assert_eq!(links[1].joint, JointType::Prismatic);

@@ -1,0 +1,271 @@
+//! Inverse kinematics and moves: a target pose, IK that says how it ended, a timed quintic move
+//! to the solution with playback, and plots of q, q̇, q̈ and τ along it.
+
+use std::cell::Cell;
+use std::rc::Rc;
+
+use leptos::prelude::*;
+use linklab_kin::trajectory::JointTrajectory;
+
+use crate::app::{Ctx, Overlay};
+use crate::plan;
+use crate::units::{format_number, Quantity};
+
+/// Samples in a planned move.
+const MOVE_SAMPLES: usize = 121;
+
+/// A planned move: the trajectory and the torques along it.
+#[derive(Clone, PartialEq)]
+struct Planned {
+    traj: JointTrajectory,
+    tau: Vec<Vec<f64>>,
+}
+
+fn plot(title: &'static str, t: &[f64], series: &[Vec<f64>], unit: &str) -> impl IntoView + use<> {
+    const W: f64 = 300.0;
+    const H: f64 = 90.0;
+    let n = series.first().map(Vec::len).unwrap_or(0);
+    let (lo, hi) = series
+        .iter()
+        .flatten()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &v| {
+            (a.min(v), b.max(v))
+        });
+    let (lo, hi) = if hi - lo < 1e-12 {
+        (lo - 1.0, hi + 1.0)
+    } else {
+        (lo, hi)
+    };
+    let t_max = t.last().copied().unwrap_or(1.0).max(1e-9);
+    let lines = (0..n)
+        .map(|j| {
+            let pts = t
+                .iter()
+                .zip(series)
+                .map(|(tk, row)| {
+                    format!(
+                        "{:.1},{:.1}",
+                        tk / t_max * W,
+                        H - (row[j] - lo) / (hi - lo) * H
+                    )
+                })
+                .collect::<Vec<_>>()
+                .join(" ");
+            let color = linklab_kin::scene::PALETTE[j % linklab_kin::scene::PALETTE.len()];
+            view! { <polyline points=pts fill="none" stroke=color stroke-width="1.5" /> }
+        })
+        .collect_view();
+    view! {
+        <figure class="plot">
+            <figcaption>{title} <span class="unit">{format!(" {} … {} {unit}", format_number(lo), format_number(hi))}</span></figcaption>
+            <svg viewBox=format!("0 0 {W} {H}") role="img" aria-label=title preserveAspectRatio="none">{lines}</svg>
+        </figure>
+    }
+}
+
+#[component]
+pub fn Motion() -> impl IntoView {
+    let ctx = expect_context::<Ctx>();
+    let fields: [RwSignal<String>; 6] = std::array::from_fn(|_| RwSignal::new(String::new()));
+    let position_only = RwSignal::new(false);
+    let duration = RwSignal::new("2".to_string());
+    let status = RwSignal::new(String::new());
+    let planned = RwSignal::new(None::<Planned>);
+    let playing = Rc::new(Cell::new(0u32));
+
+    let fill_from_current = move || {
+        let units = ctx.units.get_untracked();
+        ctx.kin.with_untracked(|(r, _, _)| {
+            for k in 0..3 {
+                fields[k].set(units.show(Quantity::Length, r.position_m[k]));
+                fields[k + 3].set(units.show(Quantity::Angle, r.rpy_rad[k]));
+            }
+        });
+    };
+    fill_from_current();
+
+    let read_target = move || -> Result<linklab_kin::Pose, String> {
+        let units = ctx.units.get_untracked();
+        let names = ["x", "y", "z", "roll", "pitch", "yaw"];
+        let mut v = [0.0; 6];
+        for k in 0..6 {
+            let q = if k < 3 {
+                Quantity::Length
+            } else {
+                Quantity::Angle
+            };
+            v[k] = units
+                .parse(q, &fields[k].get_untracked())
+                .map_err(|e| format!("target {}: {e}", names[k]))?;
+        }
+        Ok(plan::target_pose([v[0], v[1], v[2]], [v[3], v[4], v[5]]))
+    };
+
+    // Solve; on success optionally plan the move there. Returns the solution when reached.
+    let solve = move || -> Option<Vec<f64>> {
+        let target = match read_target() {
+            Ok(t) => t,
+            Err(e) => {
+                ctx.error.set(Some(e));
+                return None;
+            }
+        };
+        ctx.error.set(None);
+        let q0 = ctx.store.with_untracked(|s| s.q().to_vec());
+        let r = ctx
+            .store
+            .with_untracked(|s| plan::solve(s.model(), target, position_only.get_untracked(), &q0));
+        let units = ctx.units.get_untracked();
+        status.set(plan::describe(
+            &r,
+            units.symbol(Quantity::Length),
+            units.factor(Quantity::Length),
+        ));
+        ctx.overlay.update(|o| o.target = Some(target));
+        r.status.reached().then_some(r.q)
+    };
+
+    let stop = {
+        let playing = playing.clone();
+        move || playing.set(playing.get() + 1)
+    };
+    let play = {
+        let playing = playing.clone();
+        move |traj: JointTrajectory| {
+            let token = playing.get() + 1;
+            playing.set(token);
+            let start = web_sys::window()
+                .and_then(|w| w.performance())
+                .map(|p| p.now())
+                .unwrap_or(0.0);
+            let playing = playing.clone();
+            fn frame(
+                ctx: Ctx,
+                traj: Rc<JointTrajectory>,
+                start: f64,
+                token: u32,
+                playing: Rc<Cell<u32>>,
+            ) {
+                if playing.get() != token {
+                    return;
+                }
+                let now = web_sys::window()
+                    .and_then(|w| w.performance())
+                    .map(|p| p.now())
+                    .unwrap_or(start);
+                let t = (now - start) / 1000.0;
+                let t_end = traj.t.last().copied().unwrap_or(0.0);
+                let k = traj
+                    .t
+                    .iter()
+                    .position(|&tk| tk >= t)
+                    .unwrap_or(traj.t.len() - 1);
+                ctx.store.update(|s| s.set_joints(&traj.q[k]));
+                if t < t_end {
+                    request_animation_frame(move || frame(ctx, traj, start, token, playing));
+                }
+            }
+            frame(ctx, Rc::new(traj), start, token, playing);
+        }
+    };
+
+    let solve_click = move |_| {
+        if let Some(q) = solve() {
+            ctx.store.update(|s| s.set_joints(&q));
+        }
+    };
+    let move_click = {
+        let play = play.clone();
+        move |_| {
+            let Some(qf) = solve() else { return };
+            let secs: f64 = match duration.get_untracked().trim().parse::<f64>() {
+                Ok(d) if d.is_finite() && d > 0.0 && d <= 600.0 => d,
+                _ => {
+                    ctx.error.set(Some(
+                        "move duration: enter seconds between 0 and 600".into(),
+                    ));
+                    return;
+                }
+            };
+            let (traj, path, tau) = ctx.store.with_untracked(|s| {
+                let (traj, path) = plan::joint_move(s.model(), s.q(), &qf, secs, MOVE_SAMPLES);
+                let tau = traj.torques(s.model());
+                (traj, path, tau)
+            });
+            let waypoints = vec![path[0], path[path.len() - 1]];
+            ctx.overlay.update(|o| {
+                o.path = path;
+                o.waypoints = waypoints;
+            });
+            planned.set(Some(Planned {
+                traj: traj.clone(),
+                tau,
+            }));
+            play(traj);
+        }
+    };
+    let replay = {
+        let play = play.clone();
+        move |_| {
+            if let Some(p) = planned.get_untracked() {
+                play(p.traj);
+            }
+        }
+    };
+    let clear = {
+        let stop = stop.clone();
+        move |_| {
+            stop();
+            planned.set(None);
+            ctx.overlay.set(Overlay::default());
+            status.set(String::new());
+        }
+    };
+
+    let field = move |k: usize, label: &'static str| {
+        let q = if k < 3 {
+            Quantity::Length
+        } else {
+            Quantity::Angle
+        };
+        view! {
+            <label class="field">
+                {label}
+                <input type="text" inputmode="decimal" aria-label=move || format!("Target {label} ({})", ctx.units.get().symbol(q))
+                    prop:value=move || fields[k].get() on:input=move |ev| fields[k].set(event_target_value(&ev)) />
+            </label>
+        }
+    };
+
+    view! {
+        <h2>"Inverse kinematics and moves"</h2>
+        <div class="target-grid">
+            {field(0, "x")} {field(1, "y")} {field(2, "z")}
+            {field(3, "roll")} {field(4, "pitch")} {field(5, "yaw")}
+        </div>
+        <div class="file-actions">
+            <label><input type="checkbox" prop:checked=move || position_only.get()
+                on:change=move |ev| position_only.set(event_target_checked(&ev)) />" position only"</label>
+            <button on:click=move |_| fill_from_current()>"Use current pose"</button>
+            <button on:click=solve_click>"Solve IK"</button>
+            <label>"in " <input type="text" class="short" aria-label="Move duration (s)" prop:value=move || duration.get()
+                on:input=move |ev| duration.set(event_target_value(&ev)) /> " s"</label>
+            <button on:click=move_click>"Move there"</button>
+            <button on:click=replay disabled=move || planned.with(Option::is_none)>"Replay"</button>
+            <button on:click=move |_| stop()>"Stop"</button>
+            <button on:click=clear>"Clear"</button>
+        </div>
+        <p role="status" data-testid="ik-status" class="ik-status">{move || status.get()}</p>
+        {move || planned.get().map(|p| {
+            let t = p.traj.t.clone();
+            view! {
+                <div class="plots">
+                    {plot("Joint position q", &t, &p.traj.q, "rad | m")}
+                    {plot("Velocity q̇", &t, &p.traj.qd, "/s")}
+                    {plot("Acceleration q̈", &t, &p.traj.qdd, "/s²")}
+                    {plot("Torque τ", &t, &p.tau, "N·m | N")}
+                </div>
+            }
+        })}
+    }
+}
