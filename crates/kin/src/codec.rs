@@ -179,11 +179,22 @@ fn read_v1(obj: &Map<String, Value>) -> Result<Robot, ValidationError> {
         links,
         view,
     };
-    if !issues.0.is_empty() {
-        return Err(ValidationError { issues: issues.0 });
+    // Value checks run even when some fields had the wrong type, so every problem shows at
+    // once; a field that failed to read was defaulted and is reported once, by its type error.
+    let mut issues = issues.0;
+    if let Err(e) = validate::check(&robot) {
+        let typed: Vec<String> = issues.iter().map(|i| i.path.clone()).collect();
+        issues.extend(
+            e.issues
+                .into_iter()
+                .filter(|i| !typed.iter().any(|t| i.path.starts_with(t.as_str()))),
+        );
     }
-    validate::check(&robot)?;
-    Ok(robot)
+    if issues.is_empty() {
+        Ok(robot)
+    } else {
+        Err(ValidationError { issues })
+    }
 }
 
 /// Walks JSON values, recording type problems with their paths.

@@ -52,12 +52,12 @@ pub fn sin_cos(x: f64) -> (f64, f64) {
     let k = ki as f64;
     let r = ((x - k * PIO2_1) - k * PIO2_2) - k * PIO2_3;
     let (s, c) = (kernel_sin(r), kernel_cos(r));
-    match ki & 3 {
-        0 => (s, c),
-        1 => (c, -s),
-        2 => (-s, -c),
-        _ => (-c, s),
-    }
+    // Quadrant without branches: swap on odd k, negate sin on k ≡ 2,3 and cos on k ≡ 1,2.
+    let swap = ki & 1 == 1;
+    let (s, c) = if swap { (c, s) } else { (s, c) };
+    let s_neg = ki & 2 == 2;
+    let c_neg = ((ki + 1) & 2) == 2;
+    (if s_neg { -s } else { s }, if c_neg { -c } else { c })
 }
 
 #[cfg(test)]

@@ -79,6 +79,10 @@ fn validation_reports_every_problem_with_its_path() {
     has("links[0].alpha: expected a number");
     has("links[1].alhpa: unknown field");
     has("links[2].joint: expected \"revolute\" or \"prismatic\"");
+    // Value problems are reported alongside the type problems.
+    has("links[0].a: 1000000000 is too large");
+    has("links[1].mass: must not be negative");
+    has("links[2].home: 5 is outside the limits");
 
     // With the type errors fixed, the semantic checks report every value problem at once.
     let text = r#"{"format":"linklab.robot","version":1,"links":[

@@ -91,15 +91,16 @@ pub fn fragment() -> String {
         .unwrap_or_default()
 }
 
-/// This page's address without fragment or query.
+/// This page's address without its fragment (the query, e.g. `?backend=gl`, is kept).
 pub fn page_url() -> String {
     web_sys::window()
         .map(|w| {
             let l = w.location();
             format!(
-                "{}{}",
+                "{}{}{}",
                 l.origin().unwrap_or_default(),
-                l.pathname().unwrap_or_default()
+                l.pathname().unwrap_or_default(),
+                l.search().unwrap_or_default()
             )
         })
         .unwrap_or_default()

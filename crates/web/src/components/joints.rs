@@ -19,14 +19,13 @@ pub fn JointSliders() -> impl IntoView {
                     let q = if l.joint == JointType::Revolute { Quantity::Angle } else { Quantity::Length };
                     let k = units.factor(q);
                     let (lo, hi) = (l.qlim[0] * k, l.qlim[1] * k);
-                    let step = ((hi - lo) / 1000.0).max(1e-6);
                     let value = move || ctx.store.with(|s| s.q().get(i).copied().unwrap_or(0.0) * k);
                     let name = l.name.clone();
                     view! {
                         <div class="slider">
                             <label for=format!("joint-{i}")>{name.clone()}</label>
                             <input id=format!("joint-{i}") type="range" aria-label=name
-                                min=lo max=hi step=step prop:value=value
+                                min=lo max=hi step="any" prop:value=value
                                 on:input=move |ev| {
                                     if let Ok(v) = event_target_value(&ev).parse::<f64>() {
                                         ctx.store.update(|s| s.set_joint(i, v / k));

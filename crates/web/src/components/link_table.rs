@@ -85,7 +85,7 @@ fn link_row(ctx: Ctx, i: usize, l: &Link, units: crate::units::Units) -> impl In
             let used = f.applies(joint);
             view! {
                 <td>
-                    <input class="num" type="text" inputmode="decimal" aria-label=label value=value
+                    <input class="num" type="text" inputmode="decimal" aria-label=label prop:value=value
                         disabled=!used
                         on:focus=move |_| ctx.store.update(|s| s.select(i))
                         on:change=move |ev| {
@@ -101,7 +101,7 @@ fn link_row(ctx: Ctx, i: usize, l: &Link, units: crate::units::Units) -> impl In
         <tr class:selected=selected on:click=move |_| ctx.store.update(|s| s.select(i))>
             <th scope="row">{i + 1}</th>
             <td>
-                <input type="text" aria-label=format!("Link {} name", i + 1) value=name
+                <input type="text" aria-label=format!("Link {} name", i + 1) prop:value=name
                     on:focus=move |_| ctx.store.update(|s| s.select(i))
                     on:change=move |ev| {
                         let text = event_target_value(&ev);
@@ -110,6 +110,7 @@ fn link_row(ctx: Ctx, i: usize, l: &Link, units: crate::units::Units) -> impl In
             </td>
             <td>
                 <select aria-label=format!("Link {} joint type", i + 1)
+                    prop:value=if joint == JointType::Prismatic { "prismatic" } else { "revolute" }
                     on:change=move |ev| {
                         let j = if event_target_value(&ev) == "prismatic" { JointType::Prismatic } else { JointType::Revolute };
                         ctx.act(|s| s.set_joint_type(i, j));

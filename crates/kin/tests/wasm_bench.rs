@@ -1,0 +1,108 @@
+//! The hot paths timed inside headless Chromium (wasm32), printed as medians so the browser
+//! figures sit next to the native criterion ones. Runs with the browser tests; asserts only that
+//! the timings are sane (finite, positive) — the figures are for the issue notes.
+#![cfg(target_family = "wasm")]
+
+use linklab_kin::dynamics::{inertia_matrix, rne, RneTerms, Workspace};
+use linklab_kin::ik::{IkOptions, IkSolver, IkTarget, LevenbergMarquardt};
+use linklab_kin::rng::SplitMix64;
+use linklab_kin::{fk, jacobian, presets, Model, Pose};
+use nalgebra::{DMatrix, Matrix6xX};
+use wasm_bindgen::prelude::*;
+use wasm_bindgen_test::*;
+
+wasm_bindgen_test_configure!(run_in_browser);
+
+#[wasm_bindgen]
+extern "C" {
+    #[wasm_bindgen(js_namespace = performance, js_name = now)]
+    fn now_ms() -> f64;
+    #[wasm_bindgen(js_namespace = console, js_name = log)]
+    fn log(s: &str);
+}
+
+/// Median ns per call over 21 batches of `calls` calls.
+fn median_ns(calls: usize, mut f: impl FnMut(usize)) -> f64 {
+    let mut v: Vec<f64> = (0..21)
+        .map(|b| {
+            let t0 = now_ms();
+            for k in 0..calls {
+                f(b * calls + k);
+            }
+            (now_ms() - t0) * 1e6 / calls as f64
+        })
+        .collect();
+    v.sort_by(f64::total_cmp);
+    v[10]
+}
+
+/// Ignored in the regular run (debug wasm is slow and its timings meaningless); run it with
+/// `cargo test --release --target wasm32-unknown-unknown -p linklab-kin --test wasm_bench -- --include-ignored --nocapture`.
+#[wasm_bindgen_test]
+#[ignore]
+fn wasm_hot_path_medians() {
+    for key in ["ur5", "panda"] {
+        let model = Model::new(presets::robot(key).unwrap()).unwrap();
+        let n = model.dof();
+        let mut rng = SplitMix64::new(3);
+        let pool: Vec<Vec<f64>> = (0..64)
+            .map(|_| {
+                let mut q = vec![0.0; n];
+                rng.config_within_limits(&model, &mut q);
+                q
+            })
+            .collect();
+        let mut frames = vec![Pose::identity(); n + 1];
+        let mut j0 = Matrix6xX::zeros(n);
+        let mut ws = Workspace::new(&model);
+        let mut tau = vec![0.0; n];
+        let mut m = DMatrix::zeros(n, n);
+        let terms = RneTerms::full(&model);
+        let mut sink = 0.0;
+        let fk_ns = median_ns(20_000, |k| {
+            sink += fk::end_effector(&model, &pool[k % 64]).translation.x
+        });
+        let fkj_ns = median_ns(20_000, |k| {
+            sink += jacobian::jacob0(&model, &pool[k % 64], &mut frames, &mut j0)
+                .translation
+                .y
+        });
+        let rne_ns = median_ns(10_000, |k| {
+            rne(
+                &model,
+                &mut ws.rne,
+                &pool[k % 64],
+                &pool[(k + 1) % 64],
+                &pool[(k + 2) % 64],
+                terms,
+                &mut tau,
+            );
+            sink += tau[0];
+        });
+        let crba_ns = median_ns(10_000, |k| {
+            inertia_matrix(&model, &mut ws.crba, &pool[k % 64], &mut m);
+            sink += m[(0, 0)];
+        });
+        let mut solver = LevenbergMarquardt::new(&model);
+        let targets: Vec<Pose> = pool.iter().map(|q| fk::end_effector(&model, q)).collect();
+        let mid = model.q_mid();
+        let ik_ns = median_ns(50, |k| {
+            sink += solver
+                .solve(
+                    &IkTarget::pose(targets[k % 64]),
+                    &mid,
+                    &IkOptions::default(),
+                )
+                .pos_err_m
+        });
+        let line = format!(
+            "wasm bench {key}: fk {fk_ns:.0} ns, fk+jacobian {fkj_ns:.0} ns, rne {rne_ns:.0} ns, inertia {crba_ns:.0} ns, ik {:.1} µs (medians)",
+            ik_ns / 1000.0
+        );
+        log(&line);
+        assert!(sink.is_finite());
+        for v in [fk_ns, fkj_ns, rne_ns, crba_ns, ik_ns] {
+            assert!(v.is_finite() && v > 0.0, "{line}");
+        }
+    }
+}

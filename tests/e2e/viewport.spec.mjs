@@ -1,0 +1,173 @@
+// End-to-end: the 3D viewport on both backends. It reports its backend, orbiting changes the
+// picture, the main-thread time per frame while orbiting the 7-DOF preset, and the time from
+// navigation start to the first drawn frame (print-only target: 550 ms).
+
+import { describe, test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { mkdirSync, writeFileSync } from 'node:fs';
+import { dirname, join } from 'node:path';
+import { fileURLToPath } from 'node:url';
+import pngjs from 'pngjs';
+import { launch, appUrl, modeConfig, watchErrors } from './browser.mjs';
+import { WAIT_MS, median, metric, frames, waitFramesAbove } from './helpers.mjs';
+
+const { PNG } = pngjs;
+const HERE = dirname(fileURLToPath(import.meta.url));
+const RESULTS = join(HERE, 'test-results');
+
+const FRAME_MS_TARGET = 8;
+const ORBIT_MOVES = 60;
+const FIRST_FRAME_RUNS = 5;
+const FIRST_FRAME_TARGET_MS = 550; // print-only
+
+/** Share of pixels whose colour differs by more than `tolerance` (sum of |ΔRGB|). */
+export function diffFraction(a, b, tolerance = 24) {
+  assert.equal(a.width, b.width, 'screenshots of different widths');
+  assert.equal(a.height, b.height, 'screenshots of different heights');
+  let differ = 0;
+  for (let i = 0; i < a.data.length; i += 4) {
+    const d = Math.abs(a.data[i] - b.data[i]) + Math.abs(a.data[i + 1] - b.data[i + 1]) + Math.abs(a.data[i + 2] - b.data[i + 2]);
+    if (d > tolerance) differ++;
+  }
+  return differ / (a.width * a.height);
+}
+
+async function waitDrawn(page) {
+  await page.waitForFunction(
+    () => Number(document.querySelector('[data-testid=viewport]')?.getAttribute('data-frames')) >= 1,
+    null,
+    { timeout: WAIT_MS },
+  );
+}
+
+/** Waits until no frame has been drawn for `quietMs` (the view redraws only on change). */
+async function waitIdle(page, quietMs = 300) {
+  let n = await frames(page);
+  for (let i = 0; i < 50; i++) {
+    await page.waitForTimeout(quietMs);
+    const m = await frames(page);
+    if (m === n) return;
+    n = m;
+  }
+}
+
+for (const mode of ['webgpu', 'webgl2']) {
+  const backend = modeConfig(mode).backend;
+
+  describe(`viewport on ${backend}`, { timeout: 10 * WAIT_MS }, () => {
+    let browser;
+    let page;
+    let errors;
+    let canvas;
+
+    before(async () => {
+      browser = await launch(mode);
+      page = await browser.newPage({ viewport: { width: 1280, height: 800 } });
+      errors = watchErrors(page);
+      await page.goto(appUrl(mode), { waitUntil: 'load', timeout: WAIT_MS });
+      canvas = page.getByTestId('viewport');
+      await canvas.waitFor({ state: 'visible', timeout: WAIT_MS });
+      await waitDrawn(page);
+    });
+
+    after(async () => {
+      await browser?.close();
+    });
+
+    test(`reports data-backend=${backend}`, async () => {
+      assert.equal(await canvas.getAttribute('data-backend'), backend);
+      assert.equal(await canvas.getAttribute('data-error'), null, 'no draw error');
+    });
+
+    test('orbiting (drag 200 px) changes the picture', async (t) => {
+      await waitIdle(page);
+      const before = PNG.sync.read(await canvas.screenshot({ timeout: WAIT_MS }));
+      const box = await canvas.boundingBox();
+      const [cx, cy] = [box.x + box.width / 2, box.y + box.height / 2];
+      const n = await frames(page);
+      await page.mouse.move(cx - 100, cy);
+      await page.mouse.down();
+      await page.mouse.move(cx + 100, cy, { steps: 10 });
+      await page.mouse.up();
+      await waitFramesAbove(page, n, 10_000);
+      await waitIdle(page);
+      const shot = await canvas.screenshot({ timeout: WAIT_MS });
+      const afterPng = PNG.sync.read(shot);
+      mkdirSync(RESULTS, { recursive: true });
+      writeFileSync(join(RESULTS, `orbit-${mode}.png`), shot);
+      const fraction = diffFraction(before, afterPng);
+      t.diagnostic(`${backend}: ${(100 * fraction).toFixed(2)} % of pixels changed after orbiting`);
+      assert.ok(fraction >= 0.01, `orbiting changed only ${(100 * fraction).toFixed(3)} % of the pixels`);
+    });
+
+    test(`frame time while orbiting the 7-DOF preset (median ≤ ${FRAME_MS_TARGET} ms)`, async (t) => {
+      const n0 = await frames(page);
+      await page.locator('select[aria-label=Preset]').selectOption('redundant7');
+      await page.getByRole('slider', { name: 'L7', exact: true }).waitFor({ state: 'attached', timeout: 10_000 });
+      await waitFramesAbove(page, n0, 10_000);
+      await waitIdle(page);
+      const box = await canvas.boundingBox();
+      let [x, y] = [box.x + box.width / 2 - 90, box.y + box.height / 2];
+      await page.mouse.move(x, y);
+      await page.mouse.down();
+      const ms = [];
+      try {
+        for (let i = 0; i < ORBIT_MOVES; i++) {
+          const n = await frames(page);
+          x += 3;
+          y += i % 2 ? 1 : -1;
+          await page.mouse.move(x, y);
+          await waitFramesAbove(page, n, 10_000);
+          ms.push(Number(await canvas.getAttribute('data-frame-ms')));
+        }
+      } finally {
+        await page.mouse.up();
+      }
+      assert.ok(ms.every(Number.isFinite), `data-frame-ms values: ${ms}`);
+      const med = median(ms);
+      const sorted = [...ms].sort((a, b) => a - b);
+      const p90 = sorted[Math.floor(0.9 * (sorted.length - 1))];
+      metric(`orbit_frame_ms_${backend}`, { preset: 'redundant7', frames: ms.length, median: med, p90, max: sorted.at(-1) });
+      t.diagnostic(`${backend}: frame ms median ${med.toFixed(3)}, p90 ${p90.toFixed(3)}, max ${sorted.at(-1).toFixed(3)}`);
+      assert.ok(med <= FRAME_MS_TARGET, `median main-thread frame time ${med.toFixed(3)} ms > ${FRAME_MS_TARGET} ms on ${backend}`);
+    });
+
+    test('raised no page error', () => {
+      assert.deepEqual(errors.pageErrors, []);
+    });
+  });
+
+  describe(`time to first frame on ${backend}`, { timeout: (FIRST_FRAME_RUNS + 2) * WAIT_MS }, () => {
+    test(`navigation start → first drawn frame, median of ${FIRST_FRAME_RUNS} fresh browsers`, async (t) => {
+      const runs = [];
+      const parts = [];
+      for (let i = 0; i < FIRST_FRAME_RUNS; i++) {
+        const b = await launch(mode);
+        try {
+          const p = await b.newPage({ viewport: { width: 1280, height: 800 } });
+          await p.goto(appUrl(mode), { waitUntil: 'load', timeout: WAIT_MS });
+          await waitDrawn(p);
+          const m = await p.evaluate(() => ({
+            first: performance.getEntriesByName('linklab-first-frame')[0]?.startTime ?? null,
+            dcl: performance.getEntriesByType('navigation')[0]?.domContentLoadedEventEnd ?? null,
+            wasm: performance.getEntriesByType('resource').find((r) => r.name.endsWith('.wasm'))?.responseEnd ?? null,
+          }));
+          assert.ok(Number.isFinite(m.first), 'the app marks linklab-first-frame');
+          runs.push(m.first);
+          parts.push(`${m.first.toFixed(0)} (wasm fetched ${m.wasm?.toFixed(0)}, DOMContentLoaded ${m.dcl?.toFixed(0)})`);
+        } finally {
+          await b.close();
+        }
+      }
+      const med = median(runs);
+      metric(`first_frame_ms_${backend}`, {
+        median: med,
+        runs: runs.map((r) => r.toFixed(1)).join(','),
+        target: FIRST_FRAME_TARGET_MS,
+        met: med <= FIRST_FRAME_TARGET_MS,
+      });
+      t.diagnostic(`${backend}: first frame at ${parts.join('; ')} ms (median ${med.toFixed(1)} ms; target ${FIRST_FRAME_TARGET_MS} ms, print-only)`);
+      assert.ok(med < 5000, `median time to first frame ${med.toFixed(1)} ms`);
+    });
+  });
+}
