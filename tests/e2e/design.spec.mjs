@@ -100,10 +100,11 @@ describe('designing an arm by hand', { timeout: 6 * WAIT_MS }, () => {
     const names = (await readTable(page)).map((r) => r.name);
     assert.deepEqual(names, ['L1', 'L2', 'L3']);
     const kept = await setSlider(page, 'L1', 30);
-    // The slider snaps to its step ((max - min) / 1000); it must land within one step of 30.
-    const step = Number(await slider(page, names[0]).getAttribute('step'));
-    t.diagnostic(`L1 slider asked 30°, holds ${kept}° (step ${step}°)`);
-    assert.ok(Math.abs(kept - 30) <= step + 1e-9, `slider holds ${kept}°, not within a step (${step}) of 30°`);
+    // The slider has step="any": it keeps exactly the value set (in degrees, as shown).
+    const stepAttr = await slider(page, names[0]).getAttribute('step');
+    t.diagnostic(`L1 slider asked 30°, holds ${kept}° (step ${stepAttr})`);
+    assert.equal(stepAttr, 'any', 'joint sliders take any value within the limits');
+    assert.ok(Math.abs(kept - 30) <= 1e-9, `slider holds ${kept}°, not 30°`);
     thetaDeg = [kept, 0, 0];
     for (let i = 1; i < names.length; i++) thetaDeg[i] = Number(await slider(page, names[i]).inputValue());
     const ee = await readEe(page);

@@ -7,6 +7,7 @@ use linklab_kin::{share, Convention};
 use crate::browser::{self, LocalStorage};
 use crate::components::library::{install_drop_target, Library};
 use crate::components::motion::Motion;
+use crate::components::properties::LinkProperties;
 use crate::components::{
     joints::JointSliders, link_table::LinkTable, matrices::Matrices, viewport::Viewport,
 };
@@ -220,6 +221,7 @@ pub fn App() -> impl IntoView {
         <main class="layout">
             <section class="panel table-panel">
                 <LinkTable />
+                <LinkProperties />
             </section>
             <section class="panel view-panel">
                 <Viewport />

@@ -6,4 +6,5 @@ pub mod library;
 pub mod link_table;
 pub mod matrices;
 pub mod motion;
+pub mod properties;
 pub mod viewport;

@@ -255,7 +255,7 @@ pub fn Motion() -> impl IntoView {
             <button on:click=move |_| stop()>"Stop"</button>
             <button on:click=clear>"Clear"</button>
         </div>
-        <p role="status" data-testid="ik-status" class="ik-status">{move || status.get()}</p>
+        <p aria-live="polite" data-testid="ik-status" class="ik-status">{move || status.get()}</p>
         {move || planned.get().map(|p| {
             let t = p.traj.t.clone();
             view! {

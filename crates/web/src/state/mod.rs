@@ -6,9 +6,11 @@
 
 mod actions;
 mod paste;
+mod props;
 
 pub use actions::Field;
 pub use paste::parse_dh_table;
+pub use props::Prop;
 
 use linklab_kin::{Model, Robot, ValidationError};
 

@@ -1,0 +1,197 @@
+//! Link properties beyond the DH table: dynamics (mass, centre of mass, inertia, motor, friction)
+//! and display (colour, radius), edited for the selected link.
+
+use linklab_kin::model::Link;
+
+use super::Store;
+use crate::units::{Quantity, Units};
+
+/// An editable link property.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Prop {
+    Mass,
+    Com(usize),
+    /// Inertia entry (row, col); off-diagonal edits keep the matrix symmetric.
+    Inertia(usize, usize),
+    MotorInertia,
+    GearRatio,
+    Viscous,
+    CoulombPlus,
+    CoulombMinus,
+    Radius,
+}
+
+impl Prop {
+    /// Every property, in panel order.
+    pub const ALL: [Prop; 16] = [
+        Prop::Mass,
+        Prop::Com(0),
+        Prop::Com(1),
+        Prop::Com(2),
+        Prop::Inertia(0, 0),
+        Prop::Inertia(1, 1),
+        Prop::Inertia(2, 2),
+        Prop::Inertia(0, 1),
+        Prop::Inertia(0, 2),
+        Prop::Inertia(1, 2),
+        Prop::MotorInertia,
+        Prop::GearRatio,
+        Prop::Viscous,
+        Prop::CoulombPlus,
+        Prop::CoulombMinus,
+        Prop::Radius,
+    ];
+
+    pub fn label(self) -> String {
+        const AXES: [&str; 3] = ["x", "y", "z"];
+        match self {
+            Prop::Mass => "mass".into(),
+            Prop::Com(k) => format!("COM {}", AXES[k]),
+            Prop::Inertia(r, c) => format!("I{}{}", AXES[r], AXES[c]),
+            Prop::MotorInertia => "motor inertia Jm".into(),
+            Prop::GearRatio => "gear ratio G".into(),
+            Prop::Viscous => "viscous friction B".into(),
+            Prop::CoulombPlus => "Coulomb Tc+".into(),
+            Prop::CoulombMinus => "Coulomb Tc−".into(),
+            Prop::Radius => "display radius".into(),
+        }
+    }
+
+    pub fn quantity(self) -> Quantity {
+        match self {
+            Prop::Com(_) | Prop::Radius => Quantity::Length,
+            _ => Quantity::Plain,
+        }
+    }
+
+    /// The SI unit shown for plain quantities.
+    pub fn si_unit(self) -> &'static str {
+        match self {
+            Prop::Mass => "kg",
+            Prop::Inertia(..) | Prop::MotorInertia => "kg·m²",
+            Prop::GearRatio => "",
+            Prop::Viscous => "N·m·s/rad",
+            Prop::CoulombPlus | Prop::CoulombMinus => "N·m",
+            Prop::Com(_) | Prop::Radius => "m",
+        }
+    }
+
+    pub fn key(self) -> String {
+        match self {
+            Prop::Mass => "mass".into(),
+            Prop::Com(k) => format!("com[{k}]"),
+            Prop::Inertia(r, c) => format!("inertia[{r}][{c}]"),
+            Prop::MotorInertia => "motor_inertia".into(),
+            Prop::GearRatio => "gear_ratio".into(),
+            Prop::Viscous => "viscous".into(),
+            Prop::CoulombPlus => "coulomb[0]".into(),
+            Prop::CoulombMinus => "coulomb[1]".into(),
+            Prop::Radius => "radius".into(),
+        }
+    }
+
+    /// The value (SI); the radius reads 0 when automatic.
+    pub fn get(self, l: &Link) -> f64 {
+        match self {
+            Prop::Mass => l.mass,
+            Prop::Com(k) => l.com[k],
+            Prop::Inertia(r, c) => l.inertia[r][c],
+            Prop::MotorInertia => l.motor_inertia,
+            Prop::GearRatio => l.gear_ratio,
+            Prop::Viscous => l.viscous,
+            Prop::CoulombPlus => l.coulomb[0],
+            Prop::CoulombMinus => l.coulomb[1],
+            Prop::Radius => l.radius.unwrap_or(0.0),
+        }
+    }
+
+    fn set(self, l: &mut Link, v: f64) {
+        match self {
+            Prop::Mass => l.mass = v,
+            Prop::Com(k) => l.com[k] = v,
+            Prop::Inertia(r, c) => {
+                l.inertia[r][c] = v;
+                l.inertia[c][r] = v;
+            }
+            Prop::MotorInertia => l.motor_inertia = v,
+            Prop::GearRatio => l.gear_ratio = v,
+            Prop::Viscous => l.viscous = v,
+            Prop::CoulombPlus => l.coulomb[0] = v,
+            Prop::CoulombMinus => l.coulomb[1] = v,
+            // 0 (or empty) means "size it from the arm".
+            Prop::Radius => l.radius = (v > 0.0).then_some(v),
+        }
+    }
+}
+
+impl Store {
+    /// Sets a link property from typed text in display units; an empty radius means automatic.
+    pub fn set_property(
+        &mut self,
+        link: usize,
+        prop: Prop,
+        text: &str,
+        units: Units,
+    ) -> Result<(), String> {
+        if link >= self.robot().links.len() {
+            return Err(format!("there is no link {}", link + 1));
+        }
+        let v = if prop == Prop::Radius && text.trim().is_empty() {
+            0.0
+        } else {
+            units
+                .parse(prop.quantity(), text)
+                .map_err(|m| format!("links[{link}].{}: {m}", prop.key()))?
+        };
+        self.edit(None, |r| prop.set(&mut r.links[link], v))
+            .map_err(|e| e.to_string())
+    }
+
+    /// Sets a link's display colour (`#rrggbb`).
+    pub fn set_color(&mut self, link: usize, color: &str) -> Result<(), String> {
+        if link >= self.robot().links.len() {
+            return Err(format!("there is no link {}", link + 1));
+        }
+        self.edit(None, |r| r.links[link].color = Some(color.to_string()))
+            .map_err(|e| e.to_string())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use linklab_kin::presets;
+
+    #[test]
+    fn dynamics_edits_are_validated_and_keep_inertia_symmetric() {
+        let mut s = Store::new(presets::robot("puma560").unwrap()).unwrap();
+        let u = Units::default();
+        s.set_property(1, Prop::Mass, "20", u).unwrap();
+        assert_eq!(s.robot().links[1].mass, 20.0);
+        s.set_property(1, Prop::Inertia(0, 1), "0.01", u).unwrap();
+        assert_eq!(s.robot().links[1].inertia[1][0], 0.01);
+        let e = s.set_property(1, Prop::Mass, "-1", u).unwrap_err();
+        assert!(e.contains("links[1].mass"), "{e}");
+        assert_eq!(s.robot().links[1].mass, 20.0);
+        let e = s.set_property(1, Prop::Inertia(0, 0), "-5", u).unwrap_err();
+        assert!(e.contains("positive semi-definite"), "{e}");
+        s.set_property(
+            2,
+            Prop::Com(0),
+            "100",
+            Units {
+                degrees: true,
+                millimetres: true,
+            },
+        )
+        .unwrap();
+        assert_eq!(s.robot().links[2].com[0], 0.1);
+        s.set_property(2, Prop::Radius, "", u).unwrap();
+        assert_eq!(s.robot().links[2].radius, None);
+        s.set_color(0, "#123456").unwrap();
+        assert!(s
+            .set_color(0, "blue")
+            .unwrap_err()
+            .contains("links[0].color"));
+    }
+}
