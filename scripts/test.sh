@@ -150,7 +150,7 @@ else
 
   banner "e2e: node --test $E2E_DIR/*.spec.mjs"
   specs=("$E2E_DIR"/*.spec.mjs)
-  node --test --test-reporter=spec --test-reporter-destination=stdout "${specs[@]}" 2>&1 | tee "$LOG_DIR/e2e.log"
+  node --test --test-concurrency=1 --test-reporter=spec --test-reporter-destination=stdout "${specs[@]}" 2>&1 | tee "$LOG_DIR/e2e.log"
   PASSED[e2e]="$(sed -n 's/^[^a-z]* pass \([0-9][0-9]*\)$/\1/p' "$LOG_DIR/e2e.log" | tail -n1)"
   PASSED[e2e]="${PASSED[e2e]:-0}"
   STATUS[e2e]="ok"
