@@ -208,8 +208,6 @@ pub struct Model {
     links: Vec<LinkConst>,
     t_world_base: Pose,
     t_flange_tool: Pose,
-    has_base: bool,
-    has_tool: bool,
     gravity: Vector3<f64>,
 }
 
@@ -251,8 +249,6 @@ impl Model {
             .map(pose_from_rows)
             .unwrap_or_else(Pose::identity);
         Ok(Model {
-            has_base: robot.base.is_some(),
-            has_tool: robot.tool.is_some(),
             gravity: Vector3::from(robot.gravity),
             robot,
             links,
@@ -280,12 +276,6 @@ impl Model {
     /// Last link frame → tool transform.
     pub fn t_flange_tool(&self) -> &Pose {
         &self.t_flange_tool
-    }
-    pub fn has_base(&self) -> bool {
-        self.has_base
-    }
-    pub fn has_tool(&self) -> bool {
-        self.has_tool
     }
     /// Gravitational acceleration, world frame (m/s²).
     pub fn gravity(&self) -> Vector3<f64> {

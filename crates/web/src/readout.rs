@@ -61,11 +61,6 @@ pub fn compute(store: &Store) -> (Readout, Vec<Pose>, Pose) {
     (readout, frames, t_tool)
 }
 
-/// The tool pose alone (for hot paths that need no matrices).
-pub fn tool_pose(store: &Store) -> Pose {
-    fk::end_effector(store.model(), store.q())
-}
-
 /// A matrix as tab-separated text rows (for "Copy").
 pub fn matrix_text<R: AsRef<[f64]>>(rows: &[R]) -> String {
     rows.iter()
@@ -92,7 +87,7 @@ mod tests {
         assert_eq!(frames.len(), 7);
         assert_eq!(r0.jacob0.len(), 6);
         assert_eq!(r0.jacob0[0].len(), 6);
-        let t = tool_pose(&store);
+        let t = fk::end_effector(store.model(), store.q());
         assert_eq!(
             r0.position_m,
             [t.translation.x, t.translation.y, t.translation.z]
