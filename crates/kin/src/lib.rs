@@ -8,6 +8,9 @@
 //! d = q + offset, gravity is the acceleration vector in the world frame, Jacobian rows are
 //! `[vx vy vz wx wy wz]`.
 
+// `!(x < limit)` is written on purpose throughout: it is true for NaN, which must fail checks.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
+
 pub mod codec;
 pub mod dh;
 pub mod dynamics;

@@ -237,7 +237,7 @@ fn parse_number(tok: &str, place: &str) -> Result<f64, Bad> {
     let v = if let Some(rest) = tok.strip_prefix('p') {
         let (k, n) = rest.split_once('/').unwrap_or((rest, "1"));
         let (k, n): (i32, i32) = (k.parse().map_err(|_| bad())?, n.parse().map_err(|_| bad())?);
-        if n < 1 || n > 12 || k.abs() > 48 {
+        if !(1..=12).contains(&n) || k.abs() > 48 {
             return Err(bad());
         }
         pi_fraction(k, n)

@@ -1,6 +1,8 @@
 //! `sin` and `cos` of one angle together, about twice as fast as two libm calls: Cody–Waite
 //! reduction to [−π/4, π/4] and the fdlibm minimax kernels (≤ 1 ulp there). Used once per joint
 //! in every DH transform, the hottest line of FK, Jacobians, RNE and IK.
+// fdlibm's published constants carry more digits than an f64 holds; kept verbatim.
+#![allow(clippy::excessive_precision)]
 
 /// π/2 split so that `k · PIO2_1` is exact for |k| < 2²⁰ (fdlibm's constants).
 const PIO2_1: f64 = 1.570_796_326_734_125_614_17e0;

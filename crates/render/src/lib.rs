@@ -11,6 +11,9 @@
 //! Scene colours are sRGB (`#rrggbb` / 255); lighting runs in linear RGB and the output is
 //! encoded for the target, whether its format is sRGB or not.
 
+// `!(x > 0)` is deliberate: it also rejects NaN.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
+
 pub mod camera;
 mod gpu;
 mod mesh;

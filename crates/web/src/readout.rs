@@ -2,7 +2,7 @@
 
 use linklab_kin::jacobian::{self, Axes};
 use linklab_kin::model::pose_to_rows;
-use linklab_kin::{dh, fk, Pose};
+use linklab_kin::{dh, Pose};
 use nalgebra::Matrix6xX;
 
 use crate::state::Store;
@@ -78,7 +78,7 @@ pub fn matrix_text<R: AsRef<[f64]>>(rows: &[R]) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use linklab_kin::presets;
+    use linklab_kin::{fk, presets};
 
     #[test]
     fn readout_matches_fk_and_updates_with_the_joints() {
