@@ -32,9 +32,9 @@ fn chain(n: usize) -> Model {
                 JointType::Revolute,
                 0.05,
                 if i % 2 == 0 {
-                    1.5707963267948966
+                    std::f64::consts::FRAC_PI_2
                 } else {
-                    -1.5707963267948966
+                    -std::f64::consts::FRAC_PI_2
                 },
                 0.02,
                 0.0,
