@@ -1,6 +1,7 @@
 //! `linklab bench`: times the library in-process on a seeded pool of configurations.
 
 use std::hint::black_box;
+use std::io::Write;
 use std::time::Instant;
 
 use linklab_kin::dynamics::{inertia_matrix, rne, RneTerms, Workspace};
@@ -62,10 +63,16 @@ pub fn run(model: &Model, json: bool) {
     let terms = RneTerms::full(model);
     let name = &model.robot().name;
     let report = |op: &str, (median, min): (f64, f64), extra: String| {
-        if json {
-            println!("{{\"robot\":{},\"op\":\"{op}\",\"ns_median\":{median:.1},\"ns_min\":{min:.1}{extra}}}", serde_json::to_string(name).unwrap_or_default());
+        let line = if json {
+            let robot = serde_json::to_string(name).unwrap_or_default();
+            format!("{{\"robot\":{robot},\"op\":\"{op}\",\"ns_median\":{median:.1},\"ns_min\":{min:.1}{extra}}}")
         } else {
-            println!("{name:<24} {op:<12} median {median:>10.1} ns   min {min:>10.1} ns{extra}");
+            format!("{name:<24} {op:<12} median {median:>10.1} ns   min {min:>10.1} ns{extra}")
+        };
+        // A closed pipe (`| head`) just ends the report.
+        let mut out = std::io::stdout().lock();
+        if writeln!(out, "{line}").and_then(|_| out.flush()).is_err() {
+            std::process::exit(0);
         }
     };
     report(

@@ -37,12 +37,20 @@ pub fn joint_theta_d(link: &LinkConst, q: f64) -> (f64, f64) {
     }
 }
 
-/// `t ← t · A_i(q)` in place, using the DH structure (24 multiplies for the rotation instead of
-/// a general 3×3 product, and no intermediate matrix). The hot loop of FK and IK.
+/// Joints per block in [`for_each_accumulated`]: their sines and cosines are computed together,
+/// ahead of the dependent chain of frame products, so the CPU overlaps them.
+const TRIG_BLOCK: usize = 8;
+
+/// `t ← t · A_i` in place for joint `i` with `(sin θ, cos θ)` and `d` given, using the DH
+/// structure (24 multiplies for the rotation, no intermediate matrix).
 #[inline(always)]
-pub fn accumulate(convention: Convention, link: &LinkConst, q: f64, t: &mut Pose) {
-    let (theta, d) = joint_theta_d(link, q);
-    let (st, ct) = crate::trig::sin_cos(theta);
+fn accumulate_trig(
+    convention: Convention,
+    link: &LinkConst,
+    (st, ct): (f64, f64),
+    d: f64,
+    t: &mut Pose,
+) {
     let (sa, ca) = (link.sin_alpha, link.cos_alpha);
     let m = t.rotation.matrix_mut_unchecked();
     let c0 = m.column(0).into_owned();
@@ -67,6 +75,33 @@ pub fn accumulate(convention: Convention, link: &LinkConst, q: f64, t: &mut Pose
             m.set_column(0, &(c0 * ct + w * st));
             m.set_column(1, &(w * ct - c0 * st));
             m.set_column(2, &z);
+        }
+    }
+}
+
+/// Walks the chain from `t` (the world → base pose): after joint `i`'s transform is applied,
+/// calls `visit(i, &t)`. The hot loop of FK, Jacobians and IK; allocation-free.
+#[inline(always)]
+pub fn for_each_accumulated(
+    model: &crate::Model,
+    q: &[f64],
+    t: &mut Pose,
+    mut visit: impl FnMut(usize, &Pose),
+) {
+    let conv = model.convention();
+    let links = model.links();
+    let mut trig = [(0.0, 0.0); TRIG_BLOCK];
+    let mut dist = [0.0; TRIG_BLOCK];
+    for start in (0..links.len()).step_by(TRIG_BLOCK) {
+        let end = (start + TRIG_BLOCK).min(links.len());
+        for k in start..end {
+            let (theta, d) = joint_theta_d(&links[k], q[k]);
+            trig[k - start] = crate::trig::sin_cos(theta);
+            dist[k - start] = d;
+        }
+        for k in start..end {
+            accumulate_trig(conv, &links[k], trig[k - start], dist[k - start], t);
+            visit(k, t);
         }
     }
 }

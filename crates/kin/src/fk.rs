@@ -1,6 +1,6 @@
 //! Forward kinematics: every link frame and the end-effector (tool) pose.
 
-use crate::dh::accumulate;
+use crate::dh::for_each_accumulated;
 use crate::model::Model;
 use crate::Pose;
 
@@ -15,24 +15,17 @@ pub fn link_frames(model: &Model, q: &[f64], t_world_frames: &mut [Pose]) -> Pos
         model.dof() + 1,
         "frame buffer must hold n+1 frames"
     );
-    let conv = model.convention();
     let mut t = *model.t_world_base();
     t_world_frames[0] = t;
-    for (i, (link, &qi)) in model.links().iter().zip(q).enumerate() {
-        accumulate(conv, link, qi, &mut t);
-        t_world_frames[i + 1] = t;
-    }
+    for_each_accumulated(model, q, &mut t, |i, t| t_world_frames[i + 1] = *t);
     t * model.t_flange_tool()
 }
 
 /// The tool pose in the world frame, `base · A1(q1) ⋯ An(qn) · tool`.
 pub fn end_effector(model: &Model, q: &[f64]) -> Pose {
     assert_eq!(q.len(), model.dof(), "q has the wrong length");
-    let conv = model.convention();
     let mut t = *model.t_world_base();
-    for (link, &qi) in model.links().iter().zip(q) {
-        accumulate(conv, link, qi, &mut t);
-    }
+    for_each_accumulated(model, q, &mut t, |_, _| {});
     t * model.t_flange_tool()
 }
 
