@@ -9,7 +9,17 @@ use crate::Pose;
 #[inline(always)]
 pub fn link_transform(convention: Convention, link: &LinkConst, q: f64) -> Pose {
     let (theta, d) = joint_theta_d(link, q);
-    let (st, ct) = crate::trig::sin_cos(theta);
+    link_transform_trig(convention, link, crate::trig::sin_cos(theta), d)
+}
+
+/// `A_i` from `(sin θ, cos θ)` and `d` (m) already computed.
+#[inline(always)]
+pub fn link_transform_trig(
+    convention: Convention,
+    link: &LinkConst,
+    (st, ct): (f64, f64),
+    d: f64,
+) -> Pose {
     let (sa, ca) = (link.sin_alpha, link.cos_alpha);
     let a = link.a;
     let (r, p) = match convention {

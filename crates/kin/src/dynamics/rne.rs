@@ -4,7 +4,7 @@
 use nalgebra::{Matrix3, Vector3};
 
 use super::{friction_one, RneTerms};
-use crate::dh::link_transform;
+use crate::dh::{joint_theta_d, link_transform_trig};
 use crate::model::{Convention, Model};
 
 /// Per-link buffers for [`rne`], allocated once per model.
@@ -17,6 +17,8 @@ pub struct RneScratch {
     /// Net force (N) and moment about the COM (N·m) on each link, in its frame.
     force: Vec<Vector3<f64>>,
     moment: Vec<Vector3<f64>>,
+    /// Per joint (sin θ, cos θ) and d, computed in one pass before the recursion.
+    trig: Vec<((f64, f64), f64)>,
 }
 
 impl RneScratch {
@@ -27,6 +29,7 @@ impl RneScratch {
             p: vec![Vector3::zeros(); n],
             force: vec![Vector3::zeros(); n],
             moment: vec![Vector3::zeros(); n],
+            trig: vec![((0.0, 1.0), 0.0); n],
         }
     }
 }
@@ -57,10 +60,16 @@ pub fn rne(
     let mut w = Vector3::zeros();
     let mut wd = Vector3::zeros();
     let mut vd: Vector3<f64> = r_world_base.transpose() * (-terms.gravity);
+    // All the trigonometry first: independent of the recursion, so it overlaps well.
+    for ((link, &qi), slot) in links.iter().zip(q).zip(s.trig.iter_mut()) {
+        let (theta, d) = joint_theta_d(link, qi);
+        *slot = (crate::trig::sin_cos(theta), d);
+    }
 
     for i in 0..n {
         let link = &links[i];
-        let a = link_transform(conv, link, q[i]);
+        let (sc, d) = s.trig[i];
+        let a = link_transform_trig(conv, link, sc, d);
         let r = *a.rotation.matrix();
         let rt = r.transpose();
         let p_prev_i = a.translation.vector; // origin i in frame i−1
