@@ -21,8 +21,12 @@ extern "C" {
     fn log(s: &str);
 }
 
-/// Median ns per call over 21 batches of `calls` calls.
+/// Median ns per call over 21 batches of `calls` calls, after warm-up batches that let the
+/// engine tier the code up to its optimising compiler.
 fn median_ns(calls: usize, mut f: impl FnMut(usize)) -> f64 {
+    for k in 0..5 * calls {
+        f(k);
+    }
     let mut v: Vec<f64> = (0..21)
         .map(|b| {
             let t0 = now_ms();
@@ -41,7 +45,8 @@ fn median_ns(calls: usize, mut f: impl FnMut(usize)) -> f64 {
 #[wasm_bindgen_test]
 #[ignore]
 fn wasm_hot_path_medians() {
-    for key in ["ur5", "panda"] {
+    // The first round only warms the engine up; the second is reported.
+    for key in ["ur5", "panda", "ur5", "panda"] {
         let model = Model::new(presets::robot(key).unwrap()).unwrap();
         let n = model.dof();
         let mut rng = SplitMix64::new(3);
