@@ -1,0 +1,168 @@
+//! The `linklab` command end to end: JSON lines in and out, a bad line answered with an error
+//! while the rest go on, a bad robot file refused with every message, share round trip, bench.
+
+use std::io::Write;
+use std::process::{Command, Output, Stdio};
+
+use serde_json::Value;
+
+fn linklab(args: &[&str], stdin: &str) -> Output {
+    let mut child = Command::new(env!("CARGO_BIN_EXE_linklab"))
+        .args(args)
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("linklab runs");
+    child
+        .stdin
+        .take()
+        .unwrap()
+        .write_all(stdin.as_bytes())
+        .unwrap();
+    child.wait_with_output().unwrap()
+}
+
+fn lines(out: &Output) -> Vec<Value> {
+    String::from_utf8_lossy(&out.stdout)
+        .lines()
+        .map(|l| serde_json::from_str(l).expect("each line is JSON"))
+        .collect()
+}
+
+#[test]
+fn fk_lines_in_order_and_a_bad_line_does_not_stop_the_rest() {
+    let out = linklab(
+        &["fk", "--robot", "preset:planar3"],
+        "{\"q\":[0,0,0]}\nnot json\n{\"q\":[1]}\n{\"q\":[1.5707963267948966,0,0]}\n",
+    );
+    assert!(out.status.success());
+    let l = lines(&out);
+    assert_eq!(l.len(), 4);
+    assert!(
+        (l[0]["T"][0][3].as_f64().unwrap() - 3.0).abs() < 1e-12,
+        "planar 3R reach is 3 m: {}",
+        l[0]
+    );
+    assert_eq!(l[0]["frames"].as_array().unwrap().len(), 4);
+    assert!(l[1]["error"].as_str().unwrap().contains("not valid JSON"));
+    assert!(l[2]["error"].as_str().unwrap().contains("3 joints"));
+    assert!((l[3]["T"][1][3].as_f64().unwrap() - 3.0).abs() < 1e-12);
+}
+
+#[test]
+fn ik_reports_status_and_errors() {
+    let t = "[[1,0,0,2.5],[0,1,0,0.5],[0,0,1,0],[0,0,0,1]]";
+    let far = "[[1,0,0,9],[0,1,0,0],[0,0,1,0],[0,0,0,1]]";
+    let input =
+        format!("{{\"T\":{t},\"mask\":[1,1,0,0,0,0]}}\n{{\"T\":{far},\"mask\":[1,1,0,0,0,0]}}\n");
+    let l = lines(&linklab(&["ik", "--robot", "preset:planar3"], &input));
+    assert!(
+        matches!(
+            l[0]["status"].as_str().unwrap(),
+            "converged" | "near_singular"
+        ),
+        "{}",
+        l[0]
+    );
+    assert!(l[0]["pos_err"].as_f64().unwrap() < 1e-6);
+    assert_eq!(l[1]["status"], "unreachable");
+    assert!(l[1]["pos_err"].as_f64().unwrap() > 5.0);
+}
+
+#[test]
+fn dynamics_ops_agree_with_each_other() {
+    let q = "[0.1,0.2,0.3,0.4,0.5,0.6]";
+    let qd = "[0.5,-0.4,0.3,-0.2,0.1,0.2]";
+    let rne = lines(&linklab(
+        &["rne", "--robot", "preset:puma560"],
+        &format!("{{\"q\":{q},\"qd\":{qd},\"qdd\":[0,0,0,0,0,0]}}\n"),
+    ));
+    let tau: Vec<f64> = rne[0]["tau"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|v| v.as_f64().unwrap())
+        .collect();
+    let fd = lines(&linklab(
+        &["fdyn", "--robot", "preset:puma560"],
+        &format!("{{\"q\":{q},\"qd\":{qd},\"tau\":{tau:?}}}\n"),
+    ));
+    for v in fd[0]["qdd"].as_array().unwrap() {
+        assert!(
+            v.as_f64().unwrap().abs() < 1e-8,
+            "τ for q̈ = 0 must give q̈ = 0 back: {}",
+            fd[0]
+        );
+    }
+    let m = lines(&linklab(
+        &["inertia", "--robot", "preset:puma560"],
+        &format!("{{\"q\":{q}}}\n"),
+    ));
+    assert_eq!(m[0]["M"].as_array().unwrap().len(), 6);
+    let jt = lines(&linklab(
+        &["jtraj", "--robot", "preset:puma560"],
+        &format!("{{\"q0\":{q},\"qf\":{qd},\"t\":[0,0.5,1]}}\n"),
+    ));
+    assert_eq!(jt[0]["q"].as_array().unwrap().len(), 3);
+}
+
+#[test]
+fn a_bad_robot_file_exits_non_zero_with_every_message() {
+    let dir = std::env::temp_dir().join(format!("linklab-cli-test-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let file = dir.join("bad.json");
+    std::fs::write(
+        &file,
+        r#"{"format":"linklab.robot","version":1,"links":[{"a":"x","mass":-1},{"qlim":[2,1]}]}"#,
+    )
+    .unwrap();
+    let out = linklab(&["fk", "--robot", file.to_str().unwrap()], "");
+    assert!(!out.status.success());
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("links[0].a: expected a number"), "{err}");
+    assert!(err.contains("links[0].mass: must not be negative"), "{err}");
+    assert!(
+        err.contains("links[1].qlim: lower limit 2 is above upper limit 1"),
+        "{err}"
+    );
+    let out = linklab(&["fk", "--robot", "preset:nope"], "");
+    assert!(String::from_utf8_lossy(&out.stderr).contains("unknown preset"));
+}
+
+#[test]
+fn share_encode_decode_round_trip() {
+    let design = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../kin/presets/stanford.json"
+    ))
+    .unwrap();
+    let enc = linklab(&["share", "encode"], &design);
+    assert!(enc.status.success());
+    let fragment = String::from_utf8(enc.stdout).unwrap();
+    assert!(fragment.starts_with("1."));
+    let dec = linklab(
+        &["share", "decode"],
+        &format!("http://127.0.0.1:8080/#d={fragment}"),
+    );
+    assert!(dec.status.success());
+    let a = linklab_kin::codec::parse_robot(&design).unwrap();
+    let b = linklab_kin::codec::parse_robot(&String::from_utf8(dec.stdout).unwrap()).unwrap();
+    assert_eq!(a, b);
+    let bad = linklab(&["share", "decode"], "1.AAAA");
+    assert!(!bad.status.success());
+}
+
+#[test]
+fn bench_json_has_every_operation() {
+    let out = linklab(&["bench", "--robot", "preset:planar3", "--json"], "");
+    assert!(out.status.success());
+    let l = lines(&out);
+    let ops: Vec<&str> = l.iter().map(|v| v["op"].as_str().unwrap()).collect();
+    assert_eq!(ops, ["fk", "fk_jacobian", "rne", "inertia", "ik"]);
+    for v in &l {
+        assert!(v["ns_median"].as_f64().unwrap() > 0.0 && v["ns_min"].as_f64().unwrap() > 0.0);
+    }
+    let ik = &l[4];
+    assert!(ik["success_rate"].as_f64().unwrap() >= 0.0 && ik["ns_mean"].as_f64().unwrap() > 0.0);
+}
