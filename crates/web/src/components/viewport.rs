@@ -10,6 +10,7 @@ use linklab_kin::scene::{self, Scene, SceneOptions};
 use linklab_render::camera::{Camera, StandardView};
 use linklab_render::pick;
 use linklab_render::web::CanvasView;
+use wasm_bindgen::prelude::Closure;
 use wasm_bindgen::JsCast;
 use web_sys::HtmlCanvasElement;
 
@@ -165,6 +166,16 @@ pub fn Viewport() -> impl IntoView {
             };
             let canvas: HtmlCanvasElement = canvas.unchecked_into();
             shared.borrow_mut().canvas = Some(canvas.clone());
+            // Redraw (at the new size) whenever the canvas's box changes, not only the window.
+            let observer_cb = {
+                let shared = shared.clone();
+                Closure::<dyn FnMut(js_sys::Array)>::new(move |_entries| schedule(&shared))
+            };
+            if let Ok(observer) = web_sys::ResizeObserver::new(observer_cb.as_ref().unchecked_ref()) {
+                observer.observe(&canvas);
+            }
+            // The observer lives as long as the page.
+            observer_cb.forget();
             let force_gl = web_sys::window()
                 .and_then(|w| w.location().search().ok())
                 .map(|q| q.contains("backend=gl"))
