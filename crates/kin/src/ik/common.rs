@@ -117,6 +117,23 @@ impl PoseErr {
     }
 }
 
+/// Joint `link` after a step `q + scale·dq`, kept within its limits when `limits` is set.
+#[inline]
+pub(crate) fn stepped_joint(
+    link: &crate::model::LinkConst,
+    q: f64,
+    dq: f64,
+    scale: f64,
+    limits: bool,
+) -> f64 {
+    let qi = q + scale * dq;
+    if limits {
+        project_joint(qi, link.qlim[0], link.qlim[1], link.revolute)
+    } else {
+        qi
+    }
+}
+
 /// `q` moved into `[lo, hi]`: revolute joints by a multiple of 2π when that lands inside,
 /// otherwise (and for prismatic joints) clamped to the nearer limit (circularly for revolute).
 #[inline]

@@ -22,7 +22,7 @@
 use nalgebra::{Matrix6, Vector6};
 
 use super::common::{
-    cholesky_solve, drive, project_joint, AttemptEnd, Problem, Stepper, Workspace,
+    cholesky_solve, drive, project_joint, stepped_joint, AttemptEnd, Problem, Stepper, Workspace,
 };
 use super::{IkOptions, IkResult, IkSolver, IkTarget};
 use crate::model::Model;
@@ -275,12 +275,7 @@ impl Stepper for LmStep {
             let mut good = false;
             if let Some(scale) = self.step(model, ws, lambda, p.limits) {
                 for (i, link) in model.links().iter().enumerate() {
-                    let qi = ws.q[i] + scale * ws.dq[i];
-                    ws.q_trial[i] = if p.limits {
-                        project_joint(qi, link.qlim[0], link.qlim[1], link.revolute)
-                    } else {
-                        qi
-                    };
+                    ws.q_trial[i] = stepped_joint(link, ws.q[i], ws.dq[i], scale, p.limits);
                 }
                 let (t_trial, err_trial) = ws.eval_trial(model, p.target, &p.w);
                 if err_trial.big_e < err.big_e {

@@ -19,7 +19,7 @@
 use nalgebra::{Matrix6, Vector3, Vector6};
 
 use super::common::{
-    cholesky_solve, drive, near_singular, project_joint, AttemptEnd, Problem, Stepper, Workspace,
+    cholesky_solve, drive, near_singular, stepped_joint, AttemptEnd, Problem, Stepper, Workspace,
 };
 use super::{IkOptions, IkResult, IkSolver, IkTarget};
 use crate::model::Model;
@@ -197,12 +197,7 @@ impl Stepper for NrStep {
             let mx = ws.dq.iter().fold(0.0f64, |m, d| m.max(d.abs()));
             let scale = if mx > MAX_STEP { MAX_STEP / mx } else { 1.0 };
             for (i, link) in model.links().iter().enumerate() {
-                let qi = ws.q[i] + scale * ws.dq[i];
-                ws.q[i] = if p.limits {
-                    project_joint(qi, link.qlim[0], link.qlim[1], link.revolute)
-                } else {
-                    qi
-                };
+                ws.q[i] = stepped_joint(link, ws.q[i], ws.dq[i], scale, p.limits);
             }
             let (t_new, err_new) = ws.eval(model, p.target, &p.w);
             t = t_new;

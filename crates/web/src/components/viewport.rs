@@ -171,7 +171,8 @@ pub fn Viewport() -> impl IntoView {
                 let shared = shared.clone();
                 Closure::<dyn FnMut(js_sys::Array)>::new(move |_entries| schedule(&shared))
             };
-            if let Ok(observer) = web_sys::ResizeObserver::new(observer_cb.as_ref().unchecked_ref()) {
+            if let Ok(observer) = web_sys::ResizeObserver::new(observer_cb.as_ref().unchecked_ref())
+            {
                 observer.observe(&canvas);
             }
             // The observer lives as long as the page.
