@@ -188,8 +188,15 @@ pub fn Viewport() -> impl IntoView {
                     let mut st = shared.borrow_mut();
                     sync_size(&mut st);
                 }
+                let mark = |name: &str| {
+                    if let Some(p) = web_sys::window().and_then(|w| w.performance()) {
+                        let _ = p.mark(name);
+                    }
+                };
+                mark("linklab-gpu-start");
                 match CanvasView::new(canvas.clone(), force_gl).await {
                     Ok(mut view) => {
+                        mark("linklab-gpu-ready");
                         let _ = canvas.set_attribute("data-backend", view.backend());
                         view.resize(canvas.width().max(1), canvas.height().max(1));
                         status.set(String::new());
