@@ -27,7 +27,7 @@ pub fn LinkProperties() -> impl IntoView {
                     let label = format!("{} {}", name, p.label());
                     view! {
                         <label class="prop">
-                            <span>{p.label()} <span class="unit">{unit}</span></span>
+                            <span>{format!("{} ", p.label())} <span class="unit">{unit}</span></span>
                             <input type="text" inputmode="decimal" aria-label=label prop:value=value
                                 placeholder=if p == Prop::Radius { "auto" } else { "" }
                                 on:change=move |ev| {
