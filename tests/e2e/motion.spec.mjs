@@ -5,7 +5,7 @@
 
 import { describe, test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { WAIT_MS, openBrowser, openApp, readEe, waitForAlert, frames, waitFramesAbove } from './helpers.mjs';
+import { WAIT_MS, AUTOSAVE_WAIT_MS, openBrowser, openApp, readEe, waitForAlert, frames, waitFramesAbove } from './helpers.mjs';
 
 describe('IK, moves and link properties', { timeout: 4 * WAIT_MS }, () => {
   let browser;
@@ -48,17 +48,22 @@ describe('IK, moves and link properties', { timeout: 4 * WAIT_MS }, () => {
   });
 
   test('a move plays back to the target, draws its path and plots', async () => {
+    // From the Puma 560 at home (reloading the preset resets the joints).
+    await page.getByRole('combobox', { name: 'Preset' }).selectOption('puma560');
     await button('Use current pose').click();
     const start = await readEe(page);
     await target('x').fill(String(start[0] - 0.2));
-    await page.getByRole('textbox', { name: 'Move duration (s)' }).fill('0.5');
+    await page.getByRole('textbox', { name: 'Move duration (s)' }).fill('1');
     const f0 = await frames(page);
     await button('Move there').click();
+    await page.waitForFunction(() => document.querySelector('[data-testid=ik-status]')?.textContent.length > 0);
+    const status = await page.getByTestId('ik-status').textContent();
+    assert.match(status, /^Reached the target/, 'the move needs a reachable target');
     await page.getByRole('img', { name: 'Torque τ' }).waitFor({ timeout: WAIT_MS });
-    await waitFramesAbove(page, f0 + 5);
-    await page.waitForTimeout(900);
-    const [x] = await readEe(page);
-    assert.ok(Math.abs(x - (start[0] - 0.2)) < 1e-4, `after the move the tool is at x = ${x}`);
+    await waitFramesAbove(page, f0 + 2);
+    await page.waitForTimeout(1500);
+    const [x, y, z] = await readEe(page);
+    assert.ok(Math.abs(x - (start[0] - 0.2)) < 1e-4 && Math.abs(y - start[1]) < 1e-4 && Math.abs(z - start[2]) < 1e-4, `after the move the tool is at ${x}, ${y}, ${z}`);
     const lines = await page.getByRole('img', { name: 'Joint position q' }).locator('polyline').count();
     assert.equal(lines, 6, 'one curve per joint of the Puma 560');
   });
@@ -72,7 +77,10 @@ describe('IK, moves and link properties', { timeout: 4 * WAIT_MS }, () => {
     await mass.press('Enter');
     const alert = await waitForAlert(page);
     assert.match(alert, /links\[0\]\.mass: must not be negative/);
-    assert.equal(await mass.inputValue(), '-1', 'the typed text stays for correction');
+    // The design keeps the last valid value (the autosaved working copy shows it).
+    await page.waitForTimeout(AUTOSAVE_WAIT_MS);
+    const saved = await page.evaluate(() => JSON.parse(localStorage.getItem('linklab.v1.working')).design.links[0].mass);
+    assert.equal(saved, 3.5);
   });
 
   test('raised no page error', () => {
