@@ -546,6 +546,19 @@ pub(crate) struct AttemptEnd {
     pub err: PoseErr,
 }
 
+impl AttemptEnd {
+    /// The start already meets the tolerance: no step taken.
+    pub(crate) fn at_start(t: Pose, err: PoseErr) -> Self {
+        AttemptEnd {
+            t,
+            converged: true,
+            stalled: false,
+            iterations: 0,
+            err,
+        }
+    }
+}
+
 /// One solver's iteration rule.
 pub(crate) trait Stepper {
     /// Iterates from `ws.q` (already within limits when they are enforced).

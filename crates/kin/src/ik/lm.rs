@@ -251,13 +251,7 @@ impl Stepper for LmStep {
         self.joint_space = ws.n <= p.rows;
         let (mut t, mut err) = ws.eval(model, p.target, &p.w);
         if err.within(p.tol_pos, p.tol_rot) {
-            return AttemptEnd {
-                t,
-                converged: true,
-                stalled: false,
-                iterations: 0,
-                err,
-            };
+            return AttemptEnd::at_start(t, err);
         }
         let mut nu = 1.0f64;
         let mut slow = 0usize;

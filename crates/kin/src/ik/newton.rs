@@ -151,13 +151,7 @@ impl Stepper for NrStep {
         let mut best = err;
         self.best_q.copy_from_slice(&ws.q);
         if err.within(p.tol_pos, p.tol_rot) {
-            return AttemptEnd {
-                t,
-                converged: true,
-                stalled: false,
-                iterations: 0,
-                err,
-            };
+            return AttemptEnd::at_start(t, err);
         }
         let ones = [1.0; 6];
         let paul = [
