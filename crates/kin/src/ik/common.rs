@@ -78,21 +78,25 @@ pub(crate) struct PoseErr {
     pub rot: f64,
 }
 
+/// The 6-vector `[dp; dw]` with each row scaled by its mask weight.
+#[inline]
+pub(crate) fn masked(dp: &Vector3<f64>, dw: &Vector3<f64>, w: &[f64; 6]) -> Vector6<f64> {
+    Vector6::new(
+        dp.x * w[0],
+        dp.y * w[1],
+        dp.z * w[2],
+        dw.x * w[3],
+        dw.y * w[4],
+        dw.z * w[5],
+    )
+}
+
 impl PoseErr {
     #[inline]
     pub fn new(target: &Pose, t: &Pose, w: &[f64; 6]) -> Self {
         let dp = target.translation.vector - t.translation.vector;
         let r_err = target.rotation.matrix() * t.rotation.matrix().transpose();
-        let dw = log_so3(&r_err);
-        let e = Vector6::new(
-            dp.x * w[0],
-            dp.y * w[1],
-            dp.z * w[2],
-            dw.x * w[3],
-            dw.y * w[4],
-            dw.z * w[5],
-        );
-        Self::from_e(e)
+        Self::from_e(masked(&dp, &log_so3(&r_err), w))
     }
 
     #[inline]
@@ -547,13 +551,13 @@ pub(crate) struct AttemptEnd {
 }
 
 impl AttemptEnd {
-    /// The start already meets the tolerance: no step taken.
-    pub(crate) fn at_start(t: Pose, err: PoseErr) -> Self {
+    /// Within tolerance after `iterations` steps (0: the start already was).
+    pub(crate) fn converged(t: Pose, err: PoseErr, iterations: usize) -> Self {
         AttemptEnd {
             t,
             converged: true,
             stalled: false,
-            iterations: 0,
+            iterations,
             err,
         }
     }

@@ -251,7 +251,7 @@ impl Stepper for LmStep {
         self.joint_space = ws.n <= p.rows;
         let (mut t, mut err) = ws.eval(model, p.target, &p.w);
         if err.within(p.tol_pos, p.tol_rot) {
-            return AttemptEnd::at_start(t, err);
+            return AttemptEnd::converged(t, err, 0);
         }
         let mut nu = 1.0f64;
         let mut slow = 0usize;
@@ -279,13 +279,7 @@ impl Stepper for LmStep {
                     err = err_trial;
                     need_jac = true;
                     if err.within(p.tol_pos, p.tol_rot) {
-                        return AttemptEnd {
-                            t,
-                            converged: true,
-                            stalled: false,
-                            iterations: its,
-                            err,
-                        };
+                        return AttemptEnd::converged(t, err, its);
                     }
                     nu = (nu * prm.accept_factor).max(1.0);
                     good = ratio

@@ -19,7 +19,8 @@
 use nalgebra::{Matrix6, Vector3, Vector6};
 
 use super::common::{
-    cholesky_solve, drive, near_singular, stepped_joint, AttemptEnd, Problem, Stepper, Workspace,
+    cholesky_solve, drive, masked, near_singular, stepped_joint, AttemptEnd, Problem, Stepper,
+    Workspace,
 };
 use super::{IkOptions, IkResult, IkSolver, IkTarget};
 use crate::model::Model;
@@ -81,14 +82,7 @@ fn differential_motion(target: &Pose, t: &Pose, w: &[f64; 6]) -> Vector6<f64> {
         m[(0, 2)] - m[(2, 0)],
         m[(1, 0)] - m[(0, 1)],
     ) * 0.5;
-    Vector6::new(
-        dp.x * w[0],
-        dp.y * w[1],
-        dp.z * w[2],
-        d.x * w[3],
-        d.y * w[4],
-        d.z * w[5],
-    )
+    masked(&dp, &d, w)
 }
 
 /// Solves the row-weighted damped least squares (n×n normal equations when n ≤ masked rows,
@@ -151,7 +145,7 @@ impl Stepper for NrStep {
         let mut best = err;
         self.best_q.copy_from_slice(&ws.q);
         if err.within(p.tol_pos, p.tol_rot) {
-            return AttemptEnd::at_start(t, err);
+            return AttemptEnd::converged(t, err, 0);
         }
         let ones = [1.0; 6];
         let paul = [
@@ -206,13 +200,7 @@ impl Stepper for NrStep {
                 best = err;
                 self.best_q.copy_from_slice(&ws.q);
                 if err.within(p.tol_pos, p.tol_rot) {
-                    return AttemptEnd {
-                        t,
-                        converged: true,
-                        stalled: false,
-                        iterations: its,
-                        err,
-                    };
+                    return AttemptEnd::converged(t, err, its);
                 }
             } else {
                 slow += 1;
