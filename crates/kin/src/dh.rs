@@ -2,7 +2,7 @@
 
 use nalgebra::{Matrix3, Rotation3, Translation3};
 
-use crate::model::{Convention, LinkConst};
+use crate::model::{Convention, LinkConst, Twist};
 use crate::Pose;
 
 /// `A_i` for joint value `q` (rad or m): the transform from frame i−1 to frame i.
@@ -47,71 +47,148 @@ pub fn joint_theta_d(link: &LinkConst, q: f64) -> (f64, f64) {
     }
 }
 
-/// Joints per block in [`for_each_accumulated`]: their sines and cosines are computed together,
-/// ahead of the dependent chain of frame products, so the CPU overlaps them.
+/// Joints per block in [`for_each_joint_trig`]: their sines and cosines are computed together
+/// (one SIMD pass), ahead of the dependent chain of frame products that uses them.
 const TRIG_BLOCK: usize = 8;
 
-/// `t ← t · A_i` in place for joint `i` with `(sin θ, cos θ)` and `d` given, using the DH
-/// structure (24 multiplies for the rotation, no intermediate matrix).
+/// Four f64 lanes: one column of a frame, padded so it fills whole SIMD registers.
+type Lanes = [f64; 4];
+
 #[inline(always)]
-fn accumulate_trig(
-    convention: Convention,
-    link: &LinkConst,
-    (st, ct): (f64, f64),
-    d: f64,
-    t: &mut Pose,
-) {
-    let (sa, ca) = (link.sin_alpha, link.cos_alpha);
-    let m = t.rotation.matrix_mut_unchecked();
-    let c0 = m.column(0).into_owned();
-    let c1 = m.column(1).into_owned();
-    let c2 = m.column(2).into_owned();
-    let p = &mut t.translation.vector;
-    match convention {
-        Convention::Standard => {
-            // R·Rz(θ)·Rx(α); p += R·(a cθ, a sθ, d)
-            let x = c0 * ct + c1 * st;
-            let v = c1 * ct - c0 * st;
-            *p += x * link.a + c2 * d;
-            m.set_column(0, &x);
-            m.set_column(1, &(v * ca + c2 * sa));
-            m.set_column(2, &(c2 * ca - v * sa));
-        }
-        Convention::Modified => {
-            // R·Rx(α)·Rz(θ); p += R·(a, −sα d, cα d)
-            let w = c1 * ca + c2 * sa;
-            let z = c2 * ca - c1 * sa;
-            *p += c0 * link.a + z * d;
-            m.set_column(0, &(c0 * ct + w * st));
-            m.set_column(1, &(w * ct - c0 * st));
-            m.set_column(2, &z);
+fn comb2(a: &Lanes, ka: f64, b: &Lanes, kb: f64) -> Lanes {
+    std::array::from_fn(|l| a[l] * ka + b[l] * kb)
+}
+
+#[inline(always)]
+fn neg(a: &Lanes) -> Lanes {
+    a.map(|x| -x)
+}
+
+/// The pair of axes `(u, v)` turned by the link's twist α about the third axis:
+/// `(u cα + v sα, v cα − u sα)`, a swap and sign change when α is a multiple of π/2.
+#[inline(always)]
+fn twist(u: &Lanes, v: &Lanes, link: &LinkConst) -> (Lanes, Lanes) {
+    match link.twist {
+        Twist::Zero => (*u, *v),
+        Twist::Half => (neg(u), neg(v)),
+        Twist::PlusQuarter => (*v, neg(u)),
+        Twist::MinusQuarter => (neg(v), *u),
+        Twist::General => {
+            let (sa, ca) = (link.sin_alpha, link.cos_alpha);
+            (comb2(u, ca, v, sa), comb2(v, ca, u, -sa))
         }
     }
 }
 
-/// Walks the chain from `t` (the world → base pose): after joint `i`'s transform is applied,
-/// calls `visit(i, &t)`. The hot loop of FK, Jacobians and IK; allocation-free.
+/// The pose being accumulated along the chain: rotation columns `c` and origin `p` (m), padded
+/// to four lanes (the fourth is zero) so the per-joint update is whole-register arithmetic
+/// without shuffles and the state stays in registers.
+#[derive(Clone, Copy)]
+struct ChainFrame {
+    c: [Lanes; 3],
+    p: Lanes,
+}
+
+impl ChainFrame {
+    #[inline(always)]
+    fn from_pose(t: &Pose) -> Self {
+        let m = t.rotation.matrix();
+        let v = &t.translation.vector;
+        let col = |j: usize| [m[(0, j)], m[(1, j)], m[(2, j)], 0.0];
+        ChainFrame {
+            c: [col(0), col(1), col(2)],
+            p: [v.x, v.y, v.z, 0.0],
+        }
+    }
+
+    #[inline(always)]
+    fn pose(&self) -> Pose {
+        let [x, y, z] = &self.c;
+        let r = Matrix3::new(x[0], y[0], z[0], x[1], y[1], z[1], x[2], y[2], z[2]);
+        Pose::from_parts(
+            Translation3::new(self.p[0], self.p[1], self.p[2]),
+            Rotation3::from_matrix_unchecked(r),
+        )
+    }
+
+    /// `self ← self · A_i` for joint `i` with `(sin θ, cos θ)` and `d` (m) given, using the DH
+    /// structure (24 multiplies for the rotation, no intermediate matrix).
+    #[inline(always)]
+    fn accumulate(
+        &mut self,
+        convention: Convention,
+        link: &LinkConst,
+        (st, ct): (f64, f64),
+        d: f64,
+    ) {
+        let [c0, c1, c2] = &self.c;
+        let (dp, c) = match convention {
+            Convention::Standard => {
+                // R·Rz(θ)·Rx(α); p += R·(a cθ, a sθ, d)
+                let x = comb2(c0, ct, c1, st);
+                let v = comb2(c1, ct, c0, -st);
+                let (y, z) = twist(&v, c2, link);
+                (comb2(&x, link.a, c2, d), [x, y, z])
+            }
+            Convention::Modified => {
+                // R·Rx(α)·Rz(θ); p += R·(a, −sα d, cα d)
+                let (w, z) = twist(c1, c2, link);
+                (
+                    comb2(c0, link.a, &z, d),
+                    [comb2(c0, ct, &w, st), comb2(&w, ct, c0, -st), z],
+                )
+            }
+        };
+        self.p = std::array::from_fn(|l| self.p[l] + dp[l]);
+        self.c = c;
+    }
+}
+
+/// Calls `f(i, link, (sin θ, cos θ), d)` for every joint in order, `d` in m. The trigonometry is
+/// done [`TRIG_BLOCK`] joints at a time with [`crate::trig::sin_cos_block`] (SIMD), ahead of the
+/// calls for that block.
+///
+/// Panics if `q` does not hold one value per link.
+#[inline(always)]
+pub fn for_each_joint_trig(
+    links: &[LinkConst],
+    q: &[f64],
+    mut f: impl FnMut(usize, &LinkConst, (f64, f64), f64),
+) {
+    assert_eq!(q.len(), links.len(), "q has the wrong length");
+    for (block, (links, q)) in links
+        .chunks(TRIG_BLOCK)
+        .zip(q.chunks(TRIG_BLOCK))
+        .enumerate()
+    {
+        let mut theta = [0.0; TRIG_BLOCK];
+        let mut dist = [0.0; TRIG_BLOCK];
+        for (((link, &qk), th), d) in links.iter().zip(q).zip(&mut theta).zip(&mut dist) {
+            (*th, *d) = joint_theta_d(link, qk);
+        }
+        let (s, c) = crate::trig::sin_cos_block(&theta);
+        for (k, link) in links.iter().enumerate() {
+            f(block * TRIG_BLOCK + k, link, (s[k], c[k]), dist[k]);
+        }
+    }
+}
+
+/// Walks the chain from the world → base pose: after joint `i`'s transform is applied, calls
+/// `visit(i, &t)` with the world pose of link frame `i + 1`. Returns the last link (flange) pose,
+/// tool not applied. The hot loop of FK, Jacobians and IK; allocation-free.
+///
+/// Panics if `q` does not hold one value per joint.
 #[inline(always)]
 pub fn for_each_accumulated(
     model: &crate::Model,
     q: &[f64],
-    t: &mut Pose,
     mut visit: impl FnMut(usize, &Pose),
-) {
+) -> Pose {
     let conv = model.convention();
-    let links = model.links();
-    let mut trig = [(0.0, 0.0); TRIG_BLOCK];
-    let mut dist = [0.0; TRIG_BLOCK];
-    for start in (0..links.len()).step_by(TRIG_BLOCK) {
-        let end = (start + TRIG_BLOCK).min(links.len());
-        for k in start..end {
-            let (theta, d) = joint_theta_d(&links[k], q[k]);
-            trig[k - start] = crate::trig::sin_cos(theta);
-            dist[k - start] = d;
-        }
-        for k in start..end {
-            accumulate_trig(conv, &links[k], trig[k - start], dist[k - start], t);
-            visit(k, t);
-        }
-    }
+    let mut t = ChainFrame::from_pose(model.t_world_base());
+    for_each_joint_trig(model.links(), q, |i, link, sc, d| {
+        t.accumulate(conv, link, sc, d);
+        visit(i, &t.pose());
+    });
+    t.pose()
 }

@@ -15,18 +15,15 @@ pub fn link_frames(model: &Model, q: &[f64], t_world_frames: &mut [Pose]) -> Pos
         model.dof() + 1,
         "frame buffer must hold n+1 frames"
     );
-    let mut t = *model.t_world_base();
-    t_world_frames[0] = t;
-    for_each_accumulated(model, q, &mut t, |i, t| t_world_frames[i + 1] = *t);
-    t * model.t_flange_tool()
+    t_world_frames[0] = *model.t_world_base();
+    let t = for_each_accumulated(model, q, |i, t| t_world_frames[i + 1] = *t);
+    model.flange_to_tool(&t)
 }
 
 /// The tool pose in the world frame, `base · A1(q1) ⋯ An(qn) · tool`.
 pub fn end_effector(model: &Model, q: &[f64]) -> Pose {
-    assert_eq!(q.len(), model.dof(), "q has the wrong length");
-    let mut t = *model.t_world_base();
-    for_each_accumulated(model, q, &mut t, |_, _| {});
-    t * model.t_flange_tool()
+    let t = for_each_accumulated(model, q, |_, _| {});
+    model.flange_to_tool(&t)
 }
 
 /// Convenience: all n+1 link frames in a new vector plus the tool pose (allocates).

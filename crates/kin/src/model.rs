@@ -4,6 +4,7 @@
 use nalgebra::{Matrix3, Matrix4, Rotation3, Translation3, Vector3};
 use serde::{Deserialize, Serialize};
 
+use crate::dynamics::inertia::SpatialInertia;
 use crate::validate::{self, ValidationError};
 use crate::Pose;
 
@@ -185,13 +186,17 @@ pub struct LinkConst {
     pub d: f64,
     pub theta: f64,
     pub offset: f64,
+    /// cos α and sin α, exact (0, ±1) when α is a multiple of π/2 (see [`Twist`]).
     pub cos_alpha: f64,
     pub sin_alpha: f64,
+    pub twist: Twist,
     pub mass: f64,
     /// Centre of mass, link frame (m).
     pub com: Vector3<f64>,
     /// Inertia about the COM, link-frame axes (kg·m²).
     pub inertia: Matrix3<f64>,
+    /// The body about its link frame's origin, for the inertia matrix.
+    pub(crate) body: SpatialInertia,
     /// Reflected armature G²·Jm (kg·m²).
     pub armature: f64,
     /// Reflected viscous friction G²·B.
@@ -201,6 +206,47 @@ pub struct LinkConst {
     pub qlim: [f64; 2],
 }
 
+/// A link's twist α (rad, about x) as the frame chain uses it: the multiples of π/2 that DH
+/// tables are mostly made of turn the rotation about x into a swap of axes and signs.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Twist {
+    /// α = 0.
+    Zero,
+    /// α = π.
+    Half,
+    /// α = +π/2.
+    PlusQuarter,
+    /// α = −π/2.
+    MinusQuarter,
+    /// Any other α.
+    General,
+}
+
+impl Twist {
+    /// The kind of `alpha_rad` with its sine and cosine, made exact (0, ±1) for multiples of π/2:
+    /// libm's cos(π/2) is 6.1e-17, and that rounding is all a snap changes.
+    pub fn of(alpha_rad: f64) -> (Twist, f64, f64) {
+        /// |sin α| or |cos α| below this is rounding of a multiple of π/2 (the f64 π/2 gives 6.1e-17).
+        const EXACT: f64 = 1e-15;
+        let (sa, ca) = alpha_rad.sin_cos();
+        if sa.abs() < EXACT {
+            if ca > 0.0 {
+                (Twist::Zero, 0.0, 1.0)
+            } else {
+                (Twist::Half, 0.0, -1.0)
+            }
+        } else if ca.abs() < EXACT {
+            if sa > 0.0 {
+                (Twist::PlusQuarter, 1.0, 0.0)
+            } else {
+                (Twist::MinusQuarter, -1.0, 0.0)
+            }
+        } else {
+            (Twist::General, sa, ca)
+        }
+    }
+}
+
 /// A validated robot with everything the algorithms need precomputed. Read-only.
 #[derive(Clone, Debug)]
 pub struct Model {
@@ -208,6 +254,8 @@ pub struct Model {
     links: Vec<LinkConst>,
     t_world_base: Pose,
     t_flange_tool: Pose,
+    /// `t_flange_tool` is exactly identity: FK skips multiplying by it.
+    tool_is_identity: bool,
     gravity: Vector3<f64>,
 }
 
@@ -220,17 +268,21 @@ impl Model {
             .iter()
             .map(|l| {
                 let g = l.gear_ratio;
+                let (twist, sin_alpha, cos_alpha) = Twist::of(l.alpha);
+                let inertia = matrix3_from_rows(&l.inertia);
                 LinkConst {
                     revolute: l.is_revolute(),
                     a: l.a,
                     d: l.d,
                     theta: l.theta,
                     offset: l.offset,
-                    cos_alpha: l.alpha.cos(),
-                    sin_alpha: l.alpha.sin(),
+                    cos_alpha,
+                    sin_alpha,
+                    twist,
                     mass: l.mass,
                     com: Vector3::from(l.com),
-                    inertia: matrix3_from_rows(&l.inertia),
+                    inertia,
+                    body: SpatialInertia::of_link(l.mass, &l.com, &inertia),
                     armature: g * g * l.motor_inertia,
                     viscous: g * g * l.viscous,
                     coulomb: [g.abs() * l.coulomb[0], g.abs() * l.coulomb[1]],
@@ -252,6 +304,7 @@ impl Model {
             gravity: Vector3::from(robot.gravity),
             robot,
             links,
+            tool_is_identity: t_flange_tool == Pose::identity(),
             t_world_base,
             t_flange_tool,
         })
@@ -276,6 +329,16 @@ impl Model {
     /// Last link frame → tool transform.
     pub fn t_flange_tool(&self) -> &Pose {
         &self.t_flange_tool
+    }
+    /// The tool pose `t_world_flange · t_flange_tool`, skipping the product when the tool is
+    /// exactly identity.
+    #[inline]
+    pub fn flange_to_tool(&self, t_world_flange: &Pose) -> Pose {
+        if self.tool_is_identity {
+            *t_world_flange
+        } else {
+            t_world_flange * self.t_flange_tool
+        }
     }
     /// Gravitational acceleration, world frame (m/s²).
     pub fn gravity(&self) -> Vector3<f64> {

@@ -8,12 +8,22 @@ use linklab_kin::{fk, jacobian, presets, Convention, Model, Pose};
 use nalgebra::{DMatrix, Matrix6xX, Vector3};
 use proptest::prelude::*;
 
+/// A link twist α (rad): as often an exact multiple of π/2 (the frame chain's shortcuts) as
+/// any other angle.
+fn arb_alpha() -> impl Strategy<Value = f64> {
+    use std::f64::consts::{FRAC_PI_2, PI};
+    prop_oneof![
+        prop::sample::select(vec![0.0, PI, -PI, FRAC_PI_2, -FRAC_PI_2]),
+        -3.2..3.2f64,
+    ]
+}
+
 /// A random arm: 1–9 links, mixed joint types, either convention, full dynamics.
 fn arb_robot() -> impl Strategy<Value = Robot> {
     let link = (
         any::<bool>(),
         -0.5..0.5f64,
-        -3.2..3.2f64,
+        arb_alpha(),
         -0.5..0.5f64,
         -3.2..3.2f64,
         0.1..5.0f64,
@@ -101,8 +111,46 @@ fn fd_column(model: &Model, q: &[f64], i: usize, h: f64) -> [f64; 6] {
     [v.x, v.y, v.z, w_hat[(2, 1)], w_hat[(0, 2)], w_hat[(1, 0)]]
 }
 
+/// `A_i` straight from the textbook matrices, with libm's sin and cos of α (nothing snapped).
+fn textbook_dh(convention: Convention, link: &Link, q: f64) -> nalgebra::Matrix4<f64> {
+    let (theta, d) = match link.joint {
+        JointType::Revolute => (q + link.offset, link.d),
+        JointType::Prismatic => (link.theta, q + link.offset),
+    };
+    let (st, ct) = theta.sin_cos();
+    let (sa, ca) = link.alpha.sin_cos();
+    let rz = nalgebra::Matrix4::new(
+        ct, -st, 0.0, 0.0, st, ct, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0,
+    );
+    let rx = nalgebra::Matrix4::new(
+        1.0, 0.0, 0.0, 0.0, 0.0, ca, -sa, 0.0, 0.0, sa, ca, 0.0, 0.0, 0.0, 0.0, 1.0,
+    );
+    let tz = nalgebra::Matrix4::new_translation(&Vector3::new(0.0, 0.0, d));
+    let tx = nalgebra::Matrix4::new_translation(&Vector3::new(link.a, 0.0, 0.0));
+    match convention {
+        Convention::Standard => rz * tz * tx * rx,
+        Convention::Modified => rx * tx * rz * tz,
+    }
+}
+
 proptest! {
     #![proptest_config(ProptestConfig { cases: 200, ..ProptestConfig::default() })]
+
+    #[test]
+    fn link_frames_equal_the_textbook_dh_products((model, q, _qd, _qdd) in arb_case()) {
+        let robot = model.robot();
+        let rows = |m: &[[f64; 4]; 4]| nalgebra::Matrix4::from_fn(|r, c| m[r][c]);
+        let mut t = rows(robot.base.as_ref().expect("arb_robot sets a base"));
+        let (frames, t_tool) = fk::all_frames(&model, &q);
+        for (i, link) in robot.links.iter().enumerate() {
+            t *= textbook_dh(robot.convention, link, q[i]);
+            let err = (frames[i + 1].to_homogeneous() - t).abs().max();
+            prop_assert!(err < 1e-12, "frame {} is off by {err:e}", i + 1);
+        }
+        t *= rows(robot.tool.as_ref().expect("arb_robot sets a tool"));
+        let err = (t_tool.to_homogeneous() - t).abs().max();
+        prop_assert!(err < 1e-12, "tool pose is off by {err:e}");
+    }
 
     #[test]
     fn jacobian_matches_finite_differences((model, q, _qd, _qdd) in arb_case()) {

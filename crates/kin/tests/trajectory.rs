@@ -52,12 +52,10 @@ fn via_points_are_hit_on_time_with_continuous_velocity() {
     let tr = trajectory::via_points(&points, &times, &t).unwrap();
     for (p, &tv) in points.iter().zip(&times) {
         let k = t.iter().position(|&x| (x - tv).abs() < 1e-9).unwrap();
-        for j in 0..2 {
+        for (&got, &want) in tr.q[k].iter().zip(p) {
             assert!(
-                close(tr.q[k][j], p[j], 1e-12),
-                "way-point at {tv}: {} vs {}",
-                tr.q[k][j],
-                p[j]
+                close(got, want, 1e-12),
+                "way-point at {tv}: {got} vs {want}"
             );
         }
     }
@@ -67,12 +65,12 @@ fn via_points_are_hit_on_time_with_continuous_velocity() {
     let k1 = 200;
     assert!(tr.qd[k1][0] > 0.5, "via velocity {}", tr.qd[k1][0]);
     // Velocity is continuous across the via points: no jump between neighbouring samples.
-    for k in 1..t.len() {
-        for j in 0..2 {
+    for (k, pair) in tr.qd.windows(2).enumerate() {
+        for (now, before) in pair[1].iter().zip(&pair[0]) {
             assert!(
-                (tr.qd[k][j] - tr.qd[k - 1][j]).abs() < 0.05,
+                (now - before).abs() < 0.05,
                 "velocity jump at t = {}",
-                t[k]
+                t[k + 1]
             );
         }
     }

@@ -1,71 +1,349 @@
-//! Joint-space inertia matrix M(q) by the composite-rigid-body algorithm, in world axes about the
-//! world origin, plus the reflected armature G²·Jm on the diagonal.
+//! Joint-space inertia matrix M(q) by the composite-rigid-body algorithm in each joint's own
+//! frame, plus the reflected armature G²·Jm on the diagonal.
+//!
+//! No world frames: composites are carried from the tip to the root one DH transform at a time,
+//! and each column's momentum is carried down the chain the same way. A DH transform is four
+//! elementary steps (turns about z and x, shifts along z and x), each touching only a few
+//! entries; twists that are multiples of π/2 turn into swaps (see [`Twist`]).
+//!
+//! The joint frame of joint k is the frame whose z is its axis: frame k in standard DH (joint k
+//! turns body k, whose frame is k + 1), frame k + 1 in modified DH.
 
-use nalgebra::{DMatrix, Matrix3, Vector3};
+use nalgebra::DMatrix;
 
-use crate::fk::link_frames;
-use crate::model::{Convention, Model};
-use crate::Pose;
+use crate::dh::for_each_joint_trig;
+use crate::model::{Convention, LinkConst, Model, Twist};
+
+/// A symmetric 3×3 matrix's unique entries, in the order `[xx, yy, zz, xy, xz, yz]`.
+type Sym3 = [f64; 6];
+
+/// Axis indices for [`ToParent::shift`].
+const X: usize = 0;
+const Z: usize = 2;
+
+/// A rigid body (or composite) about a frame's origin, in that frame's axes: mass (kg), first
+/// moment m·c (kg·m) and rotational inertia about the origin (kg·m²).
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct SpatialInertia {
+    mass: f64,
+    first: [f64; 3],
+    rot: Sym3,
+}
+
+impl SpatialInertia {
+    const ZERO: SpatialInertia = SpatialInertia {
+        mass: 0.0,
+        first: [0.0; 3],
+        rot: [0.0; 6],
+    };
+
+    /// A body of `mass` (kg) with centre of mass `com` (m) and inertia `i_com` about it (kg·m²),
+    /// all in its link frame, taken about that frame's origin (parallel axis).
+    pub(crate) fn of_link(mass: f64, com: &[f64; 3], i_com: &nalgebra::Matrix3<f64>) -> Self {
+        let [x, y, z] = *com;
+        SpatialInertia {
+            mass,
+            first: [mass * x, mass * y, mass * z],
+            rot: [
+                i_com[(0, 0)] + mass * (y * y + z * z),
+                i_com[(1, 1)] + mass * (x * x + z * z),
+                i_com[(2, 2)] + mass * (x * x + y * y),
+                i_com[(0, 1)] - mass * x * y,
+                i_com[(0, 2)] - mass * x * z,
+                i_com[(1, 2)] - mass * y * z,
+            ],
+        }
+    }
+
+    fn plus(&self, other: &SpatialInertia) -> SpatialInertia {
+        SpatialInertia {
+            mass: self.mass + other.mass,
+            first: std::array::from_fn(|k| self.first[k] + other.first[k]),
+            rot: std::array::from_fn(|k| self.rot[k] + other.rot[k]),
+        }
+    }
+
+    /// The momentum `(about the origin, linear)` of this body moving with the unit motion of a
+    /// joint on the frame's z axis: turning about it, or sliding along it.
+    fn momentum(&self, revolute: bool) -> Momentum {
+        let [hx, hy, _] = self.first;
+        if revolute {
+            Momentum {
+                angular: [self.rot[4], self.rot[5], self.rot[2]],
+                linear: [-hy, hx, 0.0],
+            }
+        } else {
+            Momentum {
+                angular: [hy, -hx, 0.0],
+                linear: [0.0, 0.0, self.mass],
+            }
+        }
+    }
+}
+
+/// A spatial momentum (or force): moment about the frame's origin and linear part.
+#[derive(Clone, Copy, Debug)]
+struct Momentum {
+    angular: [f64; 3],
+    linear: [f64; 3],
+}
+
+impl Momentum {
+    const ZERO: Momentum = Momentum {
+        angular: [0.0; 3],
+        linear: [0.0; 3],
+    };
+
+    /// Its component along a joint's motion on the frame's z axis (M's entry for that joint).
+    fn along_joint(&self, revolute: bool) -> f64 {
+        if revolute {
+            self.angular[2]
+        } else {
+            self.linear[2]
+        }
+    }
+}
+
+/// `(c u − s v, s u + c v)`: the pair `(u, v)` turned by an angle with cosine c and sine s.
+#[inline(always)]
+fn turn(u: f64, v: f64, c: f64, s: f64) -> (f64, f64) {
+    (c * u - s * v, s * u + c * v)
+}
+
+/// [`turn`] by the link's twist α, a swap and sign change when α is a multiple of π/2.
+#[inline(always)]
+fn twist_pair(u: f64, v: f64, link: &LinkConst) -> (f64, f64) {
+    match link.twist {
+        Twist::Zero => (u, v),
+        Twist::Half => (-u, -v),
+        Twist::PlusQuarter => (-v, u),
+        Twist::MinusQuarter => (v, -u),
+        Twist::General => turn(u, v, link.cos_alpha, link.sin_alpha),
+    }
+}
+
+/// The symmetric 2×2 block `(aa, bb, ab)` turned by an angle with cos 2φ `c2` and sin 2φ `s2`.
+#[inline(always)]
+fn turn_block(aa: f64, bb: f64, ab: f64, c2: f64, s2: f64) -> (f64, f64, f64) {
+    let mean = 0.5 * (aa + bb);
+    let diff = 0.5 * (aa - bb);
+    let (dc, ds) = (diff * c2 - ab * s2, diff * s2 + ab * c2);
+    (mean + dc, mean - dc, ds)
+}
+
+/// The elementary steps of a DH transform, for a quantity given in the child frame and wanted
+/// in the parent frame.
+trait ToParent: Sized {
+    /// Turned by θ about z, `(sin θ, cos θ)` given.
+    fn turn_z(self, sc: (f64, f64)) -> Self;
+    /// Turned by the link's twist α about x.
+    fn turn_x(self, link: &LinkConst) -> Self;
+    /// With the child origin at `dist` (m) along the parent's axis `A` ([`X`] or [`Z`]).
+    fn shift<const A: usize>(self, dist: f64) -> Self;
+
+    /// Through link `link`'s whole DH transform at `(sin θ, cos θ)` and `d` (m).
+    #[inline(always)]
+    fn to_parent(self, convention: Convention, link: &LinkConst, sc: (f64, f64), d: f64) -> Self {
+        match convention {
+            // A = Rz(θ) Tz(d) Tx(a) Rx(α): the innermost step first.
+            Convention::Standard => self
+                .turn_x(link)
+                .shift::<X>(link.a)
+                .shift::<Z>(d)
+                .turn_z(sc),
+            // A = Rx(α) Tx(a) Rz(θ) Tz(d).
+            Convention::Modified => self
+                .shift::<Z>(d)
+                .turn_z(sc)
+                .shift::<X>(link.a)
+                .turn_x(link),
+        }
+    }
+}
+
+impl ToParent for Momentum {
+    #[inline(always)]
+    fn turn_z(self, (s, c): (f64, f64)) -> Self {
+        let ([nx, ny, nz], [fx, fy, fz]) = (self.angular, self.linear);
+        let ((nx, ny), (fx, fy)) = (turn(nx, ny, c, s), turn(fx, fy, c, s));
+        Momentum {
+            angular: [nx, ny, nz],
+            linear: [fx, fy, fz],
+        }
+    }
+
+    #[inline(always)]
+    fn turn_x(self, link: &LinkConst) -> Self {
+        let ([nx, ny, nz], [fx, fy, fz]) = (self.angular, self.linear);
+        let ((ny, nz), (fy, fz)) = (twist_pair(ny, nz, link), twist_pair(fy, fz, link));
+        Momentum {
+            angular: [nx, ny, nz],
+            linear: [fx, fy, fz],
+        }
+    }
+
+    /// n += dist·ê_A × f.
+    #[inline(always)]
+    fn shift<const A: usize>(mut self, dist: f64) -> Self {
+        let (b, c) = ((A + 1) % 3, (A + 2) % 3);
+        let f = self.linear;
+        self.angular[b] -= dist * f[c];
+        self.angular[c] += dist * f[b];
+        self
+    }
+}
+
+impl ToParent for SpatialInertia {
+    #[inline(always)]
+    fn turn_z(self, (s, c): (f64, f64)) -> Self {
+        let [xx, yy, zz, xy, xz, yz] = self.rot;
+        let [hx, hy, hz] = self.first;
+        let (hx, hy) = turn(hx, hy, c, s);
+        let (xx, yy, xy) = turn_block(xx, yy, xy, c * c - s * s, 2.0 * s * c);
+        let (xz, yz) = turn(xz, yz, c, s);
+        SpatialInertia {
+            mass: self.mass,
+            first: [hx, hy, hz],
+            rot: [xx, yy, zz, xy, xz, yz],
+        }
+    }
+
+    #[inline(always)]
+    fn turn_x(self, link: &LinkConst) -> Self {
+        let [xx, yy, zz, xy, xz, yz] = self.rot;
+        let [hx, hy, hz] = self.first;
+        let (hy, hz) = twist_pair(hy, hz, link);
+        let (xy, xz) = twist_pair(xy, xz, link);
+        let (yy, zz, yz) = match link.twist {
+            Twist::Zero | Twist::Half => (yy, zz, yz),
+            Twist::PlusQuarter | Twist::MinusQuarter => (zz, yy, -yz),
+            Twist::General => {
+                let (c, s) = (link.cos_alpha, link.sin_alpha);
+                turn_block(yy, zz, yz, c * c - s * s, 2.0 * s * c)
+            }
+        };
+        SpatialInertia {
+            mass: self.mass,
+            first: [hx, hy, hz],
+            rot: [xx, yy, zz, xy, xz, yz],
+        }
+    }
+
+    /// Parallel axis along axis A: with s = dist·(2h_A + m·dist), the two other diagonal
+    /// entries gain s, the entries pairing A with another axis B lose dist·h_B, and h_A gains
+    /// m·dist.
+    #[inline(always)]
+    fn shift<const A: usize>(mut self, dist: f64) -> Self {
+        let h = self.first;
+        let s = dist * (2.0 * h[A] + self.mass * dist);
+        for b in (0..3).filter(|&b| b != A) {
+            self.rot[b] += s;
+            // [xy, xz, yz] at 3, 4, 5: the pair (a, b) at 2 + a + b.
+            self.rot[2 + A + b] -= dist * h[b];
+        }
+        self.first[A] += self.mass * dist;
+        self
+    }
+}
 
 /// Buffers for [`inertia_matrix`], allocated once per model.
 #[derive(Clone, Debug)]
 pub struct InertiaScratch {
-    frames: Vec<Pose>,
-    /// Per joint: the motion subspace at the world origin, (ω, v₀).
-    axis: Vec<(Vector3<f64>, Vector3<f64>)>,
+    /// Per joint: `(sin θ, cos θ)` and d (m) of its link.
+    trig: Vec<((f64, f64), f64)>,
+    /// Per joint k: column k's momentum, carried down the chain one joint frame at a time.
+    momentum: Vec<Momentum>,
 }
 
 impl InertiaScratch {
     pub fn new(model: &Model) -> Self {
         let n = model.dof();
         InertiaScratch {
-            frames: vec![Pose::identity(); n + 1],
-            axis: vec![(Vector3::zeros(), Vector3::zeros()); n],
+            trig: vec![((0.0, 1.0), 0.0); n],
+            momentum: vec![Momentum::ZERO; n],
         }
     }
 }
 
 /// Fills the n×n matrix `m` with M(q) (kg·m², kg·m or kg per entry).
 pub fn inertia_matrix(model: &Model, s: &mut InertiaScratch, q: &[f64], m: &mut DMatrix<f64>) {
+    assert_eq!(
+        m.shape(),
+        (model.dof(), model.dof()),
+        "inertia buffer must be n×n"
+    );
+    // One copy of the loop per convention, so the DH steps are fixed at compile time.
+    match model.convention() {
+        Convention::Standard => fill(Convention::Standard, model, s, q, m.as_mut_slice()),
+        Convention::Modified => fill(Convention::Modified, model, s, q, m.as_mut_slice()),
+    }
+}
+
+/// [`inertia_matrix`] for a model of convention `conv` into column-major `data` (n×n).
+#[inline(always)]
+fn fill(conv: Convention, model: &Model, s: &mut InertiaScratch, q: &[f64], data: &mut [f64]) {
     let n = model.dof();
-    assert_eq!(m.shape(), (n, n), "inertia buffer must be n×n");
-    link_frames(model, q, &mut s.frames);
-    let axis_frame = match model.convention() {
-        Convention::Standard => 0,
-        Convention::Modified => 1,
-    };
-    for (i, link) in model.links().iter().enumerate() {
-        let f = &s.frames[i + axis_frame];
-        let z: Vector3<f64> = f.rotation.matrix().column(2).into_owned();
-        s.axis[i] = if link.revolute {
-            (z, f.translation.vector.cross(&z))
-        } else {
-            (Vector3::zeros(), z)
+    let links = model.links();
+    let InertiaScratch { trig, momentum } = s;
+    for_each_joint_trig(links, q, |i, _, sc, d| trig[i] = (sc, d));
+    let (trig, momentum) = (&trig[..n], &mut momentum[..n]);
+    // From the tip down: at joint j, the composite of bodies j..n−1 in joint frame j gives
+    // column j's momentum; the momenta of columns j+1.. are carried into joint frame j, where
+    // their components along joint j are M's row j.
+    let mut composite = SpatialInertia::ZERO;
+    for j in (1..n).rev() {
+        level(conv, links, trig, momentum, data, &mut composite, j, false);
+    }
+    if n > 0 {
+        level(conv, links, trig, momentum, data, &mut composite, 0, true);
+    }
+}
+
+/// One step of [`fill`], at joint `j` (see there). At the `last` joint (0) nothing is kept for
+/// a later step, so only what M's row 0 needs is computed (the rest is dead code the compiler
+/// drops in that copy).
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+fn level(
+    conv: Convention,
+    links: &[LinkConst],
+    trig: &[((f64, f64), f64)],
+    momentum: &mut [Momentum],
+    data: &mut [f64],
+    composite: &mut SpatialInertia,
+    j: usize,
+    last: bool,
+) {
+    let n = links.len();
+    let link = &links[j];
+    if j + 1 < n {
+        // The link whose DH transform takes joint frame j + 1 to joint frame j.
+        let l = match conv {
+            Convention::Standard => j,
+            Convention::Modified => j + 1,
         };
-    }
-    // Composite of bodies j..n−1 about the world origin: mass, first moment h = Σ m c, inertia J.
-    let mut mass = 0.0;
-    let mut h = Vector3::zeros();
-    let mut jo = Matrix3::zeros();
-    for j in (0..n).rev() {
-        let link = &model.links()[j];
-        let body = &s.frames[j + 1];
-        let r = body.rotation.matrix();
-        let c = body.translation.vector + r * link.com;
-        let i_com = r * link.inertia * r.transpose();
-        mass += link.mass;
-        h += link.mass * c;
-        jo += i_com + link.mass * (Matrix3::identity() * c.norm_squared() - c * c.transpose());
-        // Momentum of the composite moving with joint j's unit motion.
-        let (wj, vj) = s.axis[j];
-        let ang = jo * wj + h.cross(&vj);
-        let lin = mass * vj + wj.cross(&h);
-        for i in 0..=j {
-            let (wi, vi) = &s.axis[i];
-            let mij = wi.dot(&ang) + vi.dot(&lin);
-            m[(i, j)] = mij;
-            m[(j, i)] = mij;
+        let (link_l, (sc_l, d_l)) = (&links[l], trig[l]);
+        if conv == Convention::Modified {
+            *composite = composite.to_parent(conv, link_l, sc_l, d_l);
         }
-        m[(j, j)] += link.armature;
+        for (k, f) in momentum.iter_mut().enumerate().skip(j + 1) {
+            let carried = f.to_parent(conv, link_l, sc_l, d_l);
+            if !last {
+                *f = carried;
+            }
+            let mjk = carried.along_joint(link.revolute);
+            data[k * n + j] = mjk;
+            data[j * n + k] = mjk;
+        }
     }
+    let (sc, d) = trig[j];
+    *composite = match conv {
+        Convention::Standard => link.body.plus(composite).to_parent(conv, link, sc, d),
+        Convention::Modified => link.body.plus(composite),
+    };
+    let f = composite.momentum(link.revolute);
+    if !last {
+        momentum[j] = f;
+    }
+    data[j * n + j] = f.along_joint(link.revolute) + link.armature;
 }

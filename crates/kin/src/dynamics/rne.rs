@@ -4,7 +4,7 @@
 use nalgebra::{Matrix3, Vector3};
 
 use super::{friction_one, RneTerms};
-use crate::dh::{joint_theta_d, link_transform_trig};
+use crate::dh::{for_each_joint_trig, link_transform_trig};
 use crate::model::{Convention, Model};
 
 /// Per-link buffers for [`rne`], allocated once per model.
@@ -61,10 +61,8 @@ pub fn rne(
     let mut wd = Vector3::zeros();
     let mut vd: Vector3<f64> = r_world_base.transpose() * (-terms.gravity);
     // All the trigonometry first: independent of the recursion, so it overlaps well.
-    for ((link, &qi), slot) in links.iter().zip(q).zip(s.trig.iter_mut()) {
-        let (theta, d) = joint_theta_d(link, qi);
-        *slot = (crate::trig::sin_cos(theta), d);
-    }
+    let trig = &mut s.trig;
+    for_each_joint_trig(links, q, |i, _, sc, d| trig[i] = (sc, d));
 
     for i in 0..n {
         let link = &links[i];

@@ -264,11 +264,9 @@ pub(crate) fn near_singular(
     let n = jac.ncols();
     let mut rows = [0usize; 6];
     let mut k = 0;
-    for r in 0..6 {
-        if w[r] != 0.0 {
-            rows[k] = r;
-            k += 1;
-        }
+    for (r, _) in w.iter().enumerate().filter(|(_, &wr)| wr != 0.0) {
+        rows[k] = r;
+        k += 1;
     }
     let m = n.min(k);
     if rank < m {

@@ -142,10 +142,8 @@ impl LmStep {
                     }
                 }
             }
-            for r in 0..6 {
-                if w[r] == 0.0 {
-                    self.a[(r, r)] = 1.0;
-                }
+            for (r, _) in w.iter().enumerate().filter(|(_, &wr)| wr == 0.0) {
+                self.a[(r, r)] = 1.0;
             }
             self.b = *e;
         }
