@@ -2,8 +2,9 @@
 # Set up, then run every LinkLab test layer, stopping at the first failure:
 #
 #   1. native   cargo test --workspace
-#   2. wasm     wasm-bindgen tests in headless Chromium, for linklab-kin and linklab-web
-#   3. e2e      trunk build --release, the gzip size budget, then tests/e2e/*.spec.mjs
+#   2. wasm     wasm-bindgen tests in headless Chromium, for linklab-kin, linklab-render (with
+#               and without its WebGL2 backend) and linklab-web
+#   3. e2e      trunk build --release, the gzip size budgets, then tests/e2e/*.spec.mjs
 #               (node:test + playwright-core) against dist/ served on 127.0.0.1
 #
 # Everything runs by default. Knobs (all optional):
@@ -11,14 +12,17 @@
 #   LINKLAB_SKIP_NATIVE=1   skip layer 1
 #   LINKLAB_SKIP_WASM=1     skip layer 2
 #   LINKLAB_SKIP_E2E=1      skip layer 3
-#   LINKLAB_GZIP_BUDGET=N   bytes allowed for gzip -9 of the .wasm + .js (default 1 MiB)
+#   LINKLAB_GZIP_BUDGET=N     bytes allowed for gzip -9 of the WebGPU build's .wasm + .js
+#                             (default 800 000)
+#   LINKLAB_GZIP_BUDGET_GL=N  the same for the WebGL2 build (default 1 MiB)
 set -euo pipefail
 
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$ROOT"
 
 E2E_DIR="tests/e2e"
-GZIP_BUDGET="${LINKLAB_GZIP_BUDGET:-1048576}"
+GZIP_BUDGET="${LINKLAB_GZIP_BUDGET:-800000}"
+GZIP_BUDGET_GL="${LINKLAB_GZIP_BUDGET_GL:-1048576}"
 CARGO_BIN="${CARGO_HOME:-$HOME/.cargo}/bin"
 export PATH="$ROOT/$E2E_DIR/node_modules/.bin:$CARGO_BIN:$PATH"
 # Trunk: never download tools (wasm-bindgen and wasm-opt come from PATH) and no update check.
@@ -98,12 +102,15 @@ if [ "${LINKLAB_SKIP_WASM:-0}" = 1 ]; then
   skip wasm LINKLAB_SKIP_WASM
 else
   CURRENT=wasm
-  for crate in linklab-kin linklab-web; do
-    banner "wasm: cargo test --target wasm32-unknown-unknown -p $crate --tests (headless chromium)"
-    cargo test --target wasm32-unknown-unknown -p "$crate" --tests 2>&1 | tee "$LOG_DIR/wasm-$crate.log"
-    n="$(cargo_passed "$LOG_DIR/wasm-$crate.log")"
+  # The renderer runs twice: as in the WebGPU-only build, and as in the WebGL2-only one.
+  for args in "-p linklab-kin" "-p linklab-render" "-p linklab-render --no-default-features --features webgl" "-p linklab-web"; do
+    log="$LOG_DIR/wasm-$(echo "$args" | tr -c 'a-z0-9\n' '_').log"
+    banner "wasm: cargo test --target wasm32-unknown-unknown $args --tests (headless chromium)"
+    # shellcheck disable=SC2086 # $args is a list of words
+    cargo test --target wasm32-unknown-unknown $args --tests 2>&1 | tee "$log"
+    n="$(cargo_passed "$log")"
     PASSED[wasm]=$((PASSED[wasm] + n))
-    if [ "$n" -eq 0 ]; then printf 'wasm: warning: no test passed in %s (no wasm_bindgen_test?)\n' "$crate"; fi
+    if [ "$n" -eq 0 ]; then printf 'wasm: warning: no test passed for %s (no wasm_bindgen_test?)\n' "$args"; fi
   done
   STATUS[wasm]="ok"
 fi
@@ -117,22 +124,29 @@ else
   cargo fetch # trunk runs cargo --offline: make sure every crate is in the local registry
   trunk build --release
 
-  shopt -s nullglob
-  wasm_files=(dist/*.wasm)
-  js_files=(dist/*.js)
-  shopt -u nullglob
-  [ "${#wasm_files[@]}" -gt 0 ] || { echo "e2e: no .wasm in dist/" >&2; exit 1; }
+  # Two builds of the app (see index.html): a browser downloads one of them.
   gz() { local total=0 f; for f in "$@"; do total=$((total + $(gzip -9 -c "$f" | wc -c))); done; echo "$total"; }
   raw() { local total=0 f; for f in "$@"; do total=$((total + $(wc -c <"$f"))); done; echo "$total"; }
-  wasm_gz="$(gz "${wasm_files[@]}")"
-  js_gz="$(gz "${js_files[@]}")"
-  total_gz=$((wasm_gz + js_gz))
-  SIZE_LINE="size: wasm $(raw "${wasm_files[@]}") B raw / ${wasm_gz} B gzip -9, js $(raw "${js_files[@]}") B raw / ${js_gz} B gzip -9, total gzip ${total_gz} B (budget ${GZIP_BUDGET} B)"
-  echo "e2e: $SIZE_LINE"
-  if [ "$total_gz" -gt "$GZIP_BUDGET" ]; then
-    echo "e2e: wasm+js gzip size ${total_gz} B is over the budget of ${GZIP_BUDGET} B" >&2
-    exit 1
-  fi
+  check_size() { # check_size LABEL BUDGET_BYTES GLOB: the .wasm + .js of one build in dist/
+    local label=$1 budget=$2 glob=$3 wasm js wasm_gz js_gz total
+    wasm="$(find dist -maxdepth 1 -name "${glob}_bg.wasm" | head -n1)"
+    js="${wasm%_bg.wasm}.js"
+    [ -n "$wasm" ] && [ -f "$js" ] || { echo "e2e: no ${label} build (${glob}) in dist/" >&2; exit 1; }
+    wasm_gz="$(gz "$wasm")"
+    js_gz="$(gz "$js")"
+    total=$((wasm_gz + js_gz))
+    local line="size ${label}: wasm $(raw "$wasm") B raw / ${wasm_gz} B gzip -9, js $(raw "$js") B raw / ${js_gz} B gzip -9, total gzip ${total} B (budget ${budget} B)"
+    echo "e2e: $line"
+    SIZE_LINE="${SIZE_LINE:+$SIZE_LINE
+  }$line"
+    if [ "$total" -gt "$budget" ]; then
+      echo "e2e: the ${label} build's wasm+js gzip size ${total} B is over the budget of ${budget} B" >&2
+      exit 1
+    fi
+  }
+  # Trunk's content hashes are hex, so "linklab-web-[0-9a-f]*" excludes "linklab-web-gl-…".
+  check_size webgpu "$GZIP_BUDGET" 'linklab-web-[0-9a-f]*'
+  check_size webgl2 "$GZIP_BUDGET_GL" 'linklab-web-gl-[0-9a-f]*'
 
   banner "e2e: serving dist/ on 127.0.0.1"
   node "$E2E_DIR/serve.mjs" --dir dist --port 0 --host 127.0.0.1 >"$LOG_DIR/serve.log" 2>&1 &

@@ -11,6 +11,8 @@
 //           adapter exists but the canvas stays blank.
 //   webgl2  --disable-gpu, and the page is opened with ?backend=gl so the app takes
 //           wgpu's WebGL2 path.
+//   plain   no GPU flags: navigator.gpu without an adapter, so the loader switches to the
+//           WebGL2 build (under ?backend=gl).
 //
 // Playwright itself creates (and removes) a fresh temporary --user-data-dir for every
 // `chromium.launch()` and refuses one in `args`, so none is passed here. It also adds
@@ -53,6 +55,13 @@ export const MODES = {
     backend: 'webgl2',
     query: '?backend=gl',
     args: ['--disable-gpu'],
+  },
+  // The root-safe flags only: Chromium then has navigator.gpu but no adapter, and the page
+  // hands over to the WebGL2 build by itself.
+  plain: {
+    backend: 'webgl2',
+    query: '',
+    args: [],
   },
 };
 

@@ -54,52 +54,83 @@ fn adapter_options<'a, 'w>(
     }
 }
 
+/// Whether this build carries wgpu's WebGL2 backend (the `webgl` feature). The lean build
+/// without it is WebGPU-only; the page then loads the WebGL2 build where WebGPU is missing.
+pub const HAS_WEBGL2: bool = cfg!(feature = "webgl");
+
+type Gpu = (
+    wgpu::Instance,
+    wgpu::Surface<'static>,
+    wgpu::Adapter,
+    wgpu::Device,
+    wgpu::Queue,
+);
+
+/// A WebGPU device on `canvas`, when `navigator.gpu` gives an adapter and a device.
+#[cfg(feature = "webgpu")]
+async fn webgpu(canvas: &HtmlCanvasElement) -> Result<Gpu, String> {
+    let instance = wgpu::util::new_instance_with_webgpu_detection(instance_descriptor(
+        wgpu::Backends::BROWSER_WEBGPU,
+    ))
+    .await;
+    // Without a surface, only a WebGPU instance yields an adapter; the canvas gets its context
+    // only once a device exists, so a failure here leaves it free for WebGL2.
+    let adapter = match instance.request_adapter(&adapter_options(None)).await {
+        Ok(adapter) if adapter.get_info().backend == wgpu::Backend::BrowserWebGpu => adapter,
+        Ok(_) => return Err("no WebGPU adapter".into()),
+        Err(e) => return Err(format!("no adapter: {e}")),
+    };
+    let (device, queue) = request_device(&adapter).await?;
+    let surface = instance
+        .create_surface(wgpu::SurfaceTarget::Canvas(canvas.clone()))
+        .map_err(|e| format!("WebGPU canvas context failed: {e}"))?;
+    Ok((instance, surface, adapter, device, queue))
+}
+
+/// This build has no WebGPU backend (the `webgpu` feature, on by default, is off: the site's
+/// WebGL2 build, which the page loads only where WebGPU is missing).
+#[cfg(not(feature = "webgpu"))]
+async fn webgpu(_canvas: &HtmlCanvasElement) -> Result<Gpu, String> {
+    Err("not in this build (the WebGL2 one)".into())
+}
+
+/// A WebGL2 context on `canvas` through wgpu's GL backend.
+#[cfg(feature = "webgl")]
+async fn webgl2(canvas: &HtmlCanvasElement) -> Result<Gpu, String> {
+    let instance = wgpu::Instance::new(instance_descriptor(wgpu::Backends::GL));
+    let surface = instance
+        .create_surface(wgpu::SurfaceTarget::Canvas(canvas.clone()))
+        .map_err(|e| format!("no WebGL2 context: {e}"))?;
+    let adapter = instance
+        .request_adapter(&adapter_options(Some(&surface)))
+        .await
+        .map_err(|e| format!("no adapter: {e}"))?;
+    let (device, queue) = request_device(&adapter).await?;
+    Ok((instance, surface, adapter, device, queue))
+}
+
+/// This build has no GL backend (see [`HAS_WEBGL2`]).
+#[cfg(not(feature = "webgl"))]
+async fn webgl2(_canvas: &HtmlCanvasElement) -> Result<Gpu, String> {
+    Err("not in this build (the WebGPU-only one)".into())
+}
+
 impl CanvasView {
     /// Sets up drawing on `canvas`: WebGPU when `navigator.gpu` gives an adapter and a device
     /// (found before the canvas gets a context, so a failure can still fall back), else WebGL2;
-    /// only WebGL2 when `force_webgl2`.
+    /// only WebGL2 when `force_webgl2`. A backend this build lacks (the `webgpu` and `webgl`
+    /// features) counts as unavailable.
     pub async fn new(canvas: HtmlCanvasElement, force_webgl2: bool) -> Result<CanvasView, String> {
-        let mut webgpu_error = String::from("not tried (WebGL2 forced)");
-        if !force_webgl2 {
-            let instance = wgpu::util::new_instance_with_webgpu_detection(instance_descriptor(
-                wgpu::Backends::BROWSER_WEBGPU | wgpu::Backends::GL,
-            ))
-            .await;
-            // Without a surface, only a WebGPU instance yields an adapter.
-            match instance.request_adapter(&adapter_options(None)).await {
-                Ok(adapter) if adapter.get_info().backend == wgpu::Backend::BrowserWebGpu => {
-                    match request_device(&adapter).await {
-                        Ok((device, queue)) => {
-                            let surface = instance
-                                .create_surface(wgpu::SurfaceTarget::Canvas(canvas.clone()))
-                                .map_err(|e| format!("WebGPU canvas context failed: {e}"))?;
-                            return Self::finish(
-                                canvas, instance, surface, adapter, device, queue, "webgpu",
-                            );
-                        }
-                        Err(e) => webgpu_error = e,
-                    }
-                }
-                Ok(_) => webgpu_error = "no WebGPU adapter".into(),
-                Err(e) => webgpu_error = format!("no adapter: {e}"),
+        let webgpu_error = if force_webgl2 {
+            String::from("not tried (WebGL2 forced)")
+        } else {
+            match webgpu(&canvas).await {
+                Ok(gpu) => return Self::finish(canvas, gpu, "webgpu"),
+                Err(e) => e,
             }
-        }
-        let webgl = async {
-            let instance = wgpu::Instance::new(instance_descriptor(wgpu::Backends::GL));
-            let surface = instance
-                .create_surface(wgpu::SurfaceTarget::Canvas(canvas.clone()))
-                .map_err(|e| format!("no WebGL2 context: {e}"))?;
-            let adapter = instance
-                .request_adapter(&adapter_options(Some(&surface)))
-                .await
-                .map_err(|e| format!("no adapter: {e}"))?;
-            let (device, queue) = request_device(&adapter).await?;
-            Ok::<_, String>((instance, surface, adapter, device, queue))
         };
-        match webgl.await {
-            Ok((instance, surface, adapter, device, queue)) => {
-                Self::finish(canvas, instance, surface, adapter, device, queue, "webgl2")
-            }
+        match webgl2(&canvas).await {
+            Ok(gpu) => Self::finish(canvas, gpu, "webgl2"),
             Err(webgl_error) => {
                 Err(format!("WebGPU and WebGL2 are both unavailable: WebGPU: {webgpu_error}; WebGL2: {webgl_error}"))
             }
@@ -108,11 +139,7 @@ impl CanvasView {
 
     fn finish(
         canvas: HtmlCanvasElement,
-        instance: wgpu::Instance,
-        surface: wgpu::Surface<'static>,
-        adapter: wgpu::Adapter,
-        device: wgpu::Device,
-        queue: wgpu::Queue,
+        (instance, surface, adapter, device, queue): Gpu,
         backend: &'static str,
     ) -> Result<CanvasView, String> {
         let caps = surface.get_capabilities(&adapter);

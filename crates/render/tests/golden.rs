@@ -5,6 +5,8 @@
 //! `LINKLAB_BLESS=1 cargo test -p linklab-render --test golden` rewrites the references.
 //! A mismatch writes the actual image next to the test binary's temp dir and says where.
 //! No Vulkan adapter is a failure, not a skip: install mesa-vulkan-drivers.
+//! Native only (the browser canvas is tested by `tests/web.rs`).
+#![cfg(not(target_family = "wasm"))]
 
 use std::path::PathBuf;
 use std::sync::OnceLock;

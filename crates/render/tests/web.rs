@@ -110,6 +110,8 @@ async fn draw_puma(force_webgl2: bool) -> (&'static str, Vec<u8>) {
     (view.backend(), pixels(&canvas))
 }
 
+// Needs wgpu's GL backend: `cargo test --target wasm32-unknown-unknown -p linklab-render --no-default-features --features webgl`.
+#[cfg(feature = "webgl")]
 #[wasm_bindgen_test]
 async fn webgl2_draws_the_arm() {
     let (backend, data) = draw_puma(true).await;

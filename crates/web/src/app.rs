@@ -98,6 +98,12 @@ fn initial_store() -> (Store, Option<String>, Option<String>) {
 /// Milliseconds of quiet before the working copy is autosaved.
 const AUTOSAVE_DELAY_MS: u64 = 300;
 
+/// Mounts the app into the page body: the entry point of both builds.
+pub fn start() {
+    console_error_panic_hook::set_once();
+    leptos::mount::mount_to_body(App);
+}
+
 #[component]
 pub fn App() -> impl IntoView {
     let (store, notice, error) = initial_store();

@@ -91,6 +91,39 @@ pub fn fragment() -> String {
         .unwrap_or_default()
 }
 
+/// Whether the page was opened with `?backend=gl`: the loader then runs the WebGL2 build and
+/// the viewport goes straight to WebGL2.
+pub fn webgl2_requested() -> bool {
+    web_sys::window()
+        .and_then(|w| w.location().search().ok())
+        .is_some_and(|q| {
+            q.trim_start_matches('?')
+                .split('&')
+                .any(|kv| kv == "backend=gl")
+        })
+}
+
+/// Reopens this page with `?backend=gl` added (fragment kept), so the loader runs the WebGL2
+/// build. Returns false when the address could not be changed.
+pub fn reopen_with_webgl2() -> bool {
+    let Some(window) = web_sys::window() else {
+        return false;
+    };
+    let l = window.location();
+    let search = l.search().unwrap_or_default();
+    let query = match search.trim_start_matches('?') {
+        "" => "?backend=gl".to_string(),
+        q => format!("?{q}&backend=gl"),
+    };
+    let url = format!(
+        "{}{}{query}{}",
+        l.origin().unwrap_or_default(),
+        l.pathname().unwrap_or_default(),
+        l.hash().unwrap_or_default()
+    );
+    l.replace(&url).is_ok()
+}
+
 /// This page's address without its fragment (the query, e.g. `?backend=gl`, is kept).
 pub fn page_url() -> String {
     web_sys::window()

@@ -1,9 +1,8 @@
-//! Entry point: mounts the app into the page body.
+//! Entry point of the WebGPU-only build: mounts the app into the page body.
 
 #[cfg(target_family = "wasm")]
 fn main() {
-    console_error_panic_hook::set_once();
-    leptos::mount::mount_to_body(linklab_web::app::App);
+    linklab_web::app::start();
 }
 
 #[cfg(not(target_family = "wasm"))]

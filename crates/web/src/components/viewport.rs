@@ -9,12 +9,13 @@ use leptos::task::spawn_local;
 use linklab_kin::scene::{self, Scene, SceneOptions};
 use linklab_render::camera::{Camera, StandardView};
 use linklab_render::pick;
-use linklab_render::web::CanvasView;
+use linklab_render::web::{CanvasView, HAS_WEBGL2};
 use wasm_bindgen::prelude::Closure;
 use wasm_bindgen::JsCast;
 use web_sys::HtmlCanvasElement;
 
 use crate::app::Ctx;
+use crate::browser;
 
 /// Pointer travel (px) below which a press-release is a click (picking), not a drag.
 const CLICK_SLOP_PX: f64 = 4.0;
@@ -29,13 +30,15 @@ struct ViewState {
     fitted: Option<u64>,
     frames_drawn: u64,
     frame_pending: bool,
-    /// Pointer down: start and last position (css px), pan instead of orbit.
-    drag: Option<((f64, f64), (f64, f64), bool)>,
+    /// Pointer down: start and last position, pan instead of orbit.
+    drag: Option<(CssPoint, CssPoint, bool)>,
     /// Active touch pointers for pinch zoom: (id, x, y).
     touches: Vec<(i32, f64, f64)>,
 }
 
 type Shared = Rc<RefCell<ViewState>>;
+/// A pointer position on the canvas (css px).
+type CssPoint = (f64, f64);
 
 fn aspect(canvas: &HtmlCanvasElement) -> f32 {
     let (w, h) = (canvas.width().max(1), canvas.height().max(1));
@@ -177,10 +180,7 @@ pub fn Viewport() -> impl IntoView {
             }
             // The observer lives as long as the page.
             observer_cb.forget();
-            let force_gl = web_sys::window()
-                .and_then(|w| w.location().search().ok())
-                .map(|q| q.contains("backend=gl"))
-                .unwrap_or(false);
+            let force_gl = browser::webgl2_requested();
             let shared = shared.clone();
             let rebuild = rebuild.clone();
             spawn_local(async move {
@@ -203,6 +203,12 @@ pub fn Viewport() -> impl IntoView {
                         shared.borrow_mut().view = Some(view);
                         shared.borrow_mut().fitted = None;
                         rebuild();
+                    }
+                    // The WebGPU-only build hands over to the WebGL2 build (nothing is lost:
+                    // this happens as the page opens, and the design is in the link or the
+                    // autosaved working copy).
+                    Err(e) if !HAS_WEBGL2 && !force_gl && browser::reopen_with_webgl2() => {
+                        status.set(format!("WebGPU is unavailable ({e}); loading WebGL2…"));
                     }
                     Err(e) => {
                         let _ = canvas.set_attribute("data-backend", "none");

@@ -1,0 +1,62 @@
+#!/usr/bin/env python3
+"""Trunk post-build hook for the staged site (TRUNK_STAGING_DIR, else argv[1], else dist/).
+
+1. Content-hashes the WebGL2 build's file names. Trunk names a "worker"-type build after its
+   binary (linklab-web-gl.js, linklab-web-gl_bg.wasm); the hash keeps a browser from pairing a
+   cached old file with a new one, as Trunk's own hashed names do for the WebGPU build. The
+   loader in index.html is rewritten to the new names.
+2. Adds a Content-Security-Policy. The inline loader script changes with every build (it names
+   the hashed files), so the policy allows exactly that script by its SHA-256 and nothing else
+   inline. It allows what the app needs and no more: its own scripts and wasm
+   ('wasm-unsafe-eval' for WebAssembly compilation), its own styles, fetching its own files,
+   and blob: downloads for "Export JSON".
+"""
+import base64
+import hashlib
+import os
+import re
+import sys
+
+staging = os.environ.get("TRUNK_STAGING_DIR") or (sys.argv[1] if len(sys.argv) > 1 else "dist")
+path = os.path.join(staging, "index.html")
+html = open(path, encoding="utf-8").read()
+
+
+def fail(message):
+    sys.exit(f"postbuild.py: {message}")
+
+
+# 1. The WebGL2 build's names.
+GL = "linklab-web-gl"
+gl_js, gl_wasm = f"{GL}.js", f"{GL}_bg.wasm"
+if os.path.exists(os.path.join(staging, gl_wasm)):
+    digest = hashlib.sha256(open(os.path.join(staging, gl_wasm), "rb").read()).hexdigest()[:16]
+    for old, new in ((gl_js, f"{GL}-{digest}.js"), (gl_wasm, f"{GL}-{digest}_bg.wasm")):
+        if f"{old}'" not in html:
+            fail(f"index.html does not load {old}")
+        os.replace(os.path.join(staging, old), os.path.join(staging, new))
+        html = html.replace(f"{old}'", f"{new}'")
+elif f"{gl_wasm}'" in html:
+    fail(f"index.html loads {gl_wasm} but the build produced none")
+if "{loader}" in html:
+    fail("Trunk did not inline www/loader.js (pattern_params in Trunk.toml)")
+
+# 2. The Content-Security-Policy.
+scripts = re.findall(r"<script(?: [^>]*)?>(.*?)</script>", html, flags=re.S)
+hashes = " ".join(
+    "'sha256-%s'" % base64.b64encode(hashlib.sha256(s.encode("utf-8")).digest()).decode("ascii")
+    for s in scripts
+)
+policy = (
+    "default-src 'none'; "
+    f"script-src 'self' 'wasm-unsafe-eval' {hashes}; "
+    "style-src 'self'; img-src 'self' data: blob:; connect-src 'self'; "
+    "base-uri 'none'; form-action 'none'; object-src 'none'"
+)
+meta = f'<meta http-equiv="Content-Security-Policy" content="{policy}" />'
+html = re.sub(r'<meta http-equiv="Content-Security-Policy"[^>]*>\s*', "", html)
+html = html.replace("<meta charset=\"utf-8\" />", "<meta charset=\"utf-8\" />\n  " + meta, 1)
+if meta not in html:
+    fail("could not place the Content-Security-Policy meta tag in index.html")
+open(path, "w", encoding="utf-8").write(html)
+print(f"postbuild.py: {GL} names hashed; policy added ({len(scripts)} inline script(s) allowed by hash)")

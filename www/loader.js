@@ -1,0 +1,68 @@
+// The page's loader (Trunk inlines it; see Trunk.toml `pattern_script`). It picks one of two
+// builds of the same app: the lean WebGPU-only build where the browser has WebGPU, else the
+// build that adds wgpu's WebGL2 backend (also when the page is opened with ?backend=gl).
+// Where navigator.gpu gives no adapter, it switches to the WebGL2 build, in place when it learns
+// this before the WebGPU build has started, else by reopening the page with ?backend=gl.
+// LINKLAB_WEBGPU and LINKLAB_GL ({ js, wasm } URLs) are defined just before this text.
+
+/** Compiles the wasm at `url` while it downloads; from the whole file when the server does not
+ * say application/wasm (which streaming compilation requires). `signal` stops the download. */
+function compile(url, signal) {
+  return WebAssembly.compileStreaming(fetch(url, { signal })).catch(async (error) => {
+    if (signal?.aborted) throw error;
+    const response = await fetch(url, { signal });
+    if (!response.ok) throw new Error(`${url}: HTTP ${response.status}`);
+    return WebAssembly.compile(await response.arrayBuffer());
+  });
+}
+
+/** Runs `build` from its compiled wasm and its JS glue (both started now unless given). */
+async function start(build, compiled = compile(build.wasm), bindings = import(build.js)) {
+  const { default: init } = await bindings;
+  await init({ module_or_path: compiled });
+}
+
+/** This page's address with ?backend=gl added (the fragment, a shared design, is kept). */
+function webgl2Url() {
+  const url = new URL(location.href);
+  url.searchParams.set('backend', 'gl');
+  return url;
+}
+
+/** Says on the page, not only in the console, that the app could not start and why. */
+function showFailure(error) {
+  const message = document.createElement('p');
+  message.setAttribute('role', 'alert');
+  message.className = 'error';
+  message.textContent = `LinkLab could not start: ${error?.message ?? error}. Reload the page to try again.`;
+  document.body.prepend(message);
+}
+
+try {
+  if (new URLSearchParams(location.search).get('backend') === 'gl' || !navigator.gpu) {
+    await start(LINKLAB_GL);
+  } else {
+    // A browser can have navigator.gpu and still no adapter (a blocklisted GPU, headless
+    // Chromium). Ask while the WebGPU build downloads. (The app's own request later finds the
+    // adapter ready.)
+    const download = new AbortController();
+    const compiled = compile(LINKLAB_WEBGPU.wasm, download.signal);
+    const bindings = import(LINKLAB_WEBGPU.js);
+    const hasAdapter = navigator.gpu.requestAdapter().then((adapter) => adapter !== null, () => false);
+    const ready = Promise.all([compiled, bindings]).then(() => true, () => true);
+    const noAdapterFirst = await Promise.race([hasAdapter.then((has) => !has), ready.then(() => false)]);
+    if (noAdapterFirst) {
+      // Nothing has started yet: stop the download and run the WebGL2 build in this document,
+      // with ?backend=gl in the address so a reload keeps it.
+      download.abort();
+      compiled.catch(() => {});
+      history.replaceState(history.state, '', webgl2Url());
+      await start(LINKLAB_GL);
+    } else {
+      hasAdapter.then((has) => has || location.replace(webgl2Url()));
+      await start(LINKLAB_WEBGPU, compiled, bindings);
+    }
+  }
+} catch (error) {
+  showFailure(error);
+}
