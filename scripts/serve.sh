@@ -21,15 +21,12 @@ if [ "${LINKLAB_SKIP_SETUP:-0}" != 1 ]; then
   bash scripts/setup.sh
 fi
 
-echo "serve: cargo fetch"
-cargo fetch # trunk runs cargo --offline
-
 if [ "${LINKLAB_WATCH:-0}" = 1 ]; then
   echo "serve: trunk serve --release on http://127.0.0.1:$PORT/"
-  exec trunk serve --release --address 127.0.0.1 --port "$PORT"
+  exec bash scripts/trunk.sh serve --release --address 127.0.0.1 --port "$PORT"
 fi
 
-echo "serve: trunk build --release"
-trunk build --release
+echo "serve: trunk build --release (scripts/trunk.sh)"
+bash scripts/trunk.sh build --release
 echo "serve: serving dist/ on http://127.0.0.1:$PORT/ (Ctrl-C to stop)"
 exec node tests/e2e/serve.mjs --dir dist --host 127.0.0.1 --port "$PORT"

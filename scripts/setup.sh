@@ -2,7 +2,8 @@
 # Install what building, serving and testing LinkLab needs. Idempotent: when all is
 # present it only checks and returns in a second or two.
 #
-#   - the wasm32-unknown-unknown Rust target
+#   - the wasm32-unknown-unknown Rust target and the rust-src component (scripts/trunk.sh
+#     rebuilds the standard library for the web builds)
 #   - wasm-bindgen-cli (wasm-bindgen + wasm-bindgen-test-runner) at exactly the
 #     wasm-bindgen version in Cargo.lock
 #   - trunk 0.21.14
@@ -34,6 +35,12 @@ if rustup target list --installed | grep -qx 'wasm32-unknown-unknown'; then
 else
   say "adding the wasm32-unknown-unknown target"
   rustup target add wasm32-unknown-unknown
+fi
+if rustup component list --installed | grep -qx 'rust-src'; then
+  say "rust-src component: ok"
+else
+  say "adding the rust-src component"
+  rustup component add rust-src
 fi
 
 # --- wasm-bindgen-cli, pinned to Cargo.lock ----------------------------------

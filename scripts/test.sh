@@ -4,7 +4,7 @@
 #   1. native   cargo test --workspace
 #   2. wasm     wasm-bindgen tests in headless Chromium, for linklab-kin, linklab-render (with
 #               and without its WebGL2 backend) and linklab-web
-#   3. e2e      trunk build --release, the gzip size budgets, then tests/e2e/*.spec.mjs
+#   3. e2e      trunk build --release (scripts/trunk.sh), the gzip size budgets, then tests/e2e/*.spec.mjs
 #               (node:test + playwright-core) against dist/ served on 127.0.0.1
 #
 # Everything runs by default. Knobs (all optional):
@@ -14,7 +14,7 @@
 #   LINKLAB_SKIP_E2E=1      skip layer 3
 #   LINKLAB_GZIP_BUDGET=N     bytes allowed for gzip -9 of the WebGPU build's .wasm + .js
 #                             (default 800 000)
-#   LINKLAB_GZIP_BUDGET_GL=N  the same for the WebGL2 build (default 1 MiB)
+#   LINKLAB_GZIP_BUDGET_GL=N  the same for the WebGL2 build (default 800 000)
 set -euo pipefail
 
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -22,7 +22,7 @@ cd "$ROOT"
 
 E2E_DIR="tests/e2e"
 GZIP_BUDGET="${LINKLAB_GZIP_BUDGET:-800000}"
-GZIP_BUDGET_GL="${LINKLAB_GZIP_BUDGET_GL:-1048576}"
+GZIP_BUDGET_GL="${LINKLAB_GZIP_BUDGET_GL:-800000}"
 CARGO_BIN="${CARGO_HOME:-$HOME/.cargo}/bin"
 export PATH="$ROOT/$E2E_DIR/node_modules/.bin:$CARGO_BIN:$PATH"
 # Trunk: never download tools (wasm-bindgen and wasm-opt come from PATH) and no update check.
@@ -120,9 +120,8 @@ if [ "${LINKLAB_SKIP_E2E:-0}" = 1 ]; then
   skip e2e LINKLAB_SKIP_E2E
 else
   CURRENT=e2e
-  banner "e2e: trunk build --release"
-  cargo fetch # trunk runs cargo --offline: make sure every crate is in the local registry
-  trunk build --release
+  banner "e2e: trunk build --release (scripts/trunk.sh)"
+  bash scripts/trunk.sh build --release # fetches the crates first: trunk runs cargo --offline
 
   # Two builds of the app (see index.html): a browser downloads one of them.
   gz() { local total=0 f; for f in "$@"; do total=$((total + $(gzip -9 -c "$f" | wc -c))); done; echo "$total"; }

@@ -19,6 +19,7 @@ mod gpu;
 mod mesh;
 pub mod pick;
 mod renderer;
+mod shader;
 #[cfg(target_family = "wasm")]
 pub mod web;
 

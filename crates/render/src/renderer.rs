@@ -7,6 +7,7 @@ use wgpu::util::DeviceExt;
 use crate::camera::Camera;
 use crate::gpu::{Globals, InstanceRaw, LineVertex, MeshVertex};
 use crate::mesh;
+use crate::shader::{self, Program};
 
 /// Depth buffer format (available on WebGPU and WebGL2).
 pub const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth24Plus;
@@ -177,10 +178,8 @@ impl Renderer {
             bind_group_layouts: &[Some(&layout)],
             immediate_size: 0,
         });
-        let mesh_shader = device.create_shader_module(wgpu::include_wgsl!("shaders/mesh.wgsl"));
-        let line_shader = device.create_shader_module(wgpu::include_wgsl!("shaders/line.wgsl"));
         let pipeline = |label: &str,
-                        shader: &wgpu::ShaderModule,
+                        program: Program,
                         buffers: &[Option<wgpu::VertexBufferLayout>],
                         topology: wgpu::PrimitiveTopology,
                         cull: Option<wgpu::Face>| {
@@ -188,7 +187,7 @@ impl Renderer {
                 label: Some(label),
                 layout: Some(&pipeline_layout),
                 vertex: wgpu::VertexState {
-                    module: shader,
+                    module: &program.vertex,
                     entry_point: Some("vs_main"),
                     compilation_options: Default::default(),
                     buffers,
@@ -211,7 +210,7 @@ impl Renderer {
                     alpha_to_coverage_enabled: false,
                 },
                 fragment: Some(wgpu::FragmentState {
-                    module: shader,
+                    module: &program.fragment,
                     entry_point: Some("fs_main"),
                     compilation_options: Default::default(),
                     targets: &[Some(wgpu::ColorTargetState {
@@ -226,14 +225,14 @@ impl Renderer {
         };
         let mesh_pipeline = pipeline(
             "linklab solids",
-            &mesh_shader,
+            shader::mesh(device),
             &[Some(MeshVertex::layout()), Some(InstanceRaw::layout())],
             wgpu::PrimitiveTopology::TriangleList,
             Some(wgpu::Face::Back),
         );
         let line_pipeline = pipeline(
             "linklab lines",
-            &line_shader,
+            shader::line(device),
             &[Some(LineVertex::layout())],
             wgpu::PrimitiveTopology::LineList,
             None,

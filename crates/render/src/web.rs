@@ -36,7 +36,7 @@ async fn request_device(adapter: &wgpu::Adapter) -> Result<(wgpu::Device, wgpu::
     adapter
         .request_device(&wgpu::DeviceDescriptor {
             label: Some("linklab"),
-            required_features: wgpu::Features::empty(),
+            required_features: crate::shader::REQUIRED_FEATURES,
             required_limits: limits,
             ..Default::default()
         })

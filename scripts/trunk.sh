@@ -1,0 +1,25 @@
+#!/usr/bin/env bash
+# Runs trunk (`build`, `serve`, … with its arguments) with the web builds' size settings, which
+# need cargo flags that Trunk.toml cannot pass:
+#   - the standard library rebuilt from rust-src (scripts/setup.sh adds it) with its
+#     `optimize_for_size` algorithms;
+#   - `-C panic=immediate-abort`: a panic traps at once, without formatting a message, so the
+#     panic strings and most of core::fmt leave the wasm (about 60 KB gzip on the WebGL2 build;
+#     wasm tests and native builds keep their panic messages).
+# Both are unstable options; RUSTC_BOOTSTRAP=1 lets this project's pinned stable toolchain take
+# them, for these builds only. Together with the WebGL2 build's pre-translated shaders they
+# keep that build under the 800 KB budget (README.md, "Size").
+set -euo pipefail
+cd "$(dirname "${BASH_SOURCE[0]}")/.."
+export RUSTC_BOOTSTRAP=1
+export CARGO_UNSTABLE_BUILD_STD=std,panic_abort
+export CARGO_UNSTABLE_BUILD_STD_FEATURES=optimize_for_size
+export CARGO_TARGET_WASM32_UNKNOWN_UNKNOWN_RUSTFLAGS="-Zunstable-options -Cpanic=immediate-abort"
+
+# Trunk runs cargo --offline (Trunk.toml): fetch first what the builds need, the workspace's
+# crates and the standard library's own (its workspace ships in rust-src with a Cargo.lock).
+cargo fetch --quiet
+cargo fetch --quiet --target wasm32-unknown-unknown \
+  --manifest-path "$(rustc --print sysroot)/lib/rustlib/src/rust/library/Cargo.toml"
+
+exec trunk "$@"
