@@ -79,9 +79,24 @@ for (const mode of ['webgpu', 'webgl2']) {
       assert.equal(await canvas.getAttribute('data-error'), null, 'no draw error');
     });
 
+    test('the grid shows its x and y axis labels on the canvas and its cell size', async () => {
+      await waitIdle(page);
+      const box = await canvas.boundingBox();
+      for (const id of ['x-axis-label', 'y-axis-label']) {
+        const label = page.getByTestId(id);
+        await label.waitFor({ state: 'visible', timeout: WAIT_MS });
+        const b = await label.boundingBox();
+        const [x, y] = [b.x + b.width / 2, b.y + b.height / 2];
+        assert.ok(x >= box.x && x <= box.x + box.width && y >= box.y && y <= box.y + box.height,
+          `${id} at (${x}, ${y}) is outside the canvas ${JSON.stringify(box)}`);
+      }
+      assert.match(await page.getByTestId('grid-scale').textContent(), /^grid \d+(\.\d+)? (mm|m)$/);
+    });
+
     test('orbiting (drag 200 px) changes the picture', async (t) => {
       await waitIdle(page);
       const before = PNG.sync.read(await canvas.screenshot({ timeout: WAIT_MS }));
+      const xLabelBefore = await page.getByTestId('x-axis-label').boundingBox();
       const box = await canvas.boundingBox();
       const [cx, cy] = [box.x + box.width / 2, box.y + box.height / 2];
       const n = await frames(page);
@@ -98,6 +113,10 @@ for (const mode of ['webgpu', 'webgl2']) {
       const fraction = diffFraction(before, afterPng);
       t.diagnostic(`${backend}: ${(100 * fraction).toFixed(2)} % of pixels changed after orbiting`);
       assert.ok(fraction >= 0.01, `orbiting changed only ${(100 * fraction).toFixed(3)} % of the pixels`);
+      const xLabelAfter = await page.getByTestId('x-axis-label').boundingBox();
+      assert.ok(!xLabelBefore || !xLabelAfter || Math.hypot(xLabelAfter.x - xLabelBefore.x, xLabelAfter.y - xLabelBefore.y) > 5,
+        'the x axis label follows the orbit');
+      assert.ok(xLabelBefore, 'the x axis label was on the canvas before orbiting');
     });
 
     test(`frame time while orbiting the 7-DOF preset (median ≤ ${FRAME_MS_TARGET} ms)`, async (t) => {

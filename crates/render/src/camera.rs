@@ -2,7 +2,7 @@
 //! world z and a pitch above the xy plane. Right-handed view, depth 0..1 (wgpu clip space).
 
 use linklab_kin::scene::Scene;
-use nalgebra::{Matrix4, Vector3};
+use nalgebra::{Matrix4, Vector3, Vector4};
 
 /// Radians of orbit per pixel of pointer motion.
 pub const ORBIT_RAD_PER_PX: f32 = 0.008;
@@ -215,6 +215,19 @@ impl Camera {
         }
     }
 
+    /// Where world point `p_world` (m) appears in a `width` × `height` viewport: (x, y) from
+    /// the top-left, in the units of width and height (the inverse of [`Camera::ray`]); None
+    /// when the point is behind the camera.
+    pub fn project(&self, p_world: [f32; 3], width: f32, height: f32) -> Option<(f32, f32)> {
+        let (w, h) = (width.max(1.0), height.max(1.0));
+        let clip = self.view_proj(w / h) * Vector4::new(p_world[0], p_world[1], p_world[2], 1.0);
+        if !(clip.w > 1e-6) {
+            return None;
+        }
+        let (ndc_x, ndc_y) = (clip.x / clip.w, clip.y / clip.w);
+        Some(((ndc_x + 1.0) * 0.5 * w, (1.0 - ndc_y) * 0.5 * h))
+    }
+
     /// The ray through pixel (x, y) (origin top-left, in the same units as width/height).
     pub fn ray(&self, x: f32, y: f32, width: f32, height: f32) -> Ray {
         let w = width.max(1.0);
@@ -278,7 +291,6 @@ pub fn scene_bounds(scene: &Scene) -> ([f32; 3], [f32; 3]) {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use nalgebra::Vector4;
 
     fn to_ndc(m: &Matrix4<f32>, p: [f32; 3]) -> Vector3<f32> {
         let c = m * Vector4::new(p[0], p[1], p[2], 1.0);
@@ -388,5 +400,28 @@ mod tests {
         let q = to_ndc(&cam.view_proj(320.0 / 240.0), p.into());
         assert!((q.x - (2.0 * 40.0 / 320.0 - 1.0)).abs() < 1e-4);
         assert!((q.y - (1.0 - 2.0 * 200.0 / 240.0)).abs() < 1e-4);
+    }
+
+    #[test]
+    fn project_inverts_ray() {
+        let mut cam = Camera::standard(StandardView::Iso);
+        cam.orbit(37.0, -12.0);
+        let (x, y) = cam
+            .project(cam.target, 320.0, 240.0)
+            .expect("target in front");
+        assert!(
+            (x - 160.0).abs() < 1e-3 && (y - 120.0).abs() < 1e-3,
+            "{x} {y}"
+        );
+        let ray = cam.ray(40.0, 200.0, 320.0, 240.0);
+        let (x, y) = cam
+            .project((ray.origin + ray.dir * 2.3).into(), 320.0, 240.0)
+            .unwrap();
+        assert!(
+            (x - 40.0).abs() < 1e-2 && (y - 200.0).abs() < 1e-2,
+            "{x} {y}"
+        );
+        let behind = ray.origin - ray.dir;
+        assert_eq!(cam.project(behind.into(), 320.0, 240.0), None);
     }
 }

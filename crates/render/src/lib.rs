@@ -26,5 +26,5 @@ pub mod web;
 pub use camera::{scene_bounds, Camera, Ray, StandardView};
 pub use pick::{nearest_hit, pick, Hit};
 pub use renderer::{
-    supported_sample_count, Renderer, AXIS_COLORS, DEPTH_FORMAT, PATH_COLOR, WAYPOINT_COLOR,
+    supported_sample_count, Grid, Renderer, AXIS_COLORS, DEPTH_FORMAT, PATH_COLOR, WAYPOINT_COLOR,
 };

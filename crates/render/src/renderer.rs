@@ -423,11 +423,7 @@ impl Renderer {
     fn fill(&mut self, scene: &Scene) -> u32 {
         self.instances.clear();
         self.lines.clear();
-        let scale = if scene.scale.is_finite() && scene.scale > 0.0 {
-            scene.scale
-        } else {
-            1.0
-        };
+        let scale = scene_scale(scene);
         let highlight = |color: Rgba, link: Option<u32>| {
             if link.is_some() && link == scene.selected {
                 brighten(color, HIGHLIGHT)
@@ -475,7 +471,7 @@ impl Renderer {
             self.instances
                 .push(instance((*p).into(), cols, WAYPOINT_COLOR));
         }
-        self.fill_grid(scene, scale);
+        self.fill_grid(scene);
         let path_color = linear(PATH_COLOR);
         for seg in scene.path.windows(2) {
             self.lines.push(LineVertex {
@@ -490,22 +486,11 @@ impl Renderer {
         n_cyl
     }
 
-    /// Ground grid: square cells of a 1-2-5 spacing near scale / 4, centred on the world
-    /// origin, wide enough for the bounds, at the foot of the base (the first cylinder when it
-    /// belongs to no link, as `kin::scene::build` makes it) or at z = 0.
-    fn fill_grid(&mut self, scene: &Scene, scale: f32) {
-        let spacing = nice_step(scale / 4.0);
-        let (lo, hi) = scene.bounds;
-        let reach = [lo[0], lo[1], hi[0], hi[1]]
-            .iter()
-            .filter(|v| v.is_finite())
-            .fold(scale, |m, v| m.max(v.abs()));
-        let n = ((reach * 1.25 / spacing).ceil() as i32).clamp(4, 100);
-        let half = n as f32 * spacing;
-        let z = match scene.cylinders.first() {
-            Some(c) if c.link.is_none() => c.from[2].min(c.to[2]),
-            _ => 0.0,
-        };
+    /// Line vertices of the ground grid ([`Grid::of`]); the lines through the origin, the
+    /// x and y axes, a little brighter.
+    fn fill_grid(&mut self, scene: &Scene) {
+        let grid = Grid::of(scene);
+        let (spacing, n, half, z) = (grid.spacing_m, grid.cells, grid.half_m(), grid.z_m);
         let color = linear(scene.grid);
         let axis_color = linear(brighten(scene.grid, 0.25));
         for i in -n..=n {
@@ -522,6 +507,53 @@ impl Renderer {
                 });
             }
         }
+    }
+}
+
+/// The scene's length scale (m), 1 when it has none.
+fn scene_scale(scene: &Scene) -> f32 {
+    if scene.scale.is_finite() && scene.scale > 0.0 {
+        scene.scale
+    } else {
+        1.0
+    }
+}
+
+/// The ground grid of a scene: square cells of `spacing_m` (a 1-2-5 step near scale / 4),
+/// `cells` of them on each side of the world origin, wide enough for the bounds, at height
+/// `z_m`: the foot of the base (the first cylinder when it belongs to no link, as
+/// `kin::scene::build` makes it) or 0.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Grid {
+    pub spacing_m: f32,
+    pub cells: i32,
+    pub z_m: f32,
+}
+
+impl Grid {
+    pub fn of(scene: &Scene) -> Grid {
+        let scale = scene_scale(scene);
+        let spacing_m = nice_step(scale / 4.0);
+        let (lo, hi) = scene.bounds;
+        let reach = [lo[0], lo[1], hi[0], hi[1]]
+            .iter()
+            .filter(|v| v.is_finite())
+            .fold(scale, |m, v| m.max(v.abs()));
+        let cells = ((reach * 1.25 / spacing_m).ceil() as i32).clamp(4, 100);
+        let z_m = match scene.cylinders.first() {
+            Some(c) if c.link.is_none() => c.from[2].min(c.to[2]),
+            _ => 0.0,
+        };
+        Grid {
+            spacing_m,
+            cells,
+            z_m,
+        }
+    }
+
+    /// Half the grid's width (m): where the x and y axis lines end.
+    pub fn half_m(&self) -> f32 {
+        self.cells as f32 * self.spacing_m
     }
 }
 

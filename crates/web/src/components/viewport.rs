@@ -10,9 +10,10 @@ use linklab_kin::scene::{self, Scene, SceneOptions};
 use linklab_render::camera::{Camera, StandardView};
 use linklab_render::pick;
 use linklab_render::web::{CanvasView, HAS_WEBGL2};
+use linklab_render::Grid;
 use wasm_bindgen::prelude::Closure;
 use wasm_bindgen::JsCast;
-use web_sys::HtmlCanvasElement;
+use web_sys::{HtmlCanvasElement, HtmlElement};
 
 use crate::app::Ctx;
 use crate::browser;
@@ -34,6 +35,92 @@ struct ViewState {
     drag: Option<(CssPoint, CssPoint, bool)>,
     /// Active touch pointers for pinch zoom: (id, x, y).
     touches: Vec<(i32, f64, f64)>,
+    overlay: Option<Overlay>,
+}
+
+/// Labels over the canvas: the ends of the grid's x and y axes, and the grid's cell size.
+struct Overlay {
+    x_axis: HtmlElement,
+    y_axis: HtmlElement,
+    grid_scale: HtmlElement,
+}
+
+impl Overlay {
+    /// Puts each axis label at the farthest point of its axis line that shows on the canvas
+    /// (hidden when the origin does not) and writes the cell size.
+    fn update(&self, camera: &Camera, scene: &Scene, canvas: &HtmlCanvasElement) {
+        let grid = Grid::of(scene);
+        let half = grid.half_m();
+        let (w, h) = (canvas.client_width() as f32, canvas.client_height() as f32);
+        let origin = [0.0, 0.0, grid.z_m];
+        for (label, end) in [
+            (&self.x_axis, [half, 0.0, grid.z_m]),
+            (&self.y_axis, [0.0, half, grid.z_m]),
+        ] {
+            match axis_label_at(camera, origin, end, w, h) {
+                Some((x, y)) => {
+                    let style = label.style();
+                    let _ = style.set_property("left", &format!("{x:.0}px"));
+                    let _ = style.set_property("top", &format!("{y:.0}px"));
+                    label.set_hidden(false);
+                }
+                None => label.set_hidden(true),
+            }
+        }
+        let text = grid_label(grid.spacing_m);
+        if self.grid_scale.text_content().as_deref() != Some(text.as_str()) {
+            self.grid_scale.set_text_content(Some(&text));
+        }
+    }
+}
+
+/// Space kept between an axis label's centre and the canvas edge (css px).
+const LABEL_MARGIN_PX: f32 = 14.0;
+
+/// Where the segment `origin` → `end` (world, m) leaves a `w` × `h` canvas, less the label
+/// margin (by bisection: a line projects to a line), or `end` when it stays on; None when the
+/// origin is not on the canvas.
+fn axis_label_at(
+    camera: &Camera,
+    origin: [f32; 3],
+    end: [f32; 3],
+    w: f32,
+    h: f32,
+) -> Option<(f32, f32)> {
+    let on_canvas = |t: f32| {
+        let p = [0, 1, 2].map(|k| origin[k] + (end[k] - origin[k]) * t);
+        camera.project(p, w, h).filter(|&(x, y)| {
+            (LABEL_MARGIN_PX..=w - LABEL_MARGIN_PX).contains(&x)
+                && (LABEL_MARGIN_PX..=h - LABEL_MARGIN_PX).contains(&y)
+        })
+    };
+    let mut best = on_canvas(0.0)?;
+    if let Some(p) = on_canvas(1.0) {
+        return Some(p);
+    }
+    let (mut inside, mut outside) = (0.0, 1.0);
+    for _ in 0..16 {
+        let mid = 0.5 * (inside + outside);
+        match on_canvas(mid) {
+            Some(p) => {
+                best = p;
+                inside = mid;
+            }
+            None => outside = mid,
+        }
+    }
+    Some(best)
+}
+
+/// The grid's cell size in words: "grid 50 mm", "grid 2 m".
+fn grid_label(spacing_m: f32) -> String {
+    let (value, unit) = if spacing_m < 1.0 {
+        (spacing_m as f64 * 1000.0, "mm")
+    } else {
+        (spacing_m as f64, "m")
+    };
+    // 1-2-5 steps: three decimals are plenty, and hide f32 noise.
+    format!("grid {} {unit}", (value * 1000.0).round() / 1000.0)
 }
 
 type Shared = Rc<RefCell<ViewState>>;
@@ -74,6 +161,7 @@ fn draw_now(shared: &Shared) {
         scene,
         canvas,
         frames_drawn,
+        overlay,
         ..
     } = &mut *st;
     let (Some(view), Some(canvas)) = (view.as_mut(), canvas.as_ref()) else {
@@ -83,9 +171,12 @@ fn draw_now(shared: &Shared) {
     let t0 = performance.as_ref().map(|p| p.now());
     match view.draw(scene, camera) {
         Ok(()) => {
+            if let Some(overlay) = overlay {
+                overlay.update(camera, scene, canvas);
+            }
             *frames_drawn += 1;
-            // Main-thread time of this frame (scene upload + encoding + submit), for the e2e
-            // frame-time measurement, and a mark at the first frame for time-to-first-draw.
+            // Main-thread time of this frame (scene upload, encoding, submit, labels), for the
+            // e2e frame-time measurement, and a mark at the first frame for time-to-first-draw.
             if let (Some(p), Some(t0)) = (performance.as_ref(), t0) {
                 let _ = canvas.set_attribute("data-frame-ms", &format!("{:.3}", p.now() - t0));
                 if *frames_drawn == 1 {
@@ -117,6 +208,9 @@ fn schedule(shared: &Shared) {
 pub fn Viewport() -> impl IntoView {
     let ctx = expect_context::<Ctx>();
     let canvas_ref = NodeRef::<leptos::html::Canvas>::new();
+    let x_axis_ref = NodeRef::<leptos::html::Span>::new();
+    let y_axis_ref = NodeRef::<leptos::html::Span>::new();
+    let grid_scale_ref = NodeRef::<leptos::html::P>::new();
     let shared: Shared = Rc::new(RefCell::new(ViewState::default()));
     let show_frames = RwSignal::new(true);
     let status = RwSignal::new(String::from("Starting the 3D view…"));
@@ -169,6 +263,17 @@ pub fn Viewport() -> impl IntoView {
             };
             let canvas: HtmlCanvasElement = canvas.unchecked_into();
             shared.borrow_mut().canvas = Some(canvas.clone());
+            if let (Some(x_axis), Some(y_axis), Some(grid_scale)) = (
+                x_axis_ref.get_untracked(),
+                y_axis_ref.get_untracked(),
+                grid_scale_ref.get_untracked(),
+            ) {
+                shared.borrow_mut().overlay = Some(Overlay {
+                    x_axis: x_axis.unchecked_into(),
+                    y_axis: y_axis.unchecked_into(),
+                    grid_scale: grid_scale.unchecked_into(),
+                });
+            }
             // Redraw (at the new size) whenever the canvas's box changes, not only the window.
             let observer_cb = {
                 let shared = shared.clone();
@@ -363,6 +468,9 @@ pub fn Viewport() -> impl IntoView {
                 role="img" tabindex="0"
                 on:pointerdown=pointer_down on:pointermove=pointer_move on:pointerup=pointer_up
                 on:wheel=wheel on:contextmenu=|ev| ev.prevent_default()></canvas>
+            <span class="axis-label" data-testid="x-axis-label" node_ref=x_axis_ref hidden=true>"x"</span>
+            <span class="axis-label" data-testid="y-axis-label" node_ref=y_axis_ref hidden=true>"y"</span>
+            <p class="grid-scale" data-testid="grid-scale" node_ref=grid_scale_ref></p>
             <p class="canvas-status" hidden=move || status.with(String::is_empty)>{move || status.get()}</p>
         </div>
     }
