@@ -4,10 +4,10 @@ use std::hint::black_box;
 use std::io::Write;
 use std::time::Instant;
 
-use linklab_kin::dynamics::{inertia_matrix, rne, RneTerms, Workspace};
+use linklab_kin::dynamics::{inertia_matrix, rne, RneTerms};
 use linklab_kin::rng::SplitMix64;
-use linklab_kin::{fk, ik, jacobian, Model, Pose};
-use nalgebra::{DMatrix, Matrix6xX};
+use linklab_kin::{fk, ik, jacobian, Data, Model};
+use nalgebra::DMatrix;
 
 /// Configurations in the pool (cycled so no result can be hoisted out of the loop).
 const POOL: usize = 256;
@@ -55,9 +55,7 @@ pub fn run(model: &Model, json: bool) {
     let qd: Vec<Vec<f64>> = (0..POOL)
         .map(|_| (0..n).map(|_| rng.uniform(-1.0, 1.0)).collect())
         .collect();
-    let mut frames = vec![Pose::identity(); n + 1];
-    let mut j0 = Matrix6xX::zeros(n);
-    let mut ws = Workspace::new(model);
+    let mut data = Data::new(model);
     let mut tau = vec![0.0; n];
     let mut m = DMatrix::zeros(n, n);
     let terms = RneTerms::full(model);
@@ -87,10 +85,10 @@ pub fn run(model: &Model, json: bool) {
         time_op(|k| {
             black_box(jacobian::jacob0(
                 model,
+                &mut data,
                 black_box(&pool[k % POOL]),
-                &mut frames,
-                &mut j0,
             ));
+            black_box(&data.jacob0);
         }),
         String::new(),
     );
@@ -100,7 +98,7 @@ pub fn run(model: &Model, json: bool) {
             let q = &pool[k % POOL];
             rne(
                 model,
-                &mut ws.rne,
+                &mut data,
                 black_box(q),
                 &qd[k % POOL],
                 &qd[(k + 1) % POOL],
@@ -114,7 +112,7 @@ pub fn run(model: &Model, json: bool) {
     report(
         "inertia",
         time_op(|k| {
-            inertia_matrix(model, &mut ws.crba, black_box(&pool[k % POOL]), &mut m);
+            inertia_matrix(model, &mut data, black_box(&pool[k % POOL]), &mut m);
             black_box(&m);
         }),
         String::new(),

@@ -1,10 +1,12 @@
 //! The batch operations: one JSON request in, one JSON reply out.
 
-use linklab_kin::dynamics::{self, rne, RneTerms, Workspace};
+use linklab_kin::dynamics::{self, rne, RneTerms};
 use linklab_kin::ik::{IkOptions, IkSolver, IkTarget, LevenbergMarquardt};
-use linklab_kin::model::{pose_from_rows, pose_to_rows};
-use linklab_kin::{fk, jacobian, trajectory, Model};
-use nalgebra::{DMatrix, Matrix6xX, Vector3};
+use linklab_kin::pose::{
+    has_affine_last_row, has_rotation_block, matrix_rows, pose_from_rows, pose_to_rows,
+};
+use linklab_kin::{fk, jacobian, trajectory, Data, Model};
+use nalgebra::{DMatrix, Vector3};
 use serde_json::{json, Value};
 
 pub const OPS: &[&str] = &[
@@ -14,7 +16,7 @@ pub const OPS: &[&str] = &[
 /// A model with the scratch every operation needs, reused across lines.
 pub struct Ops<'m> {
     model: &'m Model,
-    ws: Workspace,
+    data: Data,
     ik: LevenbergMarquardt<'m>,
 }
 
@@ -60,15 +62,9 @@ fn matrix4(input: &Value, key: &str) -> Result<linklab_kin::Pose, String> {
                 .ok_or_else(|| format!("\"{key}\"[{r}][{c}] is not a finite number"))?;
         }
     }
-    let rot = nalgebra::Matrix3::from_fn(|i, j| m[i][j]);
-    if (rot.transpose() * rot - nalgebra::Matrix3::identity())
-        .abs()
-        .max()
-        > 1e-6
-        || m[3] != [0.0, 0.0, 0.0, 1.0]
-    {
+    if !has_rotation_block(&m) || !has_affine_last_row(&m) {
         return Err(format!(
-            "\"{key}\" is not a rigid transform (orthonormal rotation, last row 0 0 0 1)"
+            "\"{key}\" is not a rigid transform (a proper rotation block, last row 0 0 0 1)"
         ));
     }
     Ok(pose_from_rows(&m))
@@ -85,18 +81,6 @@ fn times(input: &Value) -> Result<Vec<f64>, String> {
     Ok(t)
 }
 
-fn rows_of(m: &DMatrix<f64>) -> Value {
-    json!((0..m.nrows())
-        .map(|r| (0..m.ncols()).map(|c| m[(r, c)]).collect::<Vec<_>>())
-        .collect::<Vec<_>>())
-}
-
-fn jac_rows(j: &Matrix6xX<f64>) -> Value {
-    json!((0..6)
-        .map(|r| (0..j.ncols()).map(|c| j[(r, c)]).collect::<Vec<_>>())
-        .collect::<Vec<_>>())
-}
-
 fn traj_json(t: &trajectory::JointTrajectory) -> Value {
     json!({ "t": t.t, "q": t.q, "qd": t.qd, "qdd": t.qdd })
 }
@@ -105,7 +89,7 @@ impl<'m> Ops<'m> {
     pub fn new(model: &'m Model) -> Self {
         Ops {
             model,
-            ws: Workspace::new(model),
+            data: Data::new(model),
             ik: LevenbergMarquardt::new(model),
         }
     }
@@ -119,20 +103,18 @@ impl<'m> Ops<'m> {
         match op {
             "fk" => {
                 let q = vector(input, "q", Some(n))?;
-                let (frames, t) = fk::all_frames(model, &q);
-                Ok(
-                    json!({ "T": pose_to_rows(&t), "frames": frames.iter().map(pose_to_rows).collect::<Vec<_>>() }),
-                )
+                let t = fk::link_frames(model, &mut self.data, &q);
+                let frames: Vec<_> = self.data.t_world_frames.iter().map(pose_to_rows).collect();
+                Ok(json!({ "T": pose_to_rows(&t), "frames": frames }))
             }
             "jacobian" => {
                 let q = vector(input, "q", Some(n))?;
-                let mut frames = vec![linklab_kin::Pose::identity(); n + 1];
-                let mut j0 = Matrix6xX::zeros(n);
-                let t = jacobian::jacob0(model, &q, &mut frames, &mut j0);
+                let t = jacobian::jacob0(model, &mut self.data, &q);
+                let j0 = &self.data.jacob0;
                 let mut je = j0.clone();
                 jacobian::world_to_tool_axes(&t, &mut je);
                 Ok(
-                    json!({ "jacob0": jac_rows(&j0), "jacobe": jac_rows(&je), "manipulability": jacobian::manipulability(&j0, jacobian::Axes::All) }),
+                    json!({ "jacob0": matrix_rows(j0), "jacobe": matrix_rows(&je), "manipulability": jacobian::manipulability(j0, jacobian::Axes::All) }),
                 )
             }
             "ik" => {
@@ -183,25 +165,25 @@ impl<'m> Ops<'m> {
                     terms.gravity = Vector3::new(g[0], g[1], g[2]);
                 }
                 let mut tau = vec![0.0; n];
-                rne(model, &mut self.ws.rne, &q, &qd, &qdd, terms, &mut tau);
+                rne(model, &mut self.data, &q, &qd, &qdd, terms, &mut tau);
                 Ok(json!({ "tau": tau }))
             }
             "inertia" => {
                 let q = vector(input, "q", Some(n))?;
                 let mut m = DMatrix::zeros(n, n);
-                dynamics::inertia_matrix(model, &mut self.ws.crba, &q, &mut m);
-                Ok(json!({ "M": rows_of(&m) }))
+                dynamics::inertia_matrix(model, &mut self.data, &q, &mut m);
+                Ok(json!({ "M": matrix_rows(&m) }))
             }
             "gravload" => {
                 let q = vector(input, "q", Some(n))?;
                 let mut tau = vec![0.0; n];
-                dynamics::gravload(model, &mut self.ws, &q, &mut tau);
+                dynamics::gravload(model, &mut self.data, &q, &mut tau);
                 Ok(json!({ "tau": tau }))
             }
             "coriolis" => {
                 let (q, qd) = (vector(input, "q", Some(n))?, vector(input, "qd", Some(n))?);
                 let mut tau = vec![0.0; n];
-                dynamics::coriolis(model, &mut self.ws, &q, &qd, &mut tau);
+                dynamics::coriolis(model, &mut self.data, &q, &qd, &mut tau);
                 Ok(json!({ "tau": tau }))
             }
             "fdyn" => {
@@ -211,7 +193,7 @@ impl<'m> Ops<'m> {
                     vector(input, "tau", Some(n))?,
                 );
                 let mut qdd = vec![0.0; n];
-                dynamics::forward_dynamics(model, &mut self.ws, &q, &qd, &tau, &mut qdd)
+                dynamics::forward_dynamics(model, &mut self.data, &q, &qd, &tau, &mut qdd)
                     .map_err(|e| e.to_string())?;
                 Ok(json!({ "qdd": qdd }))
             }

@@ -5,11 +5,11 @@
 use std::hint::black_box;
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
-use linklab_kin::dynamics::{inertia_matrix, rne, RneTerms, Workspace};
-use linklab_kin::model::{JointType, Link, Robot};
+use linklab_kin::dynamics::{inertia_matrix, rne, RneTerms};
 use linklab_kin::rng::SplitMix64;
-use linklab_kin::{fk, jacobian, presets, Convention, Model, Pose};
-use nalgebra::{DMatrix, Matrix6xX};
+use linklab_kin::robot::{JointType, Link, Robot};
+use linklab_kin::{fk, jacobian, presets, Convention, Data, Model};
+use nalgebra::DMatrix;
 
 const POOL: usize = 64;
 
@@ -53,9 +53,7 @@ fn hot_paths(c: &mut Criterion) {
         let model = Model::new(presets::robot(key).unwrap()).unwrap();
         let n = model.dof();
         let qs = pool(&model, 1);
-        let mut frames = vec![Pose::identity(); n + 1];
-        let mut j0 = Matrix6xX::zeros(n);
-        let mut ws = Workspace::new(&model);
+        let mut data = Data::new(&model);
         let mut tau = vec![0.0; n];
         let mut m = DMatrix::zeros(n, n);
         let terms = RneTerms::full(&model);
@@ -69,12 +67,8 @@ fn hot_paths(c: &mut Criterion) {
         });
         c.bench_function(&format!("{key}/fk_jacobian"), |b| {
             b.iter(|| {
-                black_box(jacobian::jacob0(
-                    &model,
-                    black_box(&qs[next()]),
-                    &mut frames,
-                    &mut j0,
-                ))
+                black_box(jacobian::jacob0(&model, &mut data, black_box(&qs[next()])));
+                black_box(&data.jacob0);
             })
         });
         c.bench_function(&format!("{key}/rne"), |b| {
@@ -82,7 +76,7 @@ fn hot_paths(c: &mut Criterion) {
                 let i = next();
                 rne(
                     &model,
-                    &mut ws.rne,
+                    &mut data,
                     black_box(&qs[i]),
                     &qs[(i + 1) % POOL],
                     &qs[(i + 2) % POOL],
@@ -94,7 +88,7 @@ fn hot_paths(c: &mut Criterion) {
         });
         c.bench_function(&format!("{key}/inertia"), |b| {
             b.iter(|| {
-                inertia_matrix(&model, &mut ws.crba, black_box(&qs[next()]), &mut m);
+                inertia_matrix(&model, &mut data, black_box(&qs[next()]), &mut m);
                 black_box(&m);
             })
         });
@@ -106,7 +100,7 @@ fn scaling(c: &mut Criterion) {
     for n in [6usize, 60, 600] {
         let model = chain(n);
         let qs = pool(&model, 2);
-        let mut ws = Workspace::new(&model);
+        let mut data = Data::new(&model);
         let mut tau = vec![0.0; n];
         let terms = RneTerms::full(&model);
         group.bench_with_input(BenchmarkId::new("fk", n), &n, |b, _| {
@@ -116,7 +110,7 @@ fn scaling(c: &mut Criterion) {
             b.iter(|| {
                 rne(
                     &model,
-                    &mut ws.rne,
+                    &mut data,
                     black_box(&qs[4]),
                     &qs[5],
                     &qs[6],

@@ -6,8 +6,8 @@
 
 use serde_json::{Map, Value};
 
-use crate::model::{
-    default_qlim, Convention, JointType, Link, Robot, ViewSettings, DEFAULT_GRAVITY,
+use crate::robot::{
+    default_qlim, Convention, JointType, Link, Robot, ViewSettings, DEFAULT_GRAVITY, LINK_FIELDS,
 };
 use crate::validate::{self, Issues, ValidationError};
 
@@ -28,26 +28,6 @@ const ROBOT_FIELDS: &[&str] = &[
     "tool",
     "links",
     "view",
-];
-const LINK_FIELDS: &[&str] = &[
-    "name",
-    "joint",
-    "a",
-    "alpha",
-    "d",
-    "theta",
-    "offset",
-    "qlim",
-    "home",
-    "mass",
-    "com",
-    "inertia",
-    "motor_inertia",
-    "gear_ratio",
-    "viscous",
-    "coulomb",
-    "color",
-    "radius",
 ];
 
 /// Parses and validates a design file. On failure, every problem found, each with its path.
@@ -321,7 +301,7 @@ impl Reader {
             );
             return None;
         };
-        self.unknown_fields(obj, &prefix, LINK_FIELDS);
+        self.unknown_fields(obj, &prefix, &LINK_FIELDS);
         let joint = match obj.get("joint") {
             None => JointType::Revolute,
             Some(Value::String(s)) if s == "revolute" => JointType::Revolute,

@@ -2,8 +2,9 @@
 
 use nalgebra::{Matrix3, Rotation3, Translation3};
 
-use crate::model::{Convention, LinkConst, Twist};
-use crate::Pose;
+use crate::model::{LinkConst, Model};
+use crate::pose::Pose;
+use crate::robot::Convention;
 
 /// `A_i` for joint value `q` (rad or m): the transform from frame i−1 to frame i.
 #[inline(always)]
@@ -20,7 +21,7 @@ pub fn link_transform_trig(
     (st, ct): (f64, f64),
     d: f64,
 ) -> Pose {
-    let (sa, ca) = (link.sin_alpha, link.cos_alpha);
+    let (sa, ca) = (link.twist.sin, link.twist.cos);
     let a = link.a;
     let (r, p) = match convention {
         // Rz(θ) Tz(d) Tx(a) Rx(α)
@@ -64,20 +65,11 @@ fn neg(a: &Lanes) -> Lanes {
     a.map(|x| -x)
 }
 
-/// The pair of axes `(u, v)` turned by the link's twist α about the third axis:
-/// `(u cα + v sα, v cα − u sα)`, a swap and sign change when α is a multiple of π/2.
+/// The pair of axes `(u, v)` turned by the link's twist α about the third axis (see
+/// [`crate::twist::Twist::turn_axes`]).
 #[inline(always)]
 fn twist(u: &Lanes, v: &Lanes, link: &LinkConst) -> (Lanes, Lanes) {
-    match link.twist {
-        Twist::Zero => (*u, *v),
-        Twist::Half => (neg(u), neg(v)),
-        Twist::PlusQuarter => (*v, neg(u)),
-        Twist::MinusQuarter => (neg(v), *u),
-        Twist::General => {
-            let (sa, ca) = (link.sin_alpha, link.cos_alpha);
-            (comb2(u, ca, v, sa), comb2(v, ca, u, -sa))
-        }
-    }
+    link.twist.turn_axes(u, v, neg, comb2)
 }
 
 /// The pose being accumulated along the chain: rotation columns `c` and origin `p` (m), padded
@@ -179,11 +171,7 @@ pub fn for_each_joint_trig(
 ///
 /// Panics if `q` does not hold one value per joint.
 #[inline(always)]
-pub fn for_each_accumulated(
-    model: &crate::Model,
-    q: &[f64],
-    mut visit: impl FnMut(usize, &Pose),
-) -> Pose {
+pub fn for_each_accumulated(model: &Model, q: &[f64], mut visit: impl FnMut(usize, &Pose)) -> Pose {
     let conv = model.convention();
     let mut t = ChainFrame::from_pose(model.t_world_base());
     for_each_joint_trig(model.links(), q, |i, link, sc, d| {

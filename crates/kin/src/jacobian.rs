@@ -3,24 +3,31 @@
 
 use nalgebra::{Matrix6xX, Vector3};
 
+use crate::data::Data;
 use crate::fk::link_frames;
-use crate::model::{Convention, Model};
-use crate::Pose;
+use crate::model::Model;
+use crate::pose::Pose;
+use crate::robot::Convention;
 
-/// Fills `jacob0` (6×n, rows `[vx vy vz wx wy wz]`, world axes) for the tool-frame origin, using
-/// `t_world_frames` (n+1) as scratch (it ends holding the link frames). Returns the tool pose.
-pub fn jacob0(
-    model: &Model,
-    q: &[f64],
-    t_world_frames: &mut [Pose],
-    jacob0: &mut Matrix6xX<f64>,
-) -> Pose {
-    let t_world_tool = link_frames(model, q, t_world_frames);
-    fill_from_frames(model, t_world_frames, &t_world_tool, jacob0);
+/// Fills `data.jacob0` (6×n, rows `[vx vy vz wx wy wz]`, world axes) for the tool-frame origin
+/// at joint values `q` (rad or m), and `data.t_world_frames` on the way. Returns the tool pose.
+///
+/// ```
+/// use linklab_kin::{jacobian, presets, Data, Model};
+/// let model = Model::new(presets::robot("planar3").unwrap()).unwrap();
+/// let mut data = Data::new(&model);
+/// jacobian::jacob0(&model, &mut data, &[0.0, 0.0, 0.0]);
+/// // Stretched along x, the first joint moves the tool along y at the arm's length (3 m).
+/// assert!((data.jacob0[(1, 0)] - 3.0).abs() < 1e-12);
+/// assert_eq!(data.jacob0[(5, 0)], 1.0); // about z
+/// ```
+pub fn jacob0(model: &Model, data: &mut Data, q: &[f64]) -> Pose {
+    let t_world_tool = link_frames(model, data, q);
+    fill_from_frames(model, &data.t_world_frames, &t_world_tool, &mut data.jacob0);
     t_world_tool
 }
 
-/// Fills `jacob0` from link frames already computed for the same `q` (see [`link_frames`]).
+/// Fills `jacob0` from link frames (n+1) already computed for the same `q` (see [`link_frames`]).
 pub fn fill_from_frames(
     model: &Model,
     t_world_frames: &[Pose],

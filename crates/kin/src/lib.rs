@@ -1,33 +1,54 @@
 //! LinkLab's kinematics and dynamics core.
 //!
 //! A [`Robot`] is the design (the JSON file, SI units, radians). [`Model::new`] validates it and
-//! precomputes per-link constants; every algorithm takes a `&Model` plus caller-owned buffers, so
-//! the hot paths (FK, Jacobian, RNE, CRBA, IK iterations) never allocate.
+//! precomputes per-link constants; [`Data::new`] allocates, once, everything the algorithms
+//! write. Every algorithm is one module with one entry point `fn(&Model, &mut Data, …)`, so the
+//! hot paths (FK, Jacobian, RNE, CRBA, IK iterations) never allocate.
+//!
+//! ```
+//! use linklab_kin::{fk, jacobian, presets, Data, Model};
+//! let model = Model::new(presets::robot("ur5").unwrap()).unwrap();
+//! let mut data = Data::new(&model);
+//! let q_rad = model.robot().q_home();
+//! let t_world_tool = jacobian::jacob0(&model, &mut data, &q_rad);
+//! assert_eq!(t_world_tool, fk::end_effector(&model, &q_rad));
+//! assert_eq!(data.jacob0.ncols(), 6);
+//! ```
 //!
 //! Conventions follow the Robotics Toolbox for Python: revolute θ = q + offset, prismatic
 //! d = q + offset, gravity is the acceleration vector in the world frame, Jacobian rows are
 //! `[vx vy vz wx wy wz]`.
+//!
+//! Module layers, each using only those above it: `pose`, `spatial`, `twist`, `trig` (no robot);
+//! `robot` (the design types) ← `validate` ← `model` ← `data` ← `rng`, `dh` ← `fk` ← `jacobian`,
+//! `dynamics` ← `ik` ← `trajectory`, `scene`; `codec`, `share` and `presets` read and write
+//! designs.
 
 // `!(x < limit)` is written on purpose throughout: it is true for NaN, which must fail checks.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
 pub mod codec;
+pub mod data;
 pub mod dh;
 pub mod dynamics;
 pub mod fk;
 pub mod ik;
 pub mod jacobian;
 pub mod model;
+pub mod pose;
 pub mod presets;
 pub mod rng;
+pub mod robot;
 pub mod scene;
 pub mod share;
+pub mod spatial;
 pub mod trajectory;
 pub mod trig;
+pub mod twist;
 pub mod validate;
 
-pub use model::{Convention, JointType, Link, Model, Robot};
+pub use data::Data;
+pub use model::Model;
+pub use pose::Pose;
+pub use robot::{Convention, JointType, Link, Robot};
 pub use validate::{Issue, ValidationError};
-
-/// A rigid transform: rotation matrix + translation (metres).
-pub type Pose = nalgebra::IsometryMatrix3<f64>;

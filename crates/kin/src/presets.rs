@@ -2,7 +2,7 @@
 //! `scripts/gen_presets.py`) and parsed with the same codec as user files.
 
 use crate::codec::parse_robot;
-use crate::model::Robot;
+use crate::robot::Robot;
 
 /// A built-in robot: its key (as in `preset:KEY`), display name and design file.
 #[derive(Clone, Copy, Debug)]

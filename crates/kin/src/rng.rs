@@ -29,7 +29,7 @@ impl SplitMix64 {
     }
 
     /// A configuration uniformly within the model's joint limits, written into `q`.
-    pub fn config_within_limits(&mut self, model: &crate::Model, q: &mut [f64]) {
+    pub fn config_within_limits(&mut self, model: &crate::model::Model, q: &mut [f64]) {
         for (i, qi) in q.iter_mut().enumerate() {
             let [lo, hi] = model.qlim(i);
             *qi = self.uniform(lo, hi);

@@ -4,8 +4,9 @@
 
 use nalgebra::Vector3;
 
-use crate::model::{Convention, Model};
-use crate::Pose;
+use crate::model::Model;
+use crate::pose::Pose;
+use crate::robot::Convention;
 
 /// RGBA, linear 0–1.
 pub type Rgba = [f32; 4];

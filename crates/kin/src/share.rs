@@ -16,7 +16,7 @@ use base64::engine::general_purpose::URL_SAFE_NO_PAD;
 use base64::Engine;
 use std::f64::consts::PI;
 
-use crate::model::{
+use crate::robot::{
     default_qlim, Convention, JointType, Link, Robot, ViewSettings, DEFAULT_GRAVITY,
 };
 use crate::validate::{self, ValidationError};
@@ -28,6 +28,47 @@ pub const MAX_FRAGMENT_CHARS: usize = 256 * 1024;
 /// Largest decompressed payload accepted (bytes): bounds a deflate bomb.
 pub const MAX_PAYLOAD_BYTES: usize = 2 << 20;
 
+/// Where each part of the payload sits (`;`-separated); the links follow from [`part::LINKS`].
+mod part {
+    pub const NAME: usize = 0;
+    pub const CONVENTION: usize = 1;
+    pub const GRAVITY: usize = 2;
+    pub const BASE: usize = 3;
+    pub const TOOL: usize = 4;
+    pub const VIEW: usize = 5;
+    pub const Q: usize = 6;
+    pub const LINKS: usize = 7;
+}
+
+/// Where each field of a link record sits (`,`-separated). New fields go at the end, so old links
+/// keep their meaning.
+mod slot {
+    pub const NAME: usize = 0;
+    pub const JOINT: usize = 1;
+    pub const A: usize = 2;
+    pub const ALPHA: usize = 3;
+    pub const D: usize = 4;
+    pub const THETA: usize = 5;
+    pub const OFFSET: usize = 6;
+    pub const QLIM_LO: usize = 7;
+    pub const QLIM_HI: usize = 8;
+    pub const HOME: usize = 9;
+    pub const MASS: usize = 10;
+    pub const COM: [usize; 3] = [11, 12, 13];
+    /// The upper triangle of the inertia, `[xx, xy, xz, yy, yz, zz]`.
+    pub const INERTIA_UPPER: [usize; 6] = [14, 15, 16, 17, 18, 19];
+    pub const MOTOR_INERTIA: usize = 20;
+    pub const GEAR_RATIO: usize = 21;
+    pub const VISCOUS: usize = 22;
+    pub const COULOMB: [usize; 2] = [23, 24];
+    pub const COLOR: usize = 25;
+    pub const RADIUS: usize = 26;
+    /// The lower triangle `[yx, zx, zy]`, written only when the inertia is not symmetric.
+    pub const INERTIA_LOWER: [usize; 3] = [27, 28, 29];
+    /// Fields in a full record.
+    pub const COUNT: usize = 30;
+}
+
 /// A shared design and the joint values it was shared at.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Shared {
@@ -37,39 +78,38 @@ pub struct Shared {
 }
 
 /// Encodes a design (and joint values) as a URL-fragment-safe string.
+///
+/// ```
+/// use linklab_kin::{presets, share};
+/// let puma = presets::robot("puma560").unwrap();
+/// let q = [0.1, 0.2, 0.3, 0.4, 0.5, 0.6];
+/// let fragment = share::encode(&puma, Some(&q));
+/// assert!(fragment.starts_with(share::TAG));
+/// let back = share::decode(&fragment).unwrap();
+/// assert_eq!(back.robot, puma); // bit for bit
+/// assert_eq!(back.q.as_deref(), Some(&q[..]));
+/// ```
 pub fn encode(robot: &Robot, q: Option<&[f64]>) -> String {
-    let mut fields: Vec<String> = Vec::with_capacity(7 + robot.links.len());
-    fields.push(text(&robot.name));
-    fields.push(if robot.convention == Convention::Modified {
-        "m".into()
-    } else {
-        String::new()
-    });
-    fields.push(if robot.gravity == DEFAULT_GRAVITY {
-        String::new()
-    } else {
-        numbers(&robot.gravity)
-    });
-    for t in [&robot.base, &robot.tool] {
-        fields.push(
-            t.as_ref()
-                .map(|m| numbers(&m[..3].concat()))
-                .unwrap_or_default(),
-        );
+    let mut fields: Vec<String> = vec![String::new(); part::LINKS];
+    fields[part::NAME] = text(&robot.name);
+    if robot.convention == Convention::Modified {
+        fields[part::CONVENTION] = "m".into();
     }
-    fields.push(
-        robot
-            .view
-            .as_ref()
-            .map(|v| format!("{},{}", text(&v.background), text(&v.grid)))
-            .unwrap_or_default(),
-    );
+    if robot.gravity != DEFAULT_GRAVITY {
+        fields[part::GRAVITY] = numbers(&robot.gravity);
+    }
+    for (k, t) in [(part::BASE, &robot.base), (part::TOOL, &robot.tool)] {
+        if let Some(m) = t {
+            fields[k] = numbers(&m[..3].concat());
+        }
+    }
+    if let Some(v) = &robot.view {
+        fields[part::VIEW] = format!("{},{}", text(&v.background), text(&v.grid));
+    }
     let home = robot.q_home();
-    fields.push(
-        q.filter(|q| q.len() == home.len() && !bits_equal(q, &home))
-            .map(numbers)
-            .unwrap_or_default(),
-    );
+    if let Some(q) = q.filter(|q| q.len() == home.len() && !bits_equal(q, &home)) {
+        fields[part::Q] = numbers(q);
+    }
     for (i, l) in robot.links.iter().enumerate() {
         fields.push(link_record(i, l));
     }
@@ -95,48 +135,46 @@ fn link_record(i: usize, l: &Link) -> String {
         }
     };
     let m = &l.inertia;
-    let mut f = vec![
-        if l.name == format!("L{}", i + 1) {
-            String::new()
-        } else {
-            text(&l.name)
-        },
-        if l.joint == JointType::Prismatic {
-            "p".into()
-        } else {
-            String::new()
-        },
-        zero(l.a),
-        zero(l.alpha),
-        zero(l.d),
-        zero(l.theta),
-        zero(l.offset),
-        limit(l.qlim[0], lo),
-        limit(l.qlim[1], hi),
-        zero(l.home),
-        zero(l.mass),
-        zero(l.com[0]),
-        zero(l.com[1]),
-        zero(l.com[2]),
-        zero(m[0][0]),
-        zero(m[0][1]),
-        zero(m[0][2]),
-        zero(m[1][1]),
-        zero(m[1][2]),
-        zero(m[2][2]),
-        zero(l.motor_inertia),
-        limit(l.gear_ratio, 1.0),
-        zero(l.viscous),
-        zero(l.coulomb[0]),
-        zero(l.coulomb[1]),
-        l.color.as_deref().map(text).unwrap_or_default(),
-        l.radius.map(number).unwrap_or_default(),
-    ];
-    let symmetric = [(1, 0, 0, 1), (2, 0, 0, 2), (2, 1, 1, 2)]
+    let mut f = vec![String::new(); slot::COUNT];
+    if l.name != format!("L{}", i + 1) {
+        f[slot::NAME] = text(&l.name);
+    }
+    if l.joint == JointType::Prismatic {
+        f[slot::JOINT] = "p".into();
+    }
+    f[slot::A] = zero(l.a);
+    f[slot::ALPHA] = zero(l.alpha);
+    f[slot::D] = zero(l.d);
+    f[slot::THETA] = zero(l.theta);
+    f[slot::OFFSET] = zero(l.offset);
+    f[slot::QLIM_LO] = limit(l.qlim[0], lo);
+    f[slot::QLIM_HI] = limit(l.qlim[1], hi);
+    f[slot::HOME] = zero(l.home);
+    f[slot::MASS] = zero(l.mass);
+    for (k, c) in slot::COM.into_iter().zip(l.com) {
+        f[k] = zero(c);
+    }
+    let upper = [m[0][0], m[0][1], m[0][2], m[1][1], m[1][2], m[2][2]];
+    for (k, v) in slot::INERTIA_UPPER.into_iter().zip(upper) {
+        f[k] = zero(v);
+    }
+    f[slot::MOTOR_INERTIA] = zero(l.motor_inertia);
+    f[slot::GEAR_RATIO] = limit(l.gear_ratio, 1.0);
+    f[slot::VISCOUS] = zero(l.viscous);
+    for (k, c) in slot::COULOMB.into_iter().zip(l.coulomb) {
+        f[k] = zero(c);
+    }
+    f[slot::COLOR] = l.color.as_deref().map(text).unwrap_or_default();
+    f[slot::RADIUS] = l.radius.map(number).unwrap_or_default();
+    let lower = [m[1][0], m[2][0], m[2][1]];
+    let symmetric = lower
         .iter()
-        .all(|&(r, c, rr, cc)| m[r][c].to_bits() == m[rr][cc].to_bits());
+        .zip([m[0][1], m[0][2], m[1][2]])
+        .all(|(a, b)| a.to_bits() == b.to_bits());
     if !symmetric {
-        f.extend([number(m[1][0]), number(m[2][0]), number(m[2][1])]);
+        for (k, v) in slot::INERTIA_LOWER.into_iter().zip(lower) {
+            f[k] = number(v);
+        }
     }
     while f.last().is_some_and(String::is_empty) {
         f.pop();
@@ -288,7 +326,7 @@ fn transform(field: &str, place: &str) -> Result<Option<[[f64; 4]; 4]>, Bad> {
 fn read_link(i: usize, record: &str) -> Result<Link, Bad> {
     let place = format!("links[{i}]");
     let f: Vec<&str> = record.split(',').collect();
-    if f.len() > 30 {
+    if f.len() > slot::COUNT {
         return Err(Bad(format!("{place}: too many fields")));
     }
     let get = |k: usize| f.get(k).copied().unwrap_or("");
@@ -298,12 +336,12 @@ fn read_link(i: usize, record: &str) -> Result<Link, Bad> {
             t => parse_number(t, &place),
         }
     };
-    let joint = match get(1) {
+    let joint = match get(slot::JOINT) {
         "" => JointType::Revolute,
         "p" => JointType::Prismatic,
         other => return Err(Bad(format!("{place}: unknown joint type {other:?}"))),
     };
-    let name = match get(0) {
+    let name = match get(slot::NAME) {
         "" => format!("L{}", i + 1),
         t => unescape(t, &place)?,
     };
@@ -311,39 +349,41 @@ fn read_link(i: usize, record: &str) -> Result<Link, Bad> {
     let mut l = Link::new(
         name,
         joint,
-        num(2, 0.0)?,
-        num(3, 0.0)?,
-        num(4, 0.0)?,
-        num(5, 0.0)?,
+        num(slot::A, 0.0)?,
+        num(slot::ALPHA, 0.0)?,
+        num(slot::D, 0.0)?,
+        num(slot::THETA, 0.0)?,
     );
-    l.offset = num(6, 0.0)?;
-    l.qlim = [num(7, lo)?, num(8, hi)?];
-    l.home = num(9, 0.0)?;
-    l.mass = num(10, 0.0)?;
-    l.com = [num(11, 0.0)?, num(12, 0.0)?, num(13, 0.0)?];
-    let (ixx, ixy, ixz, iyy, iyz, izz) = (
-        num(14, 0.0)?,
-        num(15, 0.0)?,
-        num(16, 0.0)?,
-        num(17, 0.0)?,
-        num(18, 0.0)?,
-        num(19, 0.0)?,
-    );
-    let (iyx, izx, izy) = if f.len() > 27 {
-        (num(27, 0.0)?, num(28, 0.0)?, num(29, 0.0)?)
+    l.offset = num(slot::OFFSET, 0.0)?;
+    l.qlim = [num(slot::QLIM_LO, lo)?, num(slot::QLIM_HI, hi)?];
+    l.home = num(slot::HOME, 0.0)?;
+    l.mass = num(slot::MASS, 0.0)?;
+    for (c, k) in l.com.iter_mut().zip(slot::COM) {
+        *c = num(k, 0.0)?;
+    }
+    let mut upper = [0.0; 6];
+    for (v, k) in upper.iter_mut().zip(slot::INERTIA_UPPER) {
+        *v = num(k, 0.0)?;
+    }
+    let [ixx, ixy, ixz, iyy, iyz, izz] = upper;
+    let [iyx, izx, izy] = if f.len() > slot::INERTIA_LOWER[0] {
+        let [yx, zx, zy] = slot::INERTIA_LOWER;
+        [num(yx, 0.0)?, num(zx, 0.0)?, num(zy, 0.0)?]
     } else {
-        (ixy, ixz, iyz)
+        [ixy, ixz, iyz]
     };
     l.inertia = [[ixx, ixy, ixz], [iyx, iyy, iyz], [izx, izy, izz]];
-    l.motor_inertia = num(20, 0.0)?;
-    l.gear_ratio = num(21, 1.0)?;
-    l.viscous = num(22, 0.0)?;
-    l.coulomb = [num(23, 0.0)?, num(24, 0.0)?];
-    l.color = match get(25) {
+    l.motor_inertia = num(slot::MOTOR_INERTIA, 0.0)?;
+    l.gear_ratio = num(slot::GEAR_RATIO, 1.0)?;
+    l.viscous = num(slot::VISCOUS, 0.0)?;
+    for (c, k) in l.coulomb.iter_mut().zip(slot::COULOMB) {
+        *c = num(k, 0.0)?;
+    }
+    l.color = match get(slot::COLOR) {
         "" => None,
         t => Some(unescape(t, &place)?),
     };
-    l.radius = match get(26) {
+    l.radius = match get(slot::RADIUS) {
         "" => None,
         t => Some(parse_number(t, &place)?),
     };
@@ -352,30 +392,30 @@ fn read_link(i: usize, record: &str) -> Result<Link, Bad> {
 
 fn read_payload(payload: &str) -> Result<Shared, Bad> {
     let fields: Vec<&str> = payload.split(';').collect();
-    if fields.len() < 8 {
+    if fields.len() <= part::LINKS {
         return Err(Bad("the link holds no arm (too few fields)".into()));
     }
-    if fields.len() - 7 > validate::MAX_LINKS {
+    if fields.len() - part::LINKS > validate::MAX_LINKS {
         return Err(Bad(format!(
             "the link holds more than {} links",
             validate::MAX_LINKS
         )));
     }
-    let name = unescape(fields[0], "name")?;
-    let convention = match fields[1] {
+    let name = unescape(fields[part::NAME], "name")?;
+    let convention = match fields[part::CONVENTION] {
         "" => Convention::Standard,
         "m" => Convention::Modified,
         other => return Err(Bad(format!("convention: unknown value {other:?}"))),
     };
-    let gravity = if fields[2].is_empty() {
+    let gravity = if fields[part::GRAVITY].is_empty() {
         DEFAULT_GRAVITY
     } else {
-        let g = number_list(fields[2], 3, "gravity")?;
+        let g = number_list(fields[part::GRAVITY], 3, "gravity")?;
         [g[0], g[1], g[2]]
     };
-    let base = transform(fields[3], "base")?;
-    let tool = transform(fields[4], "tool")?;
-    let view = match fields[5] {
+    let base = transform(fields[part::BASE], "base")?;
+    let tool = transform(fields[part::TOOL], "tool")?;
+    let view = match fields[part::VIEW] {
         "" => None,
         v => {
             let (bg, grid) = v
@@ -387,12 +427,12 @@ fn read_payload(payload: &str) -> Result<Shared, Bad> {
             })
         }
     };
-    let links = fields[7..]
+    let links = fields[part::LINKS..]
         .iter()
         .enumerate()
         .map(|(i, r)| read_link(i, r))
         .collect::<Result<Vec<_>, _>>()?;
-    let q = match fields[6] {
+    let q = match fields[part::Q] {
         "" => None,
         f => Some(number_list(f, links.len(), "q")?),
     };
@@ -410,6 +450,14 @@ fn read_payload(payload: &str) -> Result<Shared, Bad> {
 
 /// Decodes a fragment made by [`encode`]. A tampered, truncated or oversized fragment gives a
 /// clear error and nothing else.
+///
+/// ```
+/// use linklab_kin::share;
+/// let err = share::decode("1.not-a-design").unwrap_err();
+/// assert_eq!(err.issues[0].path, "link");
+/// assert!(err.to_string().contains("damaged"));
+/// assert!(share::decode("7.abc").unwrap_err().to_string().contains("newer LinkLab"));
+/// ```
 pub fn decode(fragment: &str) -> Result<Shared, ValidationError> {
     let bad = |m: String| ValidationError::single("link", m);
     let fragment = fragment.trim();

@@ -2,7 +2,8 @@
 
 use std::fmt;
 
-use crate::model::{Link, Robot};
+use crate::pose::{has_affine_last_row, has_rotation_block, matrix3_from_rows};
+use crate::robot::{Link, Robot};
 
 /// The most links a design may have; far past any real arm, small enough to stay responsive.
 pub const MAX_LINKS: usize = 10_000;
@@ -227,10 +228,7 @@ fn check_inertia(issues: &mut Issues, path: &str, m: &[[f64; 3]; 3]) {
         issues.push(path, "not symmetric");
         return;
     }
-    let sym = nalgebra::Matrix3::new(
-        m[0][0], m[0][1], m[0][2], m[1][0], m[1][1], m[1][2], m[2][0], m[2][1], m[2][2],
-    );
-    let min_eig = sym.symmetric_eigenvalues().min();
+    let min_eig = matrix3_from_rows(m).symmetric_eigenvalues().min();
     if min_eig < -1e-9 * scale {
         issues.push(
             path,
@@ -249,17 +247,13 @@ fn check_transform(issues: &mut Issues, path: &str, m: &[[f64; 4]; 4]) {
     if !finite {
         return;
     }
-    if m[3] != [0.0, 0.0, 0.0, 1.0] {
+    if !has_affine_last_row(m) {
         issues.push(
             format!("{path}[3]"),
             "the last row of a transform must be [0, 0, 0, 1]",
         );
     }
-    let r = nalgebra::Matrix3::from_fn(|i, j| m[i][j]);
-    let err = (r.transpose() * r - nalgebra::Matrix3::identity())
-        .abs()
-        .max();
-    if err > 1e-6 || r.determinant() < 0.0 {
+    if !has_rotation_block(m) {
         issues.push(
             path,
             "the rotation block is not a proper rotation (orthonormal, det +1)",

@@ -2,10 +2,10 @@
 //! differences of FK, CRBA vs an inertia matrix rebuilt from RNE columns, M symmetric positive
 //! definite, forward dynamics inverting RNE, energy conservation of frictionless motion.
 
-use linklab_kin::dynamics::{self, inertia_matrix, rne, RneTerms, Workspace};
-use linklab_kin::model::{JointType, Link, Robot};
-use linklab_kin::{fk, jacobian, presets, Convention, Model, Pose};
-use nalgebra::{DMatrix, Matrix6xX, Vector3};
+use linklab_kin::dynamics::{self, inertia_matrix, rne, RneTerms};
+use linklab_kin::robot::{JointType, Link, Robot};
+use linklab_kin::{fk, jacobian, presets, Convention, Data, Model};
+use nalgebra::{DMatrix, Vector3};
 use proptest::prelude::*;
 
 /// A link twist α (rad): as often an exact multiple of π/2 (the frame chain's shortcuts) as
@@ -155,9 +155,9 @@ proptest! {
     #[test]
     fn jacobian_matches_finite_differences((model, q, _qd, _qdd) in arb_case()) {
         let n = model.dof();
-        let mut frames = vec![Pose::identity(); n + 1];
-        let mut j = Matrix6xX::zeros(n);
-        jacobian::jacob0(&model, &q, &mut frames, &mut j);
+        let mut data = Data::new(&model);
+        jacobian::jacob0(&model, &mut data, &q);
+        let j = &data.jacob0;
         for i in 0..n {
             let fd = fd_column(&model, &q, i, 1e-6);
             for r in 0..6 {
@@ -169,15 +169,15 @@ proptest! {
     #[test]
     fn crba_equals_rne_columns_and_is_spd((model, q, _qd, _qdd) in arb_case()) {
         let n = model.dof();
-        let mut ws = Workspace::new(&model);
+        let mut data = Data::new(&model);
         let mut m = DMatrix::zeros(n, n);
-        inertia_matrix(&model, &mut ws.crba, &q, &mut m);
+        inertia_matrix(&model, &mut data, &q, &mut m);
         let zero = vec![0.0; n];
         let mut tau = vec![0.0; n];
         for j in 0..n {
             let mut e = zero.clone();
             e[j] = 1.0;
-            rne(&model, &mut ws.rne, &q, &zero, &e, RneTerms::rigid(Vector3::zeros()), &mut tau);
+            rne(&model, &mut data, &q, &zero, &e, RneTerms::rigid(Vector3::zeros()), &mut tau);
             for i in 0..n {
                 prop_assert!((m[(i, j)] - tau[i]).abs() < 1e-9 * (1.0 + tau[i].abs()), "M[{i},{j}] = {} vs RNE {}", m[(i, j)], tau[i]);
             }
@@ -189,11 +189,11 @@ proptest! {
     #[test]
     fn forward_dynamics_inverts_rne((model, q, qd, qdd) in arb_case()) {
         let n = model.dof();
-        let mut ws = Workspace::new(&model);
+        let mut data = Data::new(&model);
         let mut tau = vec![0.0; n];
-        rne(&model, &mut ws.rne, &q, &qd, &qdd, RneTerms::full(&model), &mut tau);
+        rne(&model, &mut data, &q, &qd, &qdd, RneTerms::full(&model), &mut tau);
         let mut back = vec![0.0; n];
-        dynamics::forward_dynamics(&model, &mut ws, &q, &qd, &tau, &mut back).unwrap();
+        dynamics::forward_dynamics(&model, &mut data, &q, &qd, &tau, &mut back).unwrap();
         for i in 0..n {
             prop_assert!((back[i] - qdd[i]).abs() < 1e-6 * (1.0 + qdd[i].abs()), "qdd[{i}] {} vs {}", back[i], qdd[i]);
         }
@@ -201,10 +201,10 @@ proptest! {
 }
 
 /// Kinetic + potential energy (J) of the arm at (q, q̇), by summing over links.
-fn energy(model: &Model, ws: &mut Workspace, q: &[f64], qd: &[f64]) -> f64 {
+fn energy(model: &Model, data: &mut Data, q: &[f64], qd: &[f64]) -> f64 {
     let n = model.dof();
     let mut m = DMatrix::zeros(n, n);
-    inertia_matrix(model, &mut ws.crba, q, &mut m);
+    inertia_matrix(model, data, q, &mut m);
     let v = nalgebra::DVector::from_column_slice(qd);
     let kinetic = 0.5 * (v.transpose() * &m * &v)[(0, 0)];
     let (frames, _) = fk::all_frames(model, q);
@@ -233,16 +233,16 @@ fn frictionless_motion_conserves_energy() {
         }
         let model = Model::new(robot).unwrap();
         let n = model.dof();
-        let mut ws = Workspace::new(&model);
+        let mut data = Data::new(&model);
         let mut q: Vec<f64> = model.q_mid();
         let mut qd = vec![0.5; n];
-        let e0 = energy(&model, &mut ws, &q, &qd);
+        let e0 = energy(&model, &mut data, &q, &qd);
         // RK4, 1 ms steps, 0.5 s, zero applied torque.
         let dt = 1e-3;
         let zero = vec![0.0; n];
         let mut accel = |q: &[f64], qd: &[f64]| {
             let mut a = vec![0.0; n];
-            dynamics::forward_dynamics(&model, &mut ws, q, qd, &zero, &mut a).unwrap();
+            dynamics::forward_dynamics(&model, &mut data, q, qd, &zero, &mut a).unwrap();
             a
         };
         for _ in 0..500 {
@@ -261,8 +261,8 @@ fn frictionless_motion_conserves_energy() {
                 qd[i] += dt / 6.0 * (k1v[i] + 2.0 * k2v[i] + 2.0 * k3v[i] + k4v[i]);
             }
         }
-        let mut ws2 = Workspace::new(&model);
-        let e1 = energy(&model, &mut ws2, &q, &qd);
+        let mut data2 = Data::new(&model);
+        let e1 = energy(&model, &mut data2, &q, &qd);
         let drift = (e1 - e0).abs() / e0.abs().max(1.0);
         assert!(
             drift < 1e-6,
@@ -272,7 +272,7 @@ fn frictionless_motion_conserves_energy() {
 }
 
 #[test]
-fn cost_is_linear_in_the_number_of_links() {
+fn six_hundred_links_give_rigid_frames_and_finite_torques() {
     // 600 links: FK and RNE stay finite and every frame is rigid.
     let links = (0..600).map(|i| {
         let mut l = Link::new(
@@ -298,11 +298,11 @@ fn cost_is_linear_in_the_number_of_links() {
             .max()
             < 1e-9
     );
-    let mut ws = Workspace::new(&model);
+    let mut data = Data::new(&model);
     let mut tau = vec![0.0; 600];
     rne(
         &model,
-        &mut ws.rne,
+        &mut data,
         &q,
         &q,
         &q,

@@ -5,10 +5,10 @@
 mod common;
 
 use common::*;
-use linklab_kin::dynamics::{self, rne, RneTerms, Workspace};
+use linklab_kin::dynamics::{self, rne, RneTerms};
 use linklab_kin::jacobian::Axes;
-use linklab_kin::{fk, jacobian, trajectory};
-use nalgebra::{DMatrix, Matrix6xX, Vector3};
+use linklab_kin::{fk, jacobian, trajectory, Data};
+use nalgebra::{DMatrix, Vector3};
 
 #[cfg(target_family = "wasm")]
 wasm_bindgen_test::wasm_bindgen_test_configure!(run_in_browser);
@@ -59,11 +59,11 @@ reference_test!(jacobians_and_manipulability, {
     for (model, rb) in reference_models() {
         let name = rb["name"].as_str().unwrap();
         let n = model.dof();
-        let mut frames = vec![linklab_kin::Pose::identity(); n + 1];
-        let mut j0 = Matrix6xX::zeros(n);
+        let mut data = Data::new(&model);
         for (k, case) in rb["fk_cases"].as_array().unwrap().iter().enumerate() {
             let q = vec_of(&case["q"]);
-            let t = jacobian::jacob0(&model, &q, &mut frames, &mut j0);
+            let t = jacobian::jacob0(&model, &mut data, &q);
+            let j0 = &data.jacob0;
             let want0 = mat_of(&case["jacob0"]);
             let got0: Vec<f64> = (0..6)
                 .flat_map(|r| (0..n).map(move |c| (r, c)))
@@ -92,7 +92,7 @@ reference_test!(jacobians_and_manipulability, {
                 (Axes::Trans, "yoshikawa_trans"),
                 (Axes::Rot, "yoshikawa_rot"),
             ] {
-                let m = jacobian::manipulability(&j0, axes);
+                let m = jacobian::manipulability(j0, axes);
                 assert_close(
                     &format!("{name} case {k} manipulability {key}"),
                     &[m],
@@ -108,7 +108,7 @@ reference_test!(dynamics_rne_inertia_gravity_coriolis_friction, {
     for (model, rb) in reference_models() {
         let name = rb["name"].as_str().unwrap();
         let n = model.dof();
-        let mut ws = Workspace::new(&model);
+        let mut data = Data::new(&model);
         let mut tau = vec![0.0; n];
         let mut m = DMatrix::zeros(n, n);
         for (k, case) in rb["dyn_cases"].as_array().unwrap().iter().enumerate() {
@@ -120,7 +120,7 @@ reference_test!(dynamics_rne_inertia_gravity_coriolis_friction, {
             let label = |what: &str| format!("{name} dyn case {k} {what}");
             rne(
                 &model,
-                &mut ws.rne,
+                &mut data,
                 &q,
                 &qd,
                 &qdd,
@@ -130,7 +130,7 @@ reference_test!(dynamics_rne_inertia_gravity_coriolis_friction, {
             assert_close(&label("tau"), &tau, &vec_of(&case["tau"]), TOL);
             rne(
                 &model,
-                &mut ws.rne,
+                &mut data,
                 &q,
                 &qd,
                 &qdd,
@@ -147,7 +147,7 @@ reference_test!(dynamics_rne_inertia_gravity_coriolis_friction, {
                 gravity: Vector3::zeros(),
                 friction: true,
             };
-            rne(&model, &mut ws.rne, &q, &qd, &qdd, zero_g, &mut tau);
+            rne(&model, &mut data, &q, &qd, &qdd, zero_g, &mut tau);
             assert_close(
                 &label("tau_zero_gravity"),
                 &tau,
@@ -156,16 +156,16 @@ reference_test!(dynamics_rne_inertia_gravity_coriolis_friction, {
             );
             dynamics::friction(&model, &qd, &mut tau);
             assert_close(&label("friction"), &tau, &vec_of(&case["friction"]), TOL);
-            dynamics::gravload(&model, &mut ws, &q, &mut tau);
+            dynamics::gravload(&model, &mut data, &q, &mut tau);
             assert_close(&label("gravload"), &tau, &vec_of(&case["gravload"]), TOL);
-            dynamics::coriolis(&model, &mut ws, &q, &qd, &mut tau);
+            dynamics::coriolis(&model, &mut data, &q, &qd, &mut tau);
             assert_close(
                 &label("coriolis_vec"),
                 &tau,
                 &vec_of(&case["coriolis_vec"]),
                 TOL,
             );
-            dynamics::inertia_matrix(&model, &mut ws.crba, &q, &mut m);
+            dynamics::inertia_matrix(&model, &mut data, &q, &mut m);
             let got: Vec<f64> = (0..n)
                 .flat_map(|r| (0..n).map(move |c| (r, c)))
                 .map(|(r, c)| m[(r, c)])
@@ -197,8 +197,8 @@ reference_test!(ctraj_straight_line_poses, {
     for (_model, rb) in reference_models() {
         let name = rb["name"].as_str().unwrap();
         let ct = &rb["ctraj"];
-        let t0 = linklab_kin::model::pose_from_rows(&to4(&ct["T0"]));
-        let t1 = linklab_kin::model::pose_from_rows(&to4(&ct["T1"]));
+        let t0 = linklab_kin::pose::pose_from_rows(&to4(&ct["T0"]));
+        let t1 = linklab_kin::pose::pose_from_rows(&to4(&ct["T1"]));
         let steps = ct["steps"].as_u64().unwrap() as usize;
         let t: Vec<f64> = (0..steps).map(|k| k as f64).collect();
         let (poses, s) = trajectory::ctraj_poses(&t0, &t1, &t);

@@ -167,11 +167,11 @@ fn torques_along_a_trajectory_match_rne() {
     let t = trajectory::linspace(1.0, 11);
     let tr = trajectory::jtraj(&[0.0; 6], &[0.5, 0.3, -0.2, 0.1, 0.4, -0.3], &t);
     let tau = tr.torques(&model);
-    let mut ws = linklab_kin::dynamics::Workspace::new(&model);
+    let mut data = linklab_kin::Data::new(&model);
     let mut one = vec![0.0; 6];
     linklab_kin::dynamics::rne(
         &model,
-        &mut ws.rne,
+        &mut data,
         &tr.q[5],
         &tr.qd[5],
         &tr.qdd[5],

@@ -3,11 +3,11 @@
 //! the timings are sane (finite, positive) — the figures are for the issue notes.
 #![cfg(target_family = "wasm")]
 
-use linklab_kin::dynamics::{inertia_matrix, rne, RneTerms, Workspace};
+use linklab_kin::dynamics::{inertia_matrix, rne, RneTerms};
 use linklab_kin::ik::{IkOptions, IkSolver, IkTarget, LevenbergMarquardt};
 use linklab_kin::rng::SplitMix64;
-use linklab_kin::{fk, jacobian, presets, Model, Pose};
-use nalgebra::{DMatrix, Matrix6xX};
+use linklab_kin::{fk, jacobian, presets, Data, Model, Pose};
+use nalgebra::DMatrix;
 use wasm_bindgen::prelude::*;
 use wasm_bindgen_test::*;
 
@@ -57,9 +57,7 @@ fn wasm_hot_path_medians() {
                 q
             })
             .collect();
-        let mut frames = vec![Pose::identity(); n + 1];
-        let mut j0 = Matrix6xX::zeros(n);
-        let mut ws = Workspace::new(&model);
+        let mut data = Data::new(&model);
         let mut tau = vec![0.0; n];
         let mut m = DMatrix::zeros(n, n);
         let terms = RneTerms::full(&model);
@@ -68,14 +66,15 @@ fn wasm_hot_path_medians() {
             sink += fk::end_effector(&model, &pool[k % 64]).translation.x
         });
         let fkj_ns = median_ns(20_000, |k| {
-            sink += jacobian::jacob0(&model, &pool[k % 64], &mut frames, &mut j0)
+            sink += jacobian::jacob0(&model, &mut data, &pool[k % 64])
                 .translation
                 .y
+                + data.jacob0[(0, 0)]
         });
         let rne_ns = median_ns(10_000, |k| {
             rne(
                 &model,
-                &mut ws.rne,
+                &mut data,
                 &pool[k % 64],
                 &pool[(k + 1) % 64],
                 &pool[(k + 2) % 64],
@@ -85,7 +84,7 @@ fn wasm_hot_path_medians() {
             sink += tau[0];
         });
         let crba_ns = median_ns(10_000, |k| {
-            inertia_matrix(&model, &mut ws.crba, &pool[k % 64], &mut m);
+            inertia_matrix(&model, &mut data, &pool[k % 64], &mut m);
             sink += m[(0, 0)];
         });
         let mut solver = LevenbergMarquardt::new(&model);

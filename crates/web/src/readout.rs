@@ -1,9 +1,8 @@
 //! What the matrix viewer shows for the current joint values, computed from the store.
 
 use linklab_kin::jacobian::{self, Axes};
-use linklab_kin::model::pose_to_rows;
-use linklab_kin::{dh, Pose};
-use nalgebra::Matrix6xX;
+use linklab_kin::pose::{matrix_rows, pose_to_rows};
+use linklab_kin::{dh, Data, Pose};
 
 use crate::state::Store;
 use crate::units::format_number;
@@ -36,29 +35,27 @@ pub struct Readout {
 pub fn compute(store: &Store) -> (Readout, Vec<Pose>, Pose) {
     let model = store.model();
     let n = model.dof();
-    let mut frames = vec![Pose::identity(); n + 1];
-    let mut j0 = Matrix6xX::zeros(n);
-    let t_tool = jacobian::jacob0(model, store.q(), &mut frames, &mut j0);
+    let mut data = Data::new(model);
+    let t_tool = jacobian::jacob0(model, &mut data, store.q());
+    let j0 = &data.jacob0;
     let sel = store.selected().min(n - 1);
     let a_sel = dh::link_transform(model.convention(), &model.links()[sel], store.q()[sel]);
-    let cond = jacobian::conditioning(&j0);
+    let cond = jacobian::conditioning(j0);
     let (roll, pitch, yaw) = t_tool.rotation.euler_angles();
     let p = t_tool.translation.vector;
     let readout = Readout {
         t_prev_sel: pose_to_rows(&a_sel),
-        t_world_sel: pose_to_rows(&frames[sel + 1]),
+        t_world_sel: pose_to_rows(&data.t_world_frames[sel + 1]),
         t_world_tool: pose_to_rows(&t_tool),
         position_m: [p.x, p.y, p.z],
         rpy_rad: [roll, pitch, yaw],
-        jacob0: (0..6)
-            .map(|r| (0..n).map(|c| j0[(r, c)]).collect())
-            .collect(),
-        manipulability: jacobian::manipulability(&j0, Axes::All),
+        jacob0: matrix_rows(j0),
+        manipulability: jacobian::manipulability(j0, Axes::All),
         condition_number: cond.condition_number,
         singularity: jacobian::singularity_words(&cond, n),
         near_singular: n >= 6 && cond.inverse_condition < 0.05,
     };
-    (readout, frames, t_tool)
+    (readout, data.t_world_frames, t_tool)
 }
 
 /// A matrix as tab-separated text rows (for "Copy").

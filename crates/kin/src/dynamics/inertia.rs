@@ -11,98 +11,16 @@
 
 use nalgebra::DMatrix;
 
+use crate::data::{Data, JointTrig};
 use crate::dh::for_each_joint_trig;
-use crate::model::{Convention, LinkConst, Model, Twist};
-
-/// A symmetric 3×3 matrix's unique entries, in the order `[xx, yy, zz, xy, xz, yz]`.
-type Sym3 = [f64; 6];
+use crate::model::{LinkConst, Model};
+use crate::robot::Convention;
+use crate::spatial::{Momentum, SpatialInertia};
+use crate::twist::TwistKind;
 
 /// Axis indices for [`ToParent::shift`].
 const X: usize = 0;
 const Z: usize = 2;
-
-/// A rigid body (or composite) about a frame's origin, in that frame's axes: mass (kg), first
-/// moment m·c (kg·m) and rotational inertia about the origin (kg·m²).
-#[derive(Clone, Copy, Debug)]
-pub(crate) struct SpatialInertia {
-    mass: f64,
-    first: [f64; 3],
-    rot: Sym3,
-}
-
-impl SpatialInertia {
-    const ZERO: SpatialInertia = SpatialInertia {
-        mass: 0.0,
-        first: [0.0; 3],
-        rot: [0.0; 6],
-    };
-
-    /// A body of `mass` (kg) with centre of mass `com` (m) and inertia `i_com` about it (kg·m²),
-    /// all in its link frame, taken about that frame's origin (parallel axis).
-    pub(crate) fn of_link(mass: f64, com: &[f64; 3], i_com: &nalgebra::Matrix3<f64>) -> Self {
-        let [x, y, z] = *com;
-        SpatialInertia {
-            mass,
-            first: [mass * x, mass * y, mass * z],
-            rot: [
-                i_com[(0, 0)] + mass * (y * y + z * z),
-                i_com[(1, 1)] + mass * (x * x + z * z),
-                i_com[(2, 2)] + mass * (x * x + y * y),
-                i_com[(0, 1)] - mass * x * y,
-                i_com[(0, 2)] - mass * x * z,
-                i_com[(1, 2)] - mass * y * z,
-            ],
-        }
-    }
-
-    fn plus(&self, other: &SpatialInertia) -> SpatialInertia {
-        SpatialInertia {
-            mass: self.mass + other.mass,
-            first: std::array::from_fn(|k| self.first[k] + other.first[k]),
-            rot: std::array::from_fn(|k| self.rot[k] + other.rot[k]),
-        }
-    }
-
-    /// The momentum `(about the origin, linear)` of this body moving with the unit motion of a
-    /// joint on the frame's z axis: turning about it, or sliding along it.
-    fn momentum(&self, revolute: bool) -> Momentum {
-        let [hx, hy, _] = self.first;
-        if revolute {
-            Momentum {
-                angular: [self.rot[4], self.rot[5], self.rot[2]],
-                linear: [-hy, hx, 0.0],
-            }
-        } else {
-            Momentum {
-                angular: [hy, -hx, 0.0],
-                linear: [0.0, 0.0, self.mass],
-            }
-        }
-    }
-}
-
-/// A spatial momentum (or force): moment about the frame's origin and linear part.
-#[derive(Clone, Copy, Debug)]
-struct Momentum {
-    angular: [f64; 3],
-    linear: [f64; 3],
-}
-
-impl Momentum {
-    const ZERO: Momentum = Momentum {
-        angular: [0.0; 3],
-        linear: [0.0; 3],
-    };
-
-    /// Its component along a joint's motion on the frame's z axis (M's entry for that joint).
-    fn along_joint(&self, revolute: bool) -> f64 {
-        if revolute {
-            self.angular[2]
-        } else {
-            self.linear[2]
-        }
-    }
-}
 
 /// `(c u − s v, s u + c v)`: the pair `(u, v)` turned by an angle with cosine c and sine s.
 #[inline(always)]
@@ -110,16 +28,11 @@ fn turn(u: f64, v: f64, c: f64, s: f64) -> (f64, f64) {
     (c * u - s * v, s * u + c * v)
 }
 
-/// [`turn`] by the link's twist α, a swap and sign change when α is a multiple of π/2.
+/// The child-frame components `(u, v)` in the parent frame across the link's twist α (see
+/// [`crate::twist::Twist::to_parent`]).
 #[inline(always)]
 fn twist_pair(u: f64, v: f64, link: &LinkConst) -> (f64, f64) {
-    match link.twist {
-        Twist::Zero => (u, v),
-        Twist::Half => (-u, -v),
-        Twist::PlusQuarter => (-v, u),
-        Twist::MinusQuarter => (v, -u),
-        Twist::General => turn(u, v, link.cos_alpha, link.sin_alpha),
-    }
+    link.twist.to_parent(u, v)
 }
 
 /// The symmetric 2×2 block `(aa, bb, ab)` turned by an angle with cos 2φ `c2` and sin 2φ `s2`.
@@ -214,11 +127,11 @@ impl ToParent for SpatialInertia {
         let [hx, hy, hz] = self.first;
         let (hy, hz) = twist_pair(hy, hz, link);
         let (xy, xz) = twist_pair(xy, xz, link);
-        let (yy, zz, yz) = match link.twist {
-            Twist::Zero | Twist::Half => (yy, zz, yz),
-            Twist::PlusQuarter | Twist::MinusQuarter => (zz, yy, -yz),
-            Twist::General => {
-                let (c, s) = (link.cos_alpha, link.sin_alpha);
+        let (yy, zz, yz) = match link.twist.kind {
+            TwistKind::Zero | TwistKind::Half => (yy, zz, yz),
+            TwistKind::PlusQuarter | TwistKind::MinusQuarter => (zz, yy, -yz),
+            TwistKind::General => {
+                let (c, s) = (link.twist.cos, link.twist.sin);
                 turn_block(yy, zz, yz, c * c - s * s, 2.0 * s * c)
             }
         };
@@ -246,27 +159,19 @@ impl ToParent for SpatialInertia {
     }
 }
 
-/// Buffers for [`inertia_matrix`], allocated once per model.
-#[derive(Clone, Debug)]
-pub struct InertiaScratch {
-    /// Per joint: `(sin θ, cos θ)` and d (m) of its link.
-    trig: Vec<((f64, f64), f64)>,
-    /// Per joint k: column k's momentum, carried down the chain one joint frame at a time.
-    momentum: Vec<Momentum>,
-}
-
-impl InertiaScratch {
-    pub fn new(model: &Model) -> Self {
-        let n = model.dof();
-        InertiaScratch {
-            trig: vec![((0.0, 1.0), 0.0); n],
-            momentum: vec![Momentum::ZERO; n],
-        }
-    }
-}
-
-/// Fills the n×n matrix `m` with M(q) (kg·m², kg·m or kg per entry).
-pub fn inertia_matrix(model: &Model, s: &mut InertiaScratch, q: &[f64], m: &mut DMatrix<f64>) {
+/// Fills the n×n matrix `m` with M(q) (kg·m², kg·m or kg per entry) for joint values `q`
+/// (rad or m).
+///
+/// ```
+/// use linklab_kin::{dynamics, presets, Data, Model};
+/// let model = Model::new(presets::robot("puma560").unwrap()).unwrap();
+/// let mut data = Data::new(&model);
+/// let mut m = nalgebra::DMatrix::zeros(6, 6);
+/// dynamics::inertia_matrix(&model, &mut data, &[0.0, 0.5, 0.2, 0.0, 0.3, 0.0], &mut m);
+/// assert!(m.clone().cholesky().is_some()); // symmetric positive definite
+/// assert_eq!(m, m.transpose());
+/// ```
+pub fn inertia_matrix(model: &Model, s: &mut Data, q: &[f64], m: &mut DMatrix<f64>) {
     assert_eq!(
         m.shape(),
         (model.dof(), model.dof()),
@@ -281,10 +186,10 @@ pub fn inertia_matrix(model: &Model, s: &mut InertiaScratch, q: &[f64], m: &mut 
 
 /// [`inertia_matrix`] for a model of convention `conv` into column-major `data` (n×n).
 #[inline(always)]
-fn fill(conv: Convention, model: &Model, s: &mut InertiaScratch, q: &[f64], data: &mut [f64]) {
+fn fill(conv: Convention, model: &Model, s: &mut Data, q: &[f64], data: &mut [f64]) {
     let n = model.dof();
     let links = model.links();
-    let InertiaScratch { trig, momentum } = s;
+    let (trig, momentum) = (&mut s.trig, &mut s.crba_momentum);
     for_each_joint_trig(links, q, |i, _, sc, d| trig[i] = (sc, d));
     let (trig, momentum) = (&trig[..n], &mut momentum[..n]);
     // From the tip down: at joint j, the composite of bodies j..n−1 in joint frame j gives
@@ -307,7 +212,7 @@ fn fill(conv: Convention, model: &Model, s: &mut InertiaScratch, q: &[f64], data
 fn level(
     conv: Convention,
     links: &[LinkConst],
-    trig: &[((f64, f64), f64)],
+    trig: &[JointTrig],
     momentum: &mut [Momentum],
     data: &mut [f64],
     composite: &mut SpatialInertia,

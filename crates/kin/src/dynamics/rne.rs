@@ -1,47 +1,35 @@
 //! Recursive Newton–Euler inverse dynamics for standard and modified DH, with armature and
 //! friction. Quantities are expressed in each link's own frame.
 
-use nalgebra::{Matrix3, Vector3};
+use nalgebra::Vector3;
 
-use super::{friction_one, RneTerms};
+use super::friction::friction_one;
+use super::terms::RneTerms;
+use crate::data::Data;
 use crate::dh::{for_each_joint_trig, link_transform_trig};
-use crate::model::{Convention, Model};
-
-/// Per-link buffers for [`rne`], allocated once per model.
-#[derive(Clone, Debug)]
-pub struct RneScratch {
-    /// Rotation of frame i in frame i−1.
-    r_prev_i: Vec<Matrix3<f64>>,
-    /// Origin of frame i relative to the joint-axis point, in frame i (standard) or frame i−1 (modified).
-    p: Vec<Vector3<f64>>,
-    /// Net force (N) and moment about the COM (N·m) on each link, in its frame.
-    force: Vec<Vector3<f64>>,
-    moment: Vec<Vector3<f64>>,
-    /// Per joint (sin θ, cos θ) and d, computed in one pass before the recursion.
-    trig: Vec<((f64, f64), f64)>,
-}
-
-impl RneScratch {
-    pub fn new(model: &Model) -> Self {
-        let n = model.dof();
-        RneScratch {
-            r_prev_i: vec![Matrix3::identity(); n],
-            p: vec![Vector3::zeros(); n],
-            force: vec![Vector3::zeros(); n],
-            moment: vec![Vector3::zeros(); n],
-            trig: vec![((0.0, 1.0), 0.0); n],
-        }
-    }
-}
+use crate::model::Model;
+use crate::robot::Convention;
 
 const Z: Vector3<f64> = Vector3::new(0.0, 0.0, 1.0);
 
 /// Joint torques/forces `τ` (N·m or N) for motion `q`, `q̇`, `q̈` (rad, rad/s, rad/s² or m…):
 /// rigid body + reflected armature `G²·Jm·q̈`, minus friction when `terms.friction`.
+///
+/// ```
+/// use linklab_kin::dynamics::{rne, RneTerms};
+/// use linklab_kin::{presets, Data, Model};
+/// let model = Model::new(presets::robot("puma560").unwrap()).unwrap();
+/// let mut data = Data::new(&model);
+/// let (q, zero) = ([0.0, 0.8, -0.4, 0.0, 0.3, 0.0], [0.0; 6]);
+/// let mut tau = [0.0; 6];
+/// rne(&model, &mut data, &q, &zero, &zero, RneTerms::full(&model), &mut tau);
+/// // At rest only gravity acts: the base joint (vertical axis) holds no torque.
+/// assert!(tau[0].abs() < 1e-9 && tau[1].abs() > 1.0);
+/// ```
 #[allow(clippy::too_many_arguments)]
 pub fn rne(
     model: &Model,
-    s: &mut RneScratch,
+    data: &mut Data,
     q: &[f64],
     qd: &[f64],
     qdd: &[f64],
@@ -61,12 +49,13 @@ pub fn rne(
     let mut wd = Vector3::zeros();
     let mut vd: Vector3<f64> = r_world_base.transpose() * (-terms.gravity);
     // All the trigonometry first: independent of the recursion, so it overlaps well.
-    let trig = &mut s.trig;
+    let trig = &mut data.trig;
     for_each_joint_trig(links, q, |i, _, sc, d| trig[i] = (sc, d));
+    let s = &mut data.rne;
 
     for i in 0..n {
         let link = &links[i];
-        let (sc, d) = s.trig[i];
+        let (sc, d) = data.trig[i];
         let a = link_transform_trig(conv, link, sc, d);
         let r = *a.rotation.matrix();
         let rt = r.transpose();

@@ -21,10 +21,13 @@
 
 use nalgebra::{Matrix6, Vector6};
 
-use super::common::{
-    cholesky_solve, drive, project_joint, stepped_joint, AttemptEnd, Problem, Stepper, Workspace,
-};
-use super::{IkOptions, IkResult, IkSolver, IkTarget};
+use super::driver::{drive, AttemptEnd, Stepper};
+use super::eval::{accept_trial, eval, eval_trial, masked_jacobian};
+use super::limits::{project_joint, stepped_joint};
+use super::linalg::cholesky_solve;
+use super::problem::Problem;
+use super::types::{IkOptions, IkResult, IkSolver, IkTarget};
+use crate::data::Data;
 use crate::model::Model;
 
 /// Tuning of [`LevenbergMarquardt`]; the defaults are what the benchmark was tuned with.
@@ -68,7 +71,7 @@ impl Default for LmParams {
 #[derive(Clone, Debug)]
 pub struct LevenbergMarquardt<'m> {
     model: &'m Model,
-    ws: Workspace,
+    data: Data,
     step: LmStep,
 }
 
@@ -80,7 +83,7 @@ impl<'m> LevenbergMarquardt<'m> {
     pub fn with_params(model: &'m Model, params: LmParams) -> Self {
         LevenbergMarquardt {
             model,
-            ws: Workspace::new(model),
+            data: Data::new(model),
             step: LmStep {
                 p: params,
                 pinned: vec![false; model.dof()],
@@ -102,7 +105,7 @@ impl<'m> LevenbergMarquardt<'m> {
 
 impl IkSolver for LevenbergMarquardt<'_> {
     fn solve(&mut self, target: &IkTarget, q0: &[f64], opts: &IkOptions) -> IkResult {
-        drive(self.model, &mut self.ws, &mut self.step, target, q0, opts)
+        drive(self.model, &mut self.data, &mut self.step, target, q0, opts)
     }
 }
 
@@ -121,9 +124,9 @@ struct LmStep {
 
 impl LmStep {
     /// Normal equations at the current Jacobian.
-    fn build(&mut self, ws: &Workspace, e: &Vector6<f64>, w: &[f64; 6]) {
-        let n = ws.n;
-        let jac = &ws.jac;
+    fn build(&mut self, data: &Data, e: &Vector6<f64>, w: &[f64; 6]) {
+        let n = data.dof();
+        let jac = &data.jacob0;
         if self.joint_space {
             for i in 0..n {
                 let ci = jac.column(i);
@@ -149,18 +152,12 @@ impl LmStep {
         }
     }
 
-    /// The damped step into `ws.dq` and the factor (≤ 1) that caps it at `max_step`; `None`
+    /// The damped step into `data.ik.dq` and the factor (≤ 1) that caps it at `max_step`; `None`
     /// when no finite step exists. With limits on, joints pinned at a limit that the step would
     /// push further out are taken out of the system (set to zero step) and the rest re-solved,
     /// so the free joints do the best they can instead of fighting the clamp.
-    fn step(
-        &mut self,
-        model: &Model,
-        ws: &mut Workspace,
-        lambda: f64,
-        limits: bool,
-    ) -> Option<f64> {
-        let n = ws.n;
+    fn step(&mut self, model: &Model, data: &mut Data, lambda: f64, limits: bool) -> Option<f64> {
+        let n = data.dof();
         let m = if self.joint_space { n } else { 6 };
         self.pinned.fill(false);
         let mut any_pinned = false;
@@ -180,7 +177,7 @@ impl LmStep {
                         }
                     }
                 } else {
-                    for (i, col) in ws.jac.column_iter().enumerate() {
+                    for (i, col) in data.jacob0.column_iter().enumerate() {
                         if self.pinned[i] {
                             for r in 0..6 {
                                 for c in 0..=r {
@@ -200,13 +197,13 @@ impl LmStep {
             let mut mx = 0.0f64;
             if self.joint_space {
                 for i in 0..n {
-                    ws.dq[i] = b[i];
+                    data.ik.dq[i] = b[i];
                     mx = mx.max(b[i].abs());
                 }
             } else {
-                for (i, col) in ws.jac.column_iter().enumerate() {
+                for (i, col) in data.jacob0.column_iter().enumerate() {
                     let d = if self.pinned[i] { 0.0 } else { col.dot(&b) };
-                    ws.dq[i] = d;
+                    data.ik.dq[i] = d;
                     mx = mx.max(d.abs());
                 }
             }
@@ -223,13 +220,14 @@ impl LmStep {
             }
             let mut new_pin = false;
             for (i, link) in model.links().iter().enumerate() {
-                if self.pinned[i] || ws.dq[i] == 0.0 {
+                if self.pinned[i] || data.ik.dq[i] == 0.0 {
                     continue;
                 }
-                let q = ws.q[i];
+                let q = data.ik.q[i];
                 let [lo, hi] = link.qlim;
                 let at_limit = q <= lo || q >= hi;
-                if at_limit && project_joint(q + scale * ws.dq[i], lo, hi, link.revolute) == q {
+                if at_limit && project_joint(q + scale * data.ik.dq[i], lo, hi, link.revolute) == q
+                {
                     self.pinned[i] = true;
                     new_pin = true;
                 }
@@ -244,10 +242,10 @@ impl LmStep {
 }
 
 impl Stepper for LmStep {
-    fn attempt(&mut self, model: &Model, ws: &mut Workspace, p: &Problem) -> AttemptEnd {
+    fn attempt(&mut self, model: &Model, data: &mut Data, p: &Problem) -> AttemptEnd {
         let prm = self.p;
-        self.joint_space = ws.n <= p.rows;
-        let (mut t, mut err) = ws.eval(model, p.target, &p.w);
+        self.joint_space = data.dof() <= p.rows;
+        let (mut t, mut err) = eval(model, data, p.target, &p.w);
         if err.within(p.tol_pos, p.tol_rot) {
             return AttemptEnd::converged(t, err, 0);
         }
@@ -258,21 +256,22 @@ impl Stepper for LmStep {
         let mut need_jac = true;
         while its < p.max_iter {
             if need_jac {
-                ws.jacobian(model, &t, &p.w);
-                self.build(ws, &err.e, &p.w);
+                masked_jacobian(model, data, &t, &p.w);
+                self.build(data, &err.e, &p.w);
                 need_jac = false;
             }
             its += 1;
             let lambda = nu * (prm.k * err.big_e + prm.lambda_min);
             let mut good = false;
-            if let Some(scale) = self.step(model, ws, lambda, p.limits) {
+            if let Some(scale) = self.step(model, data, lambda, p.limits) {
                 for (i, link) in model.links().iter().enumerate() {
-                    ws.q_trial[i] = stepped_joint(link, ws.q[i], ws.dq[i], scale, p.limits);
+                    data.ik.q_trial[i] =
+                        stepped_joint(link, data.ik.q[i], data.ik.dq[i], scale, p.limits);
                 }
-                let (t_trial, err_trial) = ws.eval_trial(model, p.target, &p.w);
+                let (t_trial, err_trial) = eval_trial(model, data, p.target, &p.w);
                 if err_trial.big_e < err.big_e {
                     let ratio = err_trial.big_e / err.big_e;
-                    ws.accept_trial();
+                    accept_trial(data);
                     t = t_trial;
                     err = err_trial;
                     need_jac = true;

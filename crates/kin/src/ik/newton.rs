@@ -18,19 +18,23 @@
 
 use nalgebra::{Matrix6, Vector3, Vector6};
 
-use super::common::{
-    cholesky_solve, drive, masked, near_singular, stepped_joint, AttemptEnd, Problem, Stepper,
-    Workspace,
-};
-use super::{IkOptions, IkResult, IkSolver, IkTarget};
+use super::driver::{drive, AttemptEnd, Stepper};
+use super::eval::{eval, masked_jacobian};
+use super::limits::stepped_joint;
+use super::linalg::{cholesky_solve, near_singular};
+use super::pose_error::masked;
+use super::problem::Problem;
+use super::rank::cached_rank;
+use super::types::{IkOptions, IkResult, IkSolver, IkTarget};
+use crate::data::Data;
 use crate::model::Model;
-use crate::Pose;
+use crate::pose::Pose;
 
 /// Newton–Raphson solver for one model.
 #[derive(Clone, Debug)]
 pub struct NewtonRaphson<'m> {
     model: &'m Model,
-    ws: Workspace,
+    data: Data,
     step: NrStep,
 }
 
@@ -41,7 +45,7 @@ impl<'m> NewtonRaphson<'m> {
     pub fn new(model: &'m Model) -> Self {
         NewtonRaphson {
             model,
-            ws: Workspace::new(model),
+            data: Data::new(model),
             step: NrStep {
                 best_q: vec![0.0; model.dof()],
                 fallback_steps: 0,
@@ -58,7 +62,7 @@ impl<'m> NewtonRaphson<'m> {
 impl IkSolver for NewtonRaphson<'_> {
     fn solve(&mut self, target: &IkTarget, q0: &[f64], opts: &IkOptions) -> IkResult {
         self.step.fallback_steps = 0;
-        drive(self.model, &mut self.ws, &mut self.step, target, q0, opts)
+        drive(self.model, &mut self.data, &mut self.step, target, q0, opts)
     }
 }
 
@@ -86,17 +90,17 @@ fn differential_motion(target: &Pose, t: &Pose, w: &[f64; 6]) -> Vector6<f64> {
 }
 
 /// Solves the row-weighted damped least squares (n×n normal equations when n ≤ masked rows,
-/// else the 6×6 row form) `min ‖V^½(J Δq − e)‖² + λ‖Δq‖²` into `ws.dq`.
+/// else the 6×6 row form) `min ‖V^½(J Δq − e)‖² + λ‖Δq‖²` into `data.ik.dq`.
 fn weighted_step(
-    ws: &mut Workspace,
+    data: &mut Data,
     e: &Vector6<f64>,
     v: &[f64; 6],
     w: &[f64; 6],
     rows: usize,
     lambda: f64,
 ) -> bool {
-    let n = ws.n;
-    let jac = &ws.jac;
+    let n = data.dof();
+    let jac = &data.jacob0;
     let mut a = Matrix6::zeros();
     let mut b = Vector6::zeros();
     if n <= rows {
@@ -112,7 +116,7 @@ fn weighted_step(
         if !cholesky_solve(&mut a, &mut b, n) {
             return false;
         }
-        ws.dq[..n].copy_from_slice(&b.as_slice()[..n]);
+        data.ik.dq[..n].copy_from_slice(&b.as_slice()[..n]);
     } else {
         // Δq = Jᵀ V (J Jᵀ V + λI)⁻¹ e  ⇔  with S = V^½: Δq = Jᵀ S (S J Jᵀ S + λI)⁻¹ S e.
         let s: [f64; 6] = std::array::from_fn(|r| v[r].sqrt());
@@ -131,19 +135,19 @@ fn weighted_step(
             return false;
         }
         for (i, col) in jac.column_iter().enumerate() {
-            ws.dq[i] = (0..6).map(|r| col[r] * s[r] * b[r]).sum::<f64>();
+            data.ik.dq[i] = (0..6).map(|r| col[r] * s[r] * b[r]).sum::<f64>();
         }
     }
-    ws.dq.iter().all(|d| d.is_finite())
+    data.ik.dq.iter().all(|d| d.is_finite())
 }
 
 impl Stepper for NrStep {
-    fn attempt(&mut self, model: &Model, ws: &mut Workspace, p: &Problem) -> AttemptEnd {
-        let n = ws.n;
-        let rank = ws.rank(model, &p.w);
-        let (mut t, mut err) = ws.eval(model, p.target, &p.w);
+    fn attempt(&mut self, model: &Model, data: &mut Data, p: &Problem) -> AttemptEnd {
+        let n = data.dof();
+        let rank = cached_rank(model, data, &p.w);
+        let (mut t, mut err) = eval(model, data, p.target, &p.w);
         let mut best = err;
-        self.best_q.copy_from_slice(&ws.q);
+        self.best_q.copy_from_slice(&data.ik.q);
         if err.within(p.tol_pos, p.tol_rot) {
             return AttemptEnd::converged(t, err, 0);
         }
@@ -161,13 +165,13 @@ impl Stepper for NrStep {
         let mut stalled = false;
         while its < p.max_iter {
             its += 1;
-            ws.jacobian(model, &t, &p.w);
-            let trace = ws.jac.norm_squared(); // = trace(J_w J_wᵀ) = Σσ²
-            let singular = near_singular(&ws.jac, &p.w, rank, NewtonRaphson::SINGULAR_SWITCH);
+            masked_jacobian(model, data, &t, &p.w);
+            let trace = data.jacob0.norm_squared(); // = trace(J_w J_wᵀ) = Σσ²
+            let singular = near_singular(&data.jacob0, &p.w, rank, NewtonRaphson::SINGULAR_SWITCH);
             let ok = if !singular {
                 // Pseudo-inverse step (a whisper of regularisation keeps Cholesky well defined
                 // for structurally rank-deficient rows).
-                weighted_step(ws, &err.e, &ones, &p.w, p.rows, 1e-12 * trace.max(1e-300))
+                weighted_step(data, &err.e, &ones, &p.w, p.rows, 1e-12 * trace.max(1e-300))
             } else {
                 self.fallback_steps += 1;
                 let e = differential_motion(p.target, &t, &p.w);
@@ -176,18 +180,18 @@ impl Stepper for NrStep {
                 let lam = (NewtonRaphson::SINGULAR_SWITCH * NewtonRaphson::SINGULAR_SWITCH)
                     * trace.max(1e-300)
                     * e.norm().min(1.0);
-                weighted_step(ws, &e, &paul, &p.w, p.rows, lam)
+                weighted_step(data, &e, &paul, &p.w, p.rows, lam)
             };
             if !ok {
                 stalled = true;
                 break;
             }
-            let mx = ws.dq.iter().fold(0.0f64, |m, d| m.max(d.abs()));
+            let mx = data.ik.dq.iter().fold(0.0f64, |m, d| m.max(d.abs()));
             let scale = if mx > MAX_STEP { MAX_STEP / mx } else { 1.0 };
             for (i, link) in model.links().iter().enumerate() {
-                ws.q[i] = stepped_joint(link, ws.q[i], ws.dq[i], scale, p.limits);
+                data.ik.q[i] = stepped_joint(link, data.ik.q[i], data.ik.dq[i], scale, p.limits);
             }
-            let (t_new, err_new) = ws.eval(model, p.target, &p.w);
+            let (t_new, err_new) = eval(model, data, p.target, &p.w);
             t = t_new;
             err = err_new;
             if err.big_e < best.big_e {
@@ -198,7 +202,7 @@ impl Stepper for NrStep {
                     slow + 1
                 };
                 best = err;
-                self.best_q.copy_from_slice(&ws.q);
+                self.best_q.copy_from_slice(&data.ik.q);
                 if err.within(p.tol_pos, p.tol_rot) {
                     return AttemptEnd::converged(t, err, its);
                 }
@@ -210,7 +214,7 @@ impl Stepper for NrStep {
                 break;
             }
         }
-        ws.q[..n].copy_from_slice(&self.best_q);
+        data.ik.q[..n].copy_from_slice(&self.best_q);
         AttemptEnd {
             t,
             converged: false,

@@ -2,7 +2,9 @@
 //! limits, success checked independently.
 
 #[cfg(not(target_family = "wasm"))]
-use super::{IkOptions, IkSolver, IkTarget, LevenbergMarquardt};
+use super::lm::LevenbergMarquardt;
+#[cfg(not(target_family = "wasm"))]
+use super::types::{IkOptions, IkSolver, IkTarget};
 #[cfg(not(target_family = "wasm"))]
 use crate::{fk, model::Model, rng::SplitMix64};
 

@@ -3,8 +3,9 @@
 
 use nalgebra::{Quaternion, Translation3, UnitQuaternion};
 
-use super::{profile::trapezoidal, JointTrajectory};
-use crate::Pose;
+use super::joint::JointTrajectory;
+use super::profile::trapezoidal;
+use crate::pose::Pose;
 
 /// Poses from `t0` to `t1` at times `t` (s) along a trapezoidal path parameter s ∈ [0, 1]
 /// (the Toolbox's `ctraj`). Also returns the s values.
@@ -99,37 +100,23 @@ pub fn cartesian_path(
         seed.clone_from(&q);
         out.q.push(q);
     }
-    let n = q_seed.len();
-    let m = t.len();
-    for k in 0..m {
-        let (a, b) = (k.saturating_sub(1), (k + 1).min(m - 1));
-        let dt = t[b] - t[a];
-        out.qd.push(
-            (0..n)
-                .map(|j| {
-                    if dt > 0.0 {
-                        (out.q[b][j] - out.q[a][j]) / dt
-                    } else {
-                        0.0
-                    }
-                })
-                .collect(),
-        );
-    }
-    for k in 0..m {
-        let (a, b) = (k.saturating_sub(1), (k + 1).min(m - 1));
-        let dt = t[b] - t[a];
-        out.qdd.push(
-            (0..n)
-                .map(|j| {
-                    if dt > 0.0 {
-                        (out.qd[b][j] - out.qd[a][j]) / dt
-                    } else {
-                        0.0
-                    }
-                })
-                .collect(),
-        );
-    }
+    out.qd = central_difference(t, &out.q);
+    out.qdd = central_difference(t, &out.qd);
     Ok(out)
+}
+
+/// The central finite difference `(x[k+1] − x[k−1]) / (t[k+1] − t[k−1])` of sampled vectors `x`
+/// at times `t` (s), one-sided at the ends; 0 where the times coincide.
+fn central_difference(t: &[f64], x: &[Vec<f64>]) -> Vec<Vec<f64>> {
+    let m = t.len();
+    (0..m)
+        .map(|k| {
+            let (a, b) = (k.saturating_sub(1), (k + 1).min(m - 1));
+            let dt = t[b] - t[a];
+            x[a].iter()
+                .zip(&x[b])
+                .map(|(xa, xb)| if dt > 0.0 { (xb - xa) / dt } else { 0.0 })
+                .collect()
+        })
+        .collect()
 }

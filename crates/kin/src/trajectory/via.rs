@@ -1,7 +1,8 @@
 //! Multi-segment joint trajectories through timed via points: one quintic per segment, with
 //! continuous velocity (and zero acceleration) at every via point.
 
-use super::{profile::quintic, JointTrajectory, Profile1d};
+use super::joint::JointTrajectory;
+use super::profile::{quintic, Profile1d};
 
 /// Why a via-point trajectory cannot be built.
 #[derive(Clone, Debug, PartialEq)]

@@ -2,7 +2,7 @@
 //! LinkLab models, and tolerance checks that say what differed.
 #![allow(dead_code)]
 
-use linklab_kin::model::{JointType, Link, Robot};
+use linklab_kin::robot::{JointType, Link, Robot};
 use linklab_kin::{Convention, Model};
 use serde_json::Value;
 
@@ -127,7 +127,7 @@ pub fn flatten(m: &[Vec<f64>]) -> Vec<f64> {
 }
 
 pub fn pose_rows(t: &linklab_kin::Pose) -> Vec<f64> {
-    linklab_kin::model::pose_to_rows(t)
+    linklab_kin::pose::pose_to_rows(t)
         .iter()
         .flatten()
         .copied()

@@ -1,7 +1,7 @@
 //! Joint sliders: one per link, labelled with the link's name, within its limits.
 
 use leptos::prelude::*;
-use linklab_kin::model::JointType;
+use linklab_kin::robot::JointType;
 
 use crate::app::Ctx;
 use crate::units::Quantity;

@@ -1,7 +1,7 @@
 //! The link table: one row per link, every DH cell editable, and the row actions.
 
 use leptos::prelude::*;
-use linklab_kin::model::{JointType, Link};
+use linklab_kin::robot::{JointType, Link};
 
 use crate::app::Ctx;
 use crate::state::Field;

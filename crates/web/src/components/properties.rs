@@ -2,7 +2,7 @@
 //! and display properties.
 
 use leptos::prelude::*;
-use linklab_kin::model::JointType;
+use linklab_kin::robot::JointType;
 
 use crate::app::Ctx;
 use crate::state::Prop;

@@ -1,6 +1,6 @@
 //! The link-table actions: cell edits, add / insert / delete / move / duplicate.
 
-use linklab_kin::model::{default_qlim, Convention, JointType, Link};
+use linklab_kin::robot::{default_qlim, Convention, JointType, Link};
 
 use super::Store;
 use crate::units::{Quantity, Units};

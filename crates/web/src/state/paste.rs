@@ -2,7 +2,7 @@
 //! Without a header the columns are `a, α, d, θ[, joint]`; with one, columns are found by name
 //! (`a`, `alpha`/`α`, `d`, `theta`/`θ`, `offset`, `joint`/`type` (R/P), `min`, `max`, `name`).
 
-use linklab_kin::model::{default_qlim, JointType, Link};
+use linklab_kin::robot::{default_qlim, JointType, Link};
 
 use crate::units::{Quantity, Units};
 

@@ -1,7 +1,7 @@
 //! Link properties beyond the DH table: dynamics (mass, centre of mass, inertia, motor, friction)
 //! and display (colour, radius), edited for the selected link.
 
-use linklab_kin::model::Link;
+use linklab_kin::robot::Link;
 
 use super::Store;
 use crate::units::{Quantity, Units};

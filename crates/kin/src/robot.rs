@@ -1,0 +1,198 @@
+//! The design as saved in the `linklab.robot` JSON file: [`Robot`], its [`Link`]s and view
+//! settings (SI units, radians). Plain data: [`crate::validate`] checks it and
+//! [`crate::model::Model`] turns it into what the algorithms read.
+
+use serde::{Deserialize, Serialize};
+
+/// Which Denavit–Hartenberg form the whole arm uses.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "lowercase")]
+pub enum Convention {
+    /// `A_i = Rz(θ) Tz(d) Tx(a) Rx(α)`; joint i moves about/along `z_{i-1}`.
+    #[default]
+    Standard,
+    /// `A_i = Rx(α_{i-1}) Tx(a_{i-1}) Rz(θ) Tz(d)`; joint i moves about/along `z_i`.
+    Modified,
+}
+
+/// The kind of joint at the start of a link.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "lowercase")]
+pub enum JointType {
+    /// θ = q + offset (radians).
+    #[default]
+    Revolute,
+    /// d = q + offset (metres).
+    Prismatic,
+}
+
+/// One link of the design file (SI units, radians).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Link {
+    pub name: String,
+    pub joint: JointType,
+    /// Link length a (m).
+    pub a: f64,
+    /// Link twist α (rad).
+    pub alpha: f64,
+    /// Link offset d (m); unused (replaced by q + offset) for a prismatic joint.
+    pub d: f64,
+    /// Joint angle θ (rad); unused (replaced by q + offset) for a revolute joint.
+    pub theta: f64,
+    /// Joint-variable offset (rad or m).
+    pub offset: f64,
+    /// Joint limits `[lo, hi]` (rad or m).
+    pub qlim: [f64; 2],
+    /// Home joint value (rad or m).
+    pub home: f64,
+    /// Link mass (kg).
+    pub mass: f64,
+    /// Centre of mass in the link frame (m).
+    pub com: [f64; 3],
+    /// Inertia about the centre of mass, link-frame axes (kg·m²), row-major.
+    pub inertia: [[f64; 3]; 3],
+    /// Motor armature inertia, motor side (kg·m²).
+    pub motor_inertia: f64,
+    /// Gear ratio G (motor turns per joint turn; sign allowed).
+    pub gear_ratio: f64,
+    /// Viscous friction B, motor side (N·m·s/rad).
+    pub viscous: f64,
+    /// Coulomb friction `[Tc+, Tc−]`, motor side (N·m); Tc− is usually negative.
+    pub coulomb: [f64; 2],
+    /// Display colour `#rrggbb`; `None` picks from the palette.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub color: Option<String>,
+    /// Display radius (m); `None` sizes it from the arm.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub radius: Option<f64>,
+}
+
+impl Link {
+    /// A massless link with default limits for its joint type.
+    pub fn new(
+        name: impl Into<String>,
+        joint: JointType,
+        a: f64,
+        alpha: f64,
+        d: f64,
+        theta: f64,
+    ) -> Self {
+        Link {
+            name: name.into(),
+            joint,
+            a,
+            alpha,
+            d,
+            theta,
+            offset: 0.0,
+            qlim: default_qlim(joint),
+            home: 0.0,
+            mass: 0.0,
+            com: [0.0; 3],
+            inertia: [[0.0; 3]; 3],
+            motor_inertia: 0.0,
+            gear_ratio: 1.0,
+            viscous: 0.0,
+            coulomb: [0.0, 0.0],
+            color: None,
+            radius: None,
+        }
+    }
+
+    pub fn is_revolute(&self) -> bool {
+        self.joint == JointType::Revolute
+    }
+}
+
+/// Limits used when a link gives none: ±π rad for revolute, ±1 m for prismatic joints.
+pub fn default_qlim(joint: JointType) -> [f64; 2] {
+    match joint {
+        JointType::Revolute => [-std::f64::consts::PI, std::f64::consts::PI],
+        JointType::Prismatic => [-1.0, 1.0],
+    }
+}
+
+/// Display settings kept with a design.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct ViewSettings {
+    /// Viewport background `#rrggbb`.
+    pub background: String,
+    /// Ground-grid colour `#rrggbb`.
+    pub grid: String,
+}
+
+impl Default for ViewSettings {
+    fn default() -> Self {
+        ViewSettings {
+            background: "#1b1f27".into(),
+            grid: "#3b4252".into(),
+        }
+    }
+}
+
+/// A whole design: the `linklab.robot` file, version 1.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Robot {
+    pub name: String,
+    pub convention: Convention,
+    /// Gravitational acceleration in the world frame (m/s²), e.g. `[0, 0, -9.81]`.
+    pub gravity: [f64; 3],
+    /// World → base transform (row-major 4×4); `None` is identity.
+    pub base: Option<[[f64; 4]; 4]>,
+    /// Last link frame → tool transform (row-major 4×4); `None` is identity.
+    pub tool: Option<[[f64; 4]; 4]>,
+    pub links: Vec<Link>,
+    /// Viewport colours; `None` uses the defaults.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub view: Option<ViewSettings>,
+}
+
+/// Gravity used when a design gives none (m/s²).
+pub const DEFAULT_GRAVITY: [f64; 3] = [0.0, 0.0, -9.81];
+
+impl Robot {
+    pub fn new(name: impl Into<String>, convention: Convention, links: Vec<Link>) -> Self {
+        Robot {
+            name: name.into(),
+            convention,
+            gravity: DEFAULT_GRAVITY,
+            base: None,
+            tool: None,
+            links,
+            view: None,
+        }
+    }
+
+    /// Number of joints.
+    pub fn dof(&self) -> usize {
+        self.links.len()
+    }
+
+    /// Home joint values (rad or m per joint).
+    pub fn q_home(&self) -> Vec<f64> {
+        self.links.iter().map(|l| l.home).collect()
+    }
+}
+
+/// The fields of a link in the design file, in file order: the one list the codec, the share
+/// encoding and the app's tables follow.
+pub const LINK_FIELDS: [&str; 18] = [
+    "name",
+    "joint",
+    "a",
+    "alpha",
+    "d",
+    "theta",
+    "offset",
+    "qlim",
+    "home",
+    "mass",
+    "com",
+    "inertia",
+    "motor_inertia",
+    "gear_ratio",
+    "viscous",
+    "coulomb",
+    "color",
+    "radius",
+];
