@@ -7,15 +7,10 @@
 #   LINKLAB_WATCH=1       use `trunk serve` instead (rebuilds and reloads on changes)
 set -euo pipefail
 
-ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-cd "$ROOT"
+# shellcheck source=scripts/env.sh
+. "$(dirname "${BASH_SOURCE[0]}")/env.sh"
 
 PORT="${LINKLAB_PORT:-8080}"
-CARGO_BIN="${CARGO_HOME:-$HOME/.cargo}/bin"
-# wasm-opt 132 from npm's binaryen must come first (Debian's binaryen 108 breaks the build).
-export PATH="$ROOT/tests/e2e/node_modules/.bin:$CARGO_BIN:$PATH"
-# Never let trunk download tools; no update check.
-export TRUNK_OFFLINE=true
 
 if [ "${LINKLAB_SKIP_SETUP:-0}" != 1 ]; then
   bash scripts/setup.sh

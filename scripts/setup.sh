@@ -6,7 +6,7 @@
 #     rebuilds the standard library for the web builds)
 #   - wasm-bindgen-cli (wasm-bindgen + wasm-bindgen-test-runner) at exactly the
 #     wasm-bindgen version in Cargo.lock
-#   - trunk 0.21.14
+#   - trunk at TRUNK_VERSION below (the one place it is pinned)
 #   - Debian's chromium + chromium-driver and Mesa's lavapipe Vulkan driver (apt)
 #   - tests/e2e npm packages: binaryen (wasm-opt 132), playwright-core, pngjs
 #
@@ -14,13 +14,11 @@
 # registry. Needs root (or sudo) only when the apt packages are missing.
 set -euo pipefail
 
-ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-cd "$ROOT"
+# shellcheck source=scripts/env.sh
+. "$(dirname "${BASH_SOURCE[0]}")/env.sh"
 
+# Trunk 0.22 needs a newer rustc than the machines have (1.95).
 TRUNK_VERSION="0.21.14"
-E2E_DIR="tests/e2e"
-CARGO_BIN="${CARGO_HOME:-$HOME/.cargo}/bin"
-case ":$PATH:" in *":$CARGO_BIN:"*) ;; *) export PATH="$CARGO_BIN:$PATH" ;; esac
 
 say() { printf 'setup: %s\n' "$*"; }
 die() { printf 'setup: error: %s\n' "$*" >&2; exit 1; }
@@ -68,9 +66,16 @@ fi
 trunk_installing() { # another `cargo install ... trunk` (e.g. started by hand) running?
   have pgrep && pgrep -f 'cargo install.*trunk' >/dev/null 2>&1
 }
+# Wait at most this long (s) for someone else's install before installing here anyway.
+TRUNK_WAIT_S="${LINKLAB_TRUNK_WAIT_S:-900}"
 if [ "$(tool_version trunk)" != "$TRUNK_VERSION" ] && trunk_installing; then
-  say "a cargo install of trunk is already running; waiting for it"
-  while trunk_installing; do sleep 10; done
+  say "a cargo install of trunk is already running; waiting for it (at most ${TRUNK_WAIT_S} s)"
+  waited=0
+  while trunk_installing && [ "$waited" -lt "$TRUNK_WAIT_S" ]; do
+    sleep 10
+    waited=$((waited + 10))
+  done
+  if trunk_installing; then say "still running after ${TRUNK_WAIT_S} s; installing trunk here"; fi
 fi
 if [ "$(tool_version trunk)" = "$TRUNK_VERSION" ]; then
   say "trunk $TRUNK_VERSION: ok"

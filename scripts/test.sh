@@ -17,16 +17,11 @@
 #   LINKLAB_GZIP_BUDGET_GL=N  the same for the WebGL2 build (default 800 000)
 set -euo pipefail
 
-ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-cd "$ROOT"
+# shellcheck source=scripts/env.sh
+. "$(dirname "${BASH_SOURCE[0]}")/env.sh"
 
-E2E_DIR="tests/e2e"
 GZIP_BUDGET="${LINKLAB_GZIP_BUDGET:-800000}"
 GZIP_BUDGET_GL="${LINKLAB_GZIP_BUDGET_GL:-800000}"
-CARGO_BIN="${CARGO_HOME:-$HOME/.cargo}/bin"
-export PATH="$ROOT/$E2E_DIR/node_modules/.bin:$CARGO_BIN:$PATH"
-# Trunk: never download tools (wasm-bindgen and wasm-opt come from PATH) and no update check.
-export TRUNK_OFFLINE=true
 export CHROMEDRIVER="${CHROMEDRIVER:-/usr/bin/chromedriver}"
 export WASM_BINDGEN_TEST_TIMEOUT="${WASM_BINDGEN_TEST_TIMEOUT:-120}"
 export WASM_BINDGEN_TEST_WEBDRIVER_JSON="${WASM_BINDGEN_TEST_WEBDRIVER_JSON:-$ROOT/.cargo/webdriver.json}"
@@ -91,6 +86,8 @@ if [ "${LINKLAB_SKIP_NATIVE:-0}" = 1 ]; then
   skip native LINKLAB_SKIP_NATIVE
 else
   CURRENT=native
+  banner "native: module graphs (scripts/module_graph.py)"
+  python3 scripts/module_graph.py
   banner "native: cargo test --workspace"
   cargo test --workspace 2>&1 | tee "$LOG_DIR/native.log"
   PASSED[native]="$(cargo_passed "$LOG_DIR/native.log")"
@@ -110,7 +107,10 @@ else
     cargo test --target wasm32-unknown-unknown $args --tests 2>&1 | tee "$log"
     n="$(cargo_passed "$log")"
     PASSED[wasm]=$((PASSED[wasm] + n))
-    if [ "$n" -eq 0 ]; then printf 'wasm: warning: no test passed for %s (no wasm_bindgen_test?)\n' "$args"; fi
+    if [ "$n" -eq 0 ]; then
+      printf 'wasm: no test passed for %s (a crate whose browser tests do not run is a failure)\n' "$args" >&2
+      exit 1
+    fi
   done
   STATUS[wasm]="ok"
 fi

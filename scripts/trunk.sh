@@ -6,8 +6,8 @@
 #   - `-C panic=immediate-abort`: a panic traps at once, without formatting a message, so the
 #     panic strings and most of core::fmt leave the wasm (about 60 KB gzip on the WebGL2 build;
 #     wasm tests and native builds keep their panic messages).
-# Both are unstable options; RUSTC_BOOTSTRAP=1 lets this project's pinned stable toolchain take
-# them, for these builds only. Together with the WebGL2 build's pre-translated shaders they
+# Both are unstable options; RUSTC_BOOTSTRAP=1 lets the stable toolchain (Rust 1.95, README)
+# take them, for these builds only. Together with the WebGL2 build's pre-translated shaders they
 # keep that build under the 800 KB budget (README.md, "Size").
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."

@@ -21,13 +21,17 @@ mod glsl_out {
 
     /// The shader files under `src/shaders/`; each has a `vs_main` and an `fs_main`.
     const SHADERS: [&str; 2] = ["mesh", "line"];
+    /// What every shader starts with.
+    const PRELUDE: &str = "src/shaders/prelude.wgsl";
 
     /// Writes `OUT_DIR/{name}.vert` and `OUT_DIR/{name}.frag` for every shader.
     pub fn write_all() {
         let out_dir = std::path::PathBuf::from(std::env::var("OUT_DIR").expect("OUT_DIR"));
         for name in SHADERS {
             let path = format!("src/shaders/{name}.wgsl");
-            let source = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{path}: {e}"));
+            let read = |p: &str| std::fs::read_to_string(p).unwrap_or_else(|e| panic!("{p}: {e}"));
+            // As src/shader.rs does: the shared prelude, then the shader.
+            let source = read(PRELUDE) + &read(&path);
             let module = naga::front::wgsl::parse_str(&source)
                 .unwrap_or_else(|e| panic!("{}", e.emit_to_string_with_path(&source, &path)));
             check_bindings(&module, &path);

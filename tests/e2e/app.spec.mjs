@@ -12,22 +12,12 @@ import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import pngjs from 'pngjs';
 import { launch, appUrl, modeConfig, watchErrors } from './browser.mjs';
+import { background, foregroundFraction, writeDifference } from './image.mjs';
 
 const { PNG } = pngjs;
 const HERE = dirname(fileURLToPath(import.meta.url));
 const RESULTS = join(HERE, 'test-results');
 const WAIT_MS = Number(process.env.LINKLAB_E2E_WAIT_MS || 60_000);
-
-/** Share of pixels that differ from the top-left (background) pixel. */
-export function foregroundFraction(png, tolerance = 24) {
-  const d = png.data;
-  const [r0, g0, b0] = [d[0], d[1], d[2]];
-  let differ = 0;
-  for (let i = 0; i < d.length; i += 4) {
-    if (Math.abs(d[i] - r0) + Math.abs(d[i + 1] - g0) + Math.abs(d[i + 2] - b0) > tolerance) differ++;
-  }
-  return differ / (png.width * png.height);
-}
 
 for (const mode of ['webgpu', 'webgl2']) {
   describe(`app in ${mode} mode`, { timeout: 4 * WAIT_MS }, () => {
@@ -49,13 +39,13 @@ for (const mode of ['webgpu', 'webgl2']) {
       await browser?.close();
     });
 
-    test('shows the Links table with at least one data row', async () => {
+    test('shows the Links table with a row per link of the first-visit arm (Puma 560, 6 links)', async () => {
       const table = page.getByRole('table', { name: 'Links' });
       await table.waitFor({ state: 'visible', timeout: WAIT_MS });
       // Rows with data cells (the app may or may not wrap them in <tbody>).
       const rows = table.locator('tr:has(td)');
       await rows.first().waitFor({ state: 'attached', timeout: WAIT_MS });
-      assert.ok((await rows.count()) >= 1, 'the Links table has no data row');
+      assert.equal(await rows.count(), 6, 'one Links row per joint of the Puma 560');
     });
 
     test(`draws the arm on ${modeConfig(mode).backend}`, async (t) => {
@@ -84,11 +74,13 @@ for (const mode of ['webgpu', 'webgl2']) {
       assert.ok(png.width > 0 && png.height > 0, 'empty canvas screenshot');
       const fraction = foregroundFraction(png);
       t.diagnostic(`${mode}: ${png.width}x${png.height}, ${(100 * fraction).toFixed(2)} % of pixels differ from the background`);
-      assert.ok(
-        fraction >= 0.005,
-        `only ${(100 * fraction).toFixed(3)} % of the canvas differs from its background pixel: nothing was drawn ` +
-          `(screenshot in ${join(RESULTS, `app-${mode}.png`)})`,
-      );
+      if (fraction < 0.005) {
+        const diff = writeDifference(join(RESULTS, `app-${mode}.difference.png`), png, background(png));
+        assert.fail(
+          `only ${(100 * fraction).toFixed(3)} % of the canvas differs from its background pixel: nothing was drawn ` +
+            `(screenshot in ${join(RESULTS, `app-${mode}.png`)}, difference in ${diff})`,
+        );
+      }
     });
 
     test('raised no page error', () => {

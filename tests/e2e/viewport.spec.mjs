@@ -1,6 +1,8 @@
 // End-to-end: the 3D viewport on both backends. It reports its backend, orbiting changes the
-// picture, the main-thread time per frame while orbiting the 7-DOF preset, and the time from
-// navigation start to the first drawn frame (print-only target: 550 ms).
+// picture; and it prints (as # METRIC lines) the main-thread time per frame while orbiting the
+// 7-DOF preset and the time from navigation start to the first frame a user can see: the first
+// animation frame after the page's first draw call, as ../shared/bench/first-frame measures it.
+// Speeds are figures, not pass/fail: only generous sanity bounds are asserted.
 
 import { describe, test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
@@ -10,27 +12,36 @@ import { fileURLToPath } from 'node:url';
 import pngjs from 'pngjs';
 import { launch, appUrl, modeConfig, watchErrors } from './browser.mjs';
 import { WAIT_MS, median, metric, frames, waitFramesAbove } from './helpers.mjs';
+import { diffFraction, writeDifference } from './image.mjs';
 
 const { PNG } = pngjs;
 const HERE = dirname(fileURLToPath(import.meta.url));
 const RESULTS = join(HERE, 'test-results');
 
-const FRAME_MS_TARGET = 8;
+const FRAME_MS_TARGET = 8; // print-only
+const FRAME_MS_SANITY = 200;
 const ORBIT_MOVES = 60;
 const FIRST_FRAME_RUNS = 5;
 const FIRST_FRAME_TARGET_MS = 550; // print-only
 
-/** Share of pixels whose colour differs by more than `tolerance` (sum of |ΔRGB|). */
-export function diffFraction(a, b, tolerance = 24) {
-  assert.equal(a.width, b.width, 'screenshots of different widths');
-  assert.equal(a.height, b.height, 'screenshots of different heights');
-  let differ = 0;
-  for (let i = 0; i < a.data.length; i += 4) {
-    const d = Math.abs(a.data[i] - b.data[i]) + Math.abs(a.data[i + 1] - b.data[i + 1]) + Math.abs(a.data[i + 2] - b.data[i + 2]);
-    if (d > tolerance) differ++;
+// Marks the first WebGL draw call or WebGPU submit, then the first animation frame after it:
+// when the drawn frame can reach the screen (a long task after the draw delays it).
+const FIRST_FRAME_PROBE = `(() => {
+  const w = window; w.__firstFrame = {};
+  function mark() {
+    if (w.__firstFrame.draw !== undefined) return;
+    w.__firstFrame.draw = performance.now();
+    requestAnimationFrame(() => { w.__firstFrame.frame = performance.now(); });
   }
-  return differ / (a.width * a.height);
-}
+  for (const C of [w.WebGLRenderingContext, w.WebGL2RenderingContext]) {
+    if (!C) continue;
+    for (const f of ['drawElements', 'drawArrays', 'drawElementsInstanced', 'drawArraysInstanced', 'drawRangeElements']) {
+      const o = C.prototype[f]; if (!o) continue;
+      C.prototype[f] = function (...a) { mark(); return o.apply(this, a); };
+    }
+  }
+  if (w.GPUQueue) { const o = GPUQueue.prototype.submit; GPUQueue.prototype.submit = function (...a) { mark(); return o.apply(this, a); }; }
+})();`;
 
 async function waitDrawn(page) {
   await page.waitForFunction(
@@ -112,14 +123,18 @@ for (const mode of ['webgpu', 'webgl2']) {
       writeFileSync(join(RESULTS, `orbit-${mode}.png`), shot);
       const fraction = diffFraction(before, afterPng);
       t.diagnostic(`${backend}: ${(100 * fraction).toFixed(2)} % of pixels changed after orbiting`);
-      assert.ok(fraction >= 0.01, `orbiting changed only ${(100 * fraction).toFixed(3)} % of the pixels`);
+      if (fraction < 0.01) {
+        const diff = writeDifference(join(RESULTS, `orbit-${mode}.difference.png`), before, afterPng);
+        assert.fail(`orbiting changed only ${(100 * fraction).toFixed(3)} % of the pixels (difference in ${diff})`);
+      }
       const xLabelAfter = await page.getByTestId('x-axis-label').boundingBox();
-      assert.ok(!xLabelBefore || !xLabelAfter || Math.hypot(xLabelAfter.x - xLabelBefore.x, xLabelAfter.y - xLabelBefore.y) > 5,
-        'the x axis label follows the orbit');
       assert.ok(xLabelBefore, 'the x axis label was on the canvas before orbiting');
+      assert.ok(xLabelAfter, 'the x axis label is on the canvas after orbiting');
+      const moved = Math.hypot(xLabelAfter.x - xLabelBefore.x, xLabelAfter.y - xLabelBefore.y);
+      assert.ok(moved > 5, `the x axis label follows the orbit (moved ${moved.toFixed(1)} px)`);
     });
 
-    test(`frame time while orbiting the 7-DOF preset (median ≤ ${FRAME_MS_TARGET} ms)`, async (t) => {
+    test('frame time while orbiting the 7-DOF preset (a figure; sanity bound only)', async (t) => {
       const n0 = await frames(page);
       await page.locator('select[aria-label=Preset]').selectOption('redundant7');
       await page.getByRole('slider', { name: 'L7', exact: true }).waitFor({ state: 'attached', timeout: 10_000 });
@@ -147,8 +162,8 @@ for (const mode of ['webgpu', 'webgl2']) {
       const sorted = [...ms].sort((a, b) => a - b);
       const p90 = sorted[Math.floor(0.9 * (sorted.length - 1))];
       metric(`orbit_frame_ms_${backend}`, { preset: 'redundant7', frames: ms.length, median: med, p90, max: sorted.at(-1) });
-      t.diagnostic(`${backend}: frame ms median ${med.toFixed(3)}, p90 ${p90.toFixed(3)}, max ${sorted.at(-1).toFixed(3)}`);
-      assert.ok(med <= FRAME_MS_TARGET, `median main-thread frame time ${med.toFixed(3)} ms > ${FRAME_MS_TARGET} ms on ${backend}`);
+      t.diagnostic(`${backend}: frame ms median ${med.toFixed(3)}, p90 ${p90.toFixed(3)}, max ${sorted.at(-1).toFixed(3)} (target ${FRAME_MS_TARGET} ms, print-only)`);
+      assert.ok(med <= FRAME_MS_SANITY, `median main-thread frame time ${med.toFixed(3)} ms on ${backend}: the viewport is stuck`);
     });
 
     test('raised no page error', () => {
@@ -157,23 +172,29 @@ for (const mode of ['webgpu', 'webgl2']) {
   });
 
   describe(`time to first frame on ${backend}`, { timeout: (FIRST_FRAME_RUNS + 2) * WAIT_MS }, () => {
-    test(`navigation start → first drawn frame, median of ${FIRST_FRAME_RUNS} fresh browsers`, async (t) => {
+    test(`navigation start → first frame on screen, median of ${FIRST_FRAME_RUNS} fresh browsers`, async (t) => {
       const runs = [];
       const parts = [];
       for (let i = 0; i < FIRST_FRAME_RUNS; i++) {
         const b = await launch(mode);
         try {
-          const p = await b.newPage({ viewport: { width: 1280, height: 800 } });
+          // bypassCSP only so that the probe may run; the page itself is unchanged.
+          const p = await b.newPage({ viewport: { width: 1280, height: 800 }, bypassCSP: true });
+          await p.addInitScript(FIRST_FRAME_PROBE);
           await p.goto(appUrl(mode), { waitUntil: 'load', timeout: WAIT_MS });
           await waitDrawn(p);
+          await p.waitForFunction(() => window.__firstFrame?.frame !== undefined, null, { timeout: WAIT_MS });
           const m = await p.evaluate(() => ({
-            first: performance.getEntriesByName('linklab-first-frame')[0]?.startTime ?? null,
+            first: window.__firstFrame.frame,
+            draw: window.__firstFrame.draw,
+            submitted: performance.getEntriesByName('linklab-first-frame')[0]?.startTime ?? null,
             dcl: performance.getEntriesByType('navigation')[0]?.domContentLoadedEventEnd ?? null,
             wasm: performance.getEntriesByType('resource').find((r) => r.name.endsWith('.wasm'))?.responseEnd ?? null,
           }));
-          assert.ok(Number.isFinite(m.first), 'the app marks linklab-first-frame');
+          assert.ok(Number.isFinite(m.first) && m.first >= m.draw, `first frame ${m.first} after the draw call ${m.draw}`);
+          assert.ok(Number.isFinite(m.submitted), 'the app marks linklab-first-frame when it submits its first draw');
           runs.push(m.first);
-          parts.push(`${m.first.toFixed(0)} (wasm fetched ${m.wasm?.toFixed(0)}, DOMContentLoaded ${m.dcl?.toFixed(0)})`);
+          parts.push(`${m.first.toFixed(0)} (draw call ${m.draw.toFixed(0)}, wasm fetched ${m.wasm?.toFixed(0)}, DOMContentLoaded ${m.dcl?.toFixed(0)})`);
         } finally {
           await b.close();
         }

@@ -58,6 +58,8 @@ pub struct Scene {
     pub bounds: ([f32; 3], [f32; 3]),
     /// A length that suits the arm's size (m): used for triads, grid spacing and the camera.
     pub scale: f32,
+    /// Height of the ground (world z, m): the foot of the base, where the grid is drawn.
+    pub ground_z: f32,
     pub background: Rgba,
     pub grid: Rgba,
     pub selected: Option<u32>,
@@ -143,8 +145,10 @@ pub fn build(
     };
     let base = &t_world_frames[0];
     let base_z: Vector3<f64> = base.rotation.matrix().column(2).into_owned();
+    let base_foot = base.translation.vector - base_z * default_radius * 1.5;
+    scene.ground_z = base_foot.z.min(base.translation.vector.z) as f32;
     scene.cylinders.push(Cylinder {
-        from: v32(&(base.translation.vector - base_z * default_radius * 1.5)),
+        from: v32(&base_foot),
         to: v32(&base.translation.vector),
         radius: (default_radius * 3.0) as f32,
         color: [0.45, 0.47, 0.52, 1.0],

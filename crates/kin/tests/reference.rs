@@ -7,6 +7,7 @@ mod common;
 use common::*;
 use linklab_kin::dynamics::{self, rne, RneTerms};
 use linklab_kin::jacobian::Axes;
+use linklab_kin::pose::matrix_rows;
 use linklab_kin::{fk, jacobian, trajectory, Data};
 use nalgebra::{DMatrix, Vector3};
 
@@ -65,10 +66,7 @@ reference_test!(jacobians_and_manipulability, {
             let t = jacobian::jacob0(&model, &mut data, &q);
             let j0 = &data.jacob0;
             let want0 = mat_of(&case["jacob0"]);
-            let got0: Vec<f64> = (0..6)
-                .flat_map(|r| (0..n).map(move |c| (r, c)))
-                .map(|(r, c)| j0[(r, c)])
-                .collect();
+            let got0 = matrix_rows(j0).concat();
             assert_close(
                 &format!("{name} case {k} jacob0"),
                 &got0,
@@ -77,10 +75,7 @@ reference_test!(jacobians_and_manipulability, {
             );
             let mut je = j0.clone();
             jacobian::world_to_tool_axes(&t, &mut je);
-            let gote: Vec<f64> = (0..6)
-                .flat_map(|r| (0..n).map(move |c| (r, c)))
-                .map(|(r, c)| je[(r, c)])
-                .collect();
+            let gote = matrix_rows(&je).concat();
             assert_close(
                 &format!("{name} case {k} jacobe"),
                 &gote,
@@ -118,42 +113,18 @@ reference_test!(dynamics_rne_inertia_gravity_coriolis_friction, {
                 vec_of(&case["qdd"]),
             );
             let label = |what: &str| format!("{name} dyn case {k} {what}");
-            rne(
-                &model,
-                &mut data,
-                &q,
-                &qd,
-                &qdd,
-                RneTerms::full(&model),
-                &mut tau,
-            );
-            assert_close(&label("tau"), &tau, &vec_of(&case["tau"]), TOL);
-            rne(
-                &model,
-                &mut data,
-                &q,
-                &qd,
-                &qdd,
-                RneTerms::rigid(model.gravity()),
-                &mut tau,
-            );
-            assert_close(
-                &label("tau_nofriction"),
-                &tau,
-                &vec_of(&case["tau_nofriction"]),
-                TOL,
-            );
             let zero_g = RneTerms {
                 gravity: Vector3::zeros(),
                 friction: true,
             };
-            rne(&model, &mut data, &q, &qd, &qdd, zero_g, &mut tau);
-            assert_close(
-                &label("tau_zero_gravity"),
-                &tau,
-                &vec_of(&case["tau_zero_gravity"]),
-                TOL,
-            );
+            for (terms, key) in [
+                (RneTerms::full(&model), "tau"),
+                (RneTerms::rigid(model.gravity()), "tau_nofriction"),
+                (zero_g, "tau_zero_gravity"),
+            ] {
+                rne(&model, &mut data, &q, &qd, &qdd, terms, &mut tau);
+                assert_close(&label(key), &tau, &vec_of(&case[key]), TOL);
+            }
             dynamics::friction(&model, &qd, &mut tau);
             assert_close(&label("friction"), &tau, &vec_of(&case["friction"]), TOL);
             dynamics::gravload(&model, &mut data, &q, &mut tau);
@@ -166,10 +137,7 @@ reference_test!(dynamics_rne_inertia_gravity_coriolis_friction, {
                 TOL,
             );
             dynamics::inertia_matrix(&model, &mut data, &q, &mut m);
-            let got: Vec<f64> = (0..n)
-                .flat_map(|r| (0..n).map(move |c| (r, c)))
-                .map(|(r, c)| m[(r, c)])
-                .collect();
+            let got = matrix_rows(&m).concat();
             assert_close(&label("M"), &got, &flatten(&mat_of(&case["M"])), TOL);
         }
     }

@@ -83,3 +83,32 @@ impl LineVertex {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn globals_match_the_wgsl_prelude() {
+        // `Globals` in shaders/prelude.wgsl: a mat4x4 and two vec4 of f32, in this order.
+        let prelude = include_str!("shaders/prelude.wgsl");
+        let fields: Vec<&str> = [
+            "view_proj: mat4x4<f32>",
+            "light: vec4<f32>",
+            "params: vec4<f32>",
+        ]
+        .into_iter()
+        .filter(|f| prelude.contains(f))
+        .collect();
+        assert_eq!(
+            fields.len(),
+            3,
+            "the prelude's Globals changed: update gpu::Globals"
+        );
+        let order: Vec<usize> = fields.iter().map(|f| prelude.find(f).unwrap()).collect();
+        assert!(order.windows(2).all(|w| w[0] < w[1]));
+        assert_eq!(std::mem::size_of::<Globals>(), (16 + 4 + 4) * 4);
+        assert_eq!(std::mem::offset_of!(Globals, light), 64);
+        assert_eq!(std::mem::offset_of!(Globals, params), 80);
+    }
+}

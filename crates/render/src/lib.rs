@@ -15,7 +15,10 @@
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
 pub mod camera;
+mod color;
+mod geometry;
 mod gpu;
+mod grid;
 mod mesh;
 pub mod pick;
 mod renderer;
@@ -24,7 +27,7 @@ mod shader;
 pub mod web;
 
 pub use camera::{scene_bounds, Camera, Ray, StandardView};
+pub use geometry::{AXIS_COLORS, PATH_COLOR, WAYPOINT_COLOR};
+pub use grid::Grid;
 pub use pick::{nearest_hit, pick, Hit};
-pub use renderer::{
-    supported_sample_count, Grid, Renderer, AXIS_COLORS, DEPTH_FORMAT, PATH_COLOR, WAYPOINT_COLOR,
-};
+pub use renderer::{supported_sample_count, Renderer, DEPTH_FORMAT};

@@ -22,7 +22,11 @@ macro_rules! program {
         let module = $device.create_shader_module(wgpu::ShaderModuleDescriptor {
             label: Some($name),
             source: wgpu::ShaderSource::Wgsl(
-                include_str!(concat!("shaders/", $name, ".wgsl")).into(),
+                concat!(
+                    include_str!("shaders/prelude.wgsl"),
+                    include_str!(concat!("shaders/", $name, ".wgsl"))
+                )
+                .into(),
             ),
         });
         Program {

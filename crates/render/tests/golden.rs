@@ -8,8 +8,12 @@
 //! Native only (the browser canvas is tested by `tests/web.rs`).
 #![cfg(not(target_family = "wasm"))]
 
+mod common;
+
 use std::path::PathBuf;
 use std::sync::OnceLock;
+
+use common::image::{compare, decode_png, difference_image, foreground, write_png};
 
 use linklab_kin::scene::{self, Scene, SceneOptions};
 use linklab_kin::{fk, presets, JointType, Link, Model, Pose, Robot};
@@ -139,62 +143,28 @@ fn golden_dir() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../tests/golden")
 }
 
-fn write_png(path: &std::path::Path, rgba: &[u8]) {
-    let file =
-        std::fs::File::create(path).unwrap_or_else(|e| panic!("create {}: {e}", path.display()));
-    let mut enc = png::Encoder::new(std::io::BufWriter::new(file), WIDTH, HEIGHT);
-    enc.set_color(png::ColorType::Rgba);
-    enc.set_depth(png::BitDepth::Eight);
-    let mut w = enc.write_header().expect("png header");
-    w.write_image_data(rgba).expect("png data");
-}
-
 fn read_png(path: &std::path::Path) -> Result<Vec<u8>, String> {
-    let file = std::fs::File::open(path).map_err(|e| format!("{}: {e}", path.display()))?;
-    let mut reader = png::Decoder::new(std::io::BufReader::new(file))
-        .read_info()
-        .map_err(|e| e.to_string())?;
-    let mut buf = vec![0; reader.output_buffer_size()];
-    let info = reader.next_frame(&mut buf).map_err(|e| e.to_string())?;
-    if (info.width, info.height, info.color_type, info.bit_depth)
-        != (WIDTH, HEIGHT, png::ColorType::Rgba, png::BitDepth::Eight)
-    {
+    let bytes = std::fs::read(path).map_err(|e| format!("{}: {e}", path.display()))?;
+    let (rgba, w, h) = decode_png(&bytes).map_err(|e| format!("{}: {e}", path.display()))?;
+    if (w, h) != (WIDTH, HEIGHT) {
         return Err(format!(
-            "{}: expected {WIDTH}×{HEIGHT} RGBA8, got {info:?}",
+            "{}: expected {WIDTH}×{HEIGHT}, got {w}×{h}",
             path.display()
         ));
     }
-    buf.truncate(info.buffer_size());
-    Ok(buf)
-}
-
-/// Pixels whose largest channel difference exceeds the tolerance, and the largest difference.
-fn differing(a: &[u8], b: &[u8]) -> (usize, u8) {
-    let mut bad = 0;
-    let mut max = 0;
-    for (p, q) in a.chunks(4).zip(b.chunks(4)) {
-        let d = p
-            .iter()
-            .zip(q)
-            .map(|(x, y)| x.abs_diff(*y))
-            .max()
-            .unwrap_or(0);
-        max = max.max(d);
-        if d > CHANNEL_TOLERANCE {
-            bad += 1;
-        }
-    }
-    (bad, max)
+    Ok(rgba)
 }
 
 fn matches(a: &[u8], b: &[u8]) -> Result<(), String> {
-    let (bad, max) = differing(a, b);
-    let limit = (PIXEL_FRACTION_TOLERANCE * (WIDTH * HEIGHT) as f64) as usize;
-    if bad > limit {
+    let diff = compare(a, b, CHANNEL_TOLERANCE);
+    if diff.fraction() > PIXEL_FRACTION_TOLERANCE {
         Err(format!(
-            "{bad} of {} pixels ({:.2} %) differ by more than {CHANNEL_TOLERANCE} (max {max}); allowed {limit}",
-            WIDTH * HEIGHT,
-            100.0 * bad as f64 / (WIDTH * HEIGHT) as f64
+            "{} of {} pixels ({:.2} %) differ by more than {CHANNEL_TOLERANCE} (max {}); allowed {:.2} %",
+            diff.differing,
+            diff.total,
+            100.0 * diff.fraction(),
+            diff.max_channel,
+            100.0 * PIXEL_FRACTION_TOLERANCE
         ))
     } else {
         Ok(())
@@ -206,7 +176,7 @@ fn check_golden(name: &str, rgba: &[u8]) {
     let path = golden_dir().join(format!("{name}.png"));
     if std::env::var("LINKLAB_BLESS").is_ok_and(|v| v == "1") {
         std::fs::create_dir_all(golden_dir()).expect("create tests/golden");
-        write_png(&path, rgba);
+        write_png(&path, rgba, WIDTH, HEIGHT);
         eprintln!("golden: blessed {}", path.display());
         return;
     }
@@ -214,12 +184,21 @@ fn check_golden(name: &str, rgba: &[u8]) {
         panic!("missing or unreadable reference ({e}); run with LINKLAB_BLESS=1 to create it")
     });
     if let Err(e) = matches(rgba, &reference) {
-        let actual = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(format!("{name}.actual.png"));
-        write_png(&actual, rgba);
+        let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR"));
+        let actual = dir.join(format!("{name}.actual.png"));
+        let difference = dir.join(format!("{name}.difference.png"));
+        write_png(&actual, rgba, WIDTH, HEIGHT);
+        write_png(
+            &difference,
+            &difference_image(rgba, &reference),
+            WIDTH,
+            HEIGHT,
+        );
         panic!(
-            "{name}: rendering differs from {}: {e}; actual image: {}",
+            "{name}: rendering differs from {}: {e}; actual image: {}, difference: {}",
             path.display(),
-            actual.display()
+            actual.display(),
+            difference.display()
         );
     }
 }
@@ -362,7 +341,7 @@ fn changed_geometry_fails_the_comparison() {
     robot.links[1].a *= 2.0;
     let changed = render(&scene_for(robot, None, &frames_opts()), &cam);
     let reference = read_png(&golden_dir().join("puma560_iso.png")).expect("puma560_iso reference");
-    let (bad, _) = differing(&changed, &reference);
+    let bad = compare(&changed, &reference, CHANNEL_TOLERANCE).differing;
     eprintln!("golden: doubled link 2 differs in {bad} pixels");
     assert!(
         matches(&changed, &reference).is_err(),
@@ -385,15 +364,20 @@ fn renderer_reuse_is_stable() {
     let c = render_with(&mut renderer, &puma, &camera(StandardView::Iso, &puma));
     assert_eq!(a, c, "the same frame rendered twice differs");
     assert!(matches(&b, &render(&snake, &camera(StandardView::Iso, &snake))).is_ok());
-    // An empty scene draws only the background and grid and does not fail.
+    // An empty scene draws only the background and the grid's thin lines.
     let empty = Scene {
         scale: 1.0,
         background: [0.1, 0.1, 0.12, 1.0],
-        grid: [0.3; 4],
+        grid: [0.6; 4],
         ..Scene::default()
     };
     let img = render_with(&mut renderer, &empty, &Camera::default());
-    assert_eq!(img.len(), (WIDTH * HEIGHT * 4) as usize);
+    let drawn = foreground(&img, CHANNEL_TOLERANCE);
+    eprintln!("golden: empty scene, {} grid pixels", drawn.differing);
+    assert!(
+        drawn.differing > 100 && drawn.fraction() < 0.25,
+        "an empty scene should show the grid and little else: {drawn:?}"
+    );
 }
 
 /// Selecting a link changes only pixels of that link (brighter), and the arm is lit: the
@@ -422,8 +406,7 @@ fn selection_brightens_and_scene_is_visible() {
         brighter > 200,
         "selection brightened only {brighter} pixels"
     );
-    let bg = a[..4].to_vec();
-    let non_bg = a.chunks(4).filter(|p| differing(p, &bg).0 > 0).count();
+    let non_bg = foreground(&a, CHANNEL_TOLERANCE).differing;
     assert!(
         non_bg > (WIDTH * HEIGHT / 20) as usize,
         "only {non_bg} non-background pixels"

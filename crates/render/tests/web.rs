@@ -5,6 +5,9 @@
 //! pixels (colour handling on sRGB and non-sRGB canvases included).
 #![cfg(target_family = "wasm")]
 
+mod common;
+
+use common::image::{compare, decode_png, foreground};
 use linklab_kin::scene::{self, Scene, SceneOptions};
 use linklab_kin::{fk, presets, Model};
 use linklab_render::web::CanvasView;
@@ -71,25 +74,15 @@ fn pixels(canvas: &HtmlCanvasElement) -> Vec<u8> {
 
 /// Pixels that differ clearly from the top-left (background) pixel.
 fn foreground_pixels(data: &[u8]) -> usize {
-    let bg = [data[0], data[1], data[2]];
-    data.chunks(4)
-        .filter(|p| (0..3).any(|k| p[k].abs_diff(bg[k]) > 30))
-        .count()
+    foreground(data, 30).differing
 }
 
 /// Share of pixels differing by more than 24 in some channel from the native golden image of
 /// the same scene and camera (rasterisers differ a little at edges; colours must not).
 fn share_differing_from_golden(data: &[u8]) -> f64 {
-    let png = include_bytes!("../../../tests/golden/puma560_iso.png");
-    let mut reader = png::Decoder::new(&png[..]).read_info().expect("golden png");
-    let mut golden = vec![0; reader.output_buffer_size()];
-    reader.next_frame(&mut golden).expect("golden frame");
-    let bad = data
-        .chunks(4)
-        .zip(golden.chunks(4))
-        .filter(|(p, q)| (0..3).any(|k| p[k].abs_diff(q[k]) > 24))
-        .count();
-    bad as f64 / (W * H) as f64
+    let (golden, _, _) =
+        decode_png(include_bytes!("../../../tests/golden/puma560_iso.png")).expect("golden png");
+    compare(data, &golden, 24).fraction()
 }
 
 async fn draw_puma(force_webgl2: bool) -> (&'static str, Vec<u8>) {

@@ -1,14 +1,5 @@
-// Instanced unit meshes (cylinders, cubes): Lambert + ambient, one directional light.
-
-struct Globals {
-    view_proj: mat4x4<f32>,
-    // xyz: unit direction towards the light (world); w: ambient.
-    light: vec4<f32>,
-    // x: 1 to encode linear -> sRGB here (non-sRGB target).
-    params: vec4<f32>,
-};
-
-@group(0) @binding(0) var<uniform> globals: Globals;
+// Instanced unit meshes (cylinders, cubes): Lambert + ambient, one directional light (after
+// prelude.wgsl).
 
 struct VertexIn {
     @location(0) position: vec3<f32>,
@@ -40,20 +31,11 @@ fn vs_main(v: VertexIn) -> VertexOut {
     return out;
 }
 
-fn encode_srgb(c: vec3<f32>) -> vec3<f32> {
-    let lo = c * 12.92;
-    let hi = 1.055 * pow(max(c, vec3<f32>(0.0031308)), vec3<f32>(1.0 / 2.4)) - 0.055;
-    return select(hi, lo, c <= vec3<f32>(0.0031308));
-}
-
 @fragment
 fn fs_main(in: VertexOut) -> @location(0) vec4<f32> {
     let n = normalize(in.normal);
     let ambient = globals.light.w;
     let diffuse = max(dot(n, globals.light.xyz), 0.0);
-    var rgb = in.color.rgb * (ambient + (1.0 - ambient) * diffuse);
-    if (globals.params.x > 0.5) {
-        rgb = encode_srgb(rgb);
-    }
-    return vec4<f32>(rgb, in.color.a);
+    let rgb = in.color.rgb * (ambient + (1.0 - ambient) * diffuse);
+    return to_target(rgb, in.color.a);
 }

@@ -1,0 +1,49 @@
+// The one image comparator of the browser specs (crates/render/tests/common/image.rs is its
+// twin for the renderer's tests): a pixel differs when its largest RGB channel difference
+// exceeds a tolerance; an image is judged by the share of differing pixels. A spec that fails
+// on a comparison writes a difference image (|a − b| per channel, ×4, opaque) with writeDifference.
+
+import { writeFileSync } from 'node:fs';
+import assert from 'node:assert/strict';
+import pngjs from 'pngjs';
+
+const { PNG } = pngjs;
+
+/** Share of pixels of PNGs `a` and `b` (same size) whose largest RGB difference exceeds `tolerance`. */
+export function diffFraction(a, b, tolerance = 16) {
+  assert.equal(a.width, b.width, 'images of different widths');
+  assert.equal(a.height, b.height, 'images of different heights');
+  let differ = 0;
+  for (let i = 0; i < a.data.length; i += 4) {
+    const d = Math.max(
+      Math.abs(a.data[i] - b.data[i]),
+      Math.abs(a.data[i + 1] - b.data[i + 1]),
+      Math.abs(a.data[i + 2] - b.data[i + 2]),
+    );
+    if (d > tolerance) differ++;
+  }
+  return differ / (a.width * a.height);
+}
+
+/** A PNG of `png`'s size filled with its top-left (background) pixel. */
+export function background(png) {
+  const out = new PNG({ width: png.width, height: png.height });
+  for (let i = 0; i < out.data.length; i += 4) png.data.copy(out.data, i, 0, 4);
+  return out;
+}
+
+/** Share of pixels that differ from the top-left (background) pixel: what was drawn. */
+export function foregroundFraction(png, tolerance = 16) {
+  return diffFraction(png, background(png), tolerance);
+}
+
+/** Writes |a − b| (×4, opaque) as a PNG at `path`, for a failed comparison. */
+export function writeDifference(path, a, b) {
+  const out = new PNG({ width: a.width, height: a.height });
+  for (let i = 0; i < a.data.length; i += 4) {
+    for (let k = 0; k < 3; k++) out.data[i + k] = Math.min(255, 4 * Math.abs(a.data[i + k] - b.data[i + k]));
+    out.data[i + 3] = 255;
+  }
+  writeFileSync(path, PNG.sync.write(out));
+  return path;
+}
