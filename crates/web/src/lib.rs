@@ -1,8 +1,13 @@
-//! LinkLab's browser app. The state and its actions (`state`) are plain Rust, tested natively;
-//! the Leptos components (`components`, wasm only) render them and hold no maths.
+//! LinkLab's browser app. The state and its actions (`state`), start-up, planning, readouts,
+//! plot and label geometry are plain Rust, tested natively; the Leptos components
+//! (`components`, wasm only) render them and hold no maths. Components share [`ctx::Ctx`]
+//! (wasm only); `app` assembles them.
 
+pub mod labels;
 pub mod plan;
+pub mod plot;
 pub mod readout;
+pub mod startup;
 pub mod state;
 pub mod storage;
 pub mod units;
@@ -13,3 +18,5 @@ pub mod app;
 pub mod browser;
 #[cfg(target_family = "wasm")]
 pub mod components;
+#[cfg(target_family = "wasm")]
+pub mod ctx;

@@ -31,6 +31,19 @@ pub fn describe(r: &IkResult, length_unit: &str, length_factor: f64) -> String {
     }
 }
 
+/// The longest move the app plans (s).
+pub const MAX_MOVE_S: f64 = 600.0;
+
+/// A move duration typed by the user: seconds in `(0, MAX_MOVE_S]`.
+pub fn parse_duration(text: &str) -> Result<f64, String> {
+    match text.trim().parse::<f64>() {
+        Ok(d) if d.is_finite() && d > 0.0 && d <= MAX_MOVE_S => Ok(d),
+        _ => Err(format!(
+            "move duration: enter seconds between 0 and {MAX_MOVE_S}"
+        )),
+    }
+}
+
 /// Solves IK from `q0` (position only when `position_only`).
 pub fn solve(model: &Model, target: Pose, position_only: bool, q0: &[f64]) -> IkResult {
     let t = if position_only {
@@ -66,6 +79,18 @@ pub fn joint_move(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn durations_are_positive_finite_seconds_up_to_the_limit() {
+        assert_eq!(parse_duration(" 2.5 "), Ok(2.5));
+        assert_eq!(parse_duration("600"), Ok(600.0));
+        for bad in ["0", "-1", "600.1", "NaN", "inf", "two", ""] {
+            assert!(
+                parse_duration(bad).unwrap_err().contains("move duration"),
+                "{bad:?}"
+            );
+        }
+    }
     use linklab_kin::presets;
 
     #[test]

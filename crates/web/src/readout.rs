@@ -58,6 +58,17 @@ pub fn compute(store: &Store) -> (Readout, Vec<Pose>, Pose) {
     (readout, data.t_world_frames, t_tool)
 }
 
+/// A condition number for people: "∞ (singular)" past 1e12, scientific past 1e4.
+pub fn condition_text(condition_number: f64) -> String {
+    if !condition_number.is_finite() || condition_number > 1e12 {
+        "∞ (singular)".to_string()
+    } else if condition_number > 1e4 {
+        format!("{condition_number:.3e}")
+    } else {
+        format_number(condition_number)
+    }
+}
+
 /// A matrix as tab-separated text rows (for "Copy").
 pub fn matrix_text<R: AsRef<[f64]>>(rows: &[R]) -> String {
     rows.iter()
@@ -94,6 +105,14 @@ mod tests {
         assert_ne!(r0.position_m, r1.position_m);
         // Rotating joint 1 (a vertical axis) keeps the height.
         assert!((r0.position_m[2] - r1.position_m[2]).abs() < 1e-12);
+    }
+
+    #[test]
+    fn condition_numbers_read_plainly_and_singular_ones_say_so() {
+        assert_eq!(condition_text(12.5), "12.5");
+        assert_eq!(condition_text(123456.0), "1.235e5");
+        assert_eq!(condition_text(f64::INFINITY), "∞ (singular)");
+        assert_eq!(condition_text(1e13), "∞ (singular)");
     }
 
     #[test]

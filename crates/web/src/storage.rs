@@ -194,16 +194,17 @@ fn full_message(browser: String) -> String {
     )
 }
 
+/// An in-memory [`KeyValue`] with an optional quota, for the native tests.
 #[cfg(test)]
-mod tests {
-    use super::*;
-    use linklab_kin::presets;
+pub(crate) mod memory {
+    use super::KeyValue;
     use std::collections::BTreeMap;
 
     #[derive(Default)]
-    struct Mem {
-        map: BTreeMap<String, String>,
-        quota: Option<usize>,
+    pub(crate) struct Mem {
+        pub map: BTreeMap<String, String>,
+        /// Bytes (keys + values) the store holds before it refuses a write.
+        pub quota: Option<usize>,
     }
 
     impl KeyValue for Mem {
@@ -233,6 +234,13 @@ mod tests {
             self.map.keys().cloned().collect()
         }
     }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::memory::Mem;
+    use super::*;
+    use linklab_kin::presets;
 
     fn puma() -> Stored {
         let robot = presets::robot("puma560").unwrap();

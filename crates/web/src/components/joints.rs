@@ -3,7 +3,7 @@
 use leptos::prelude::*;
 use linklab_kin::robot::JointType;
 
-use crate::app::Ctx;
+use crate::ctx::Ctx;
 use crate::units::Quantity;
 
 #[component]
@@ -11,7 +11,7 @@ pub fn JointSliders() -> impl IntoView {
     let ctx = expect_context::<Ctx>();
     let sliders = move || {
         let units = ctx.units.get();
-        ctx.robot.with(|r| {
+        ctx.with_robot(|r| {
             r.links
                 .iter()
                 .enumerate()

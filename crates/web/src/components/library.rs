@@ -5,8 +5,8 @@ use leptos::prelude::*;
 use leptos::task::spawn_local;
 use linklab_kin::{codec, share};
 
-use crate::app::Ctx;
 use crate::browser::{self, LocalStorage};
+use crate::ctx::Ctx;
 use crate::storage::{self, Stored};
 
 /// Reads a picked or dropped file and replaces the design with it, or shows every message.
@@ -16,19 +16,16 @@ pub fn import_file(ctx: Ctx, file: web_sys::File) {
         let text = match wasm_bindgen_futures::JsFuture::from(file.text()).await {
             Ok(t) => t.as_string().unwrap_or_default(),
             Err(_) => {
-                ctx.error
-                    .set(Some(format!("{name}: the file could not be read")));
+                ctx.fail(format!("{name}: the file could not be read"));
                 return;
             }
         };
         match codec::parse_robot(&text) {
             Ok(robot) => {
-                ctx.act(|s| s.replace(robot, None).map_err(|e| e.to_string()));
+                ctx.act(|s| s.replace(robot, None));
                 ctx.notice.set(Some(format!("Imported {name}.")));
             }
-            Err(e) => ctx.error.set(Some(format!(
-                "{name} was not imported; nothing changed:\n{e}"
-            ))),
+            Err(e) => ctx.fail(format!("{name} was not imported; nothing changed:\n{e}")),
         }
     });
 }
@@ -54,7 +51,7 @@ pub fn Library() -> impl IntoView {
     let save = move |_| {
         let name = save_name.get_untracked();
         let name = if name.trim().is_empty() {
-            ctx.robot.with_untracked(|r| r.name.clone())
+            ctx.store.with_untracked(|s| s.robot().name.clone())
         } else {
             name
         };
@@ -71,11 +68,11 @@ pub fn Library() -> impl IntoView {
                 save_name.set(String::new());
                 refresh();
             }
-            Err(e) => ctx.error.set(Some(e)),
+            Err(e) => ctx.fail(e),
         }
     };
     let export = move |_| {
-        let robot = ctx.robot.get_untracked();
+        let robot = ctx.store.with_untracked(|s| s.robot().clone());
         let file = format!(
             "{}.json",
             if robot.name.trim().is_empty() {
@@ -86,7 +83,7 @@ pub fn Library() -> impl IntoView {
         );
         if let Err(e) = browser::download(&file, &codec::robot_to_json(&robot), "application/json")
         {
-            ctx.error.set(Some(e));
+            ctx.fail(e);
         }
     };
     let copy_link = move |_| {
@@ -134,7 +131,7 @@ pub fn Library() -> impl IntoView {
         let content = e.content.clone();
         let open = move |_| {
             if let Ok(s) = content.clone() {
-                ctx.act(|st| st.replace(s.robot, Some(s.q)).map_err(|e| e.to_string()));
+                ctx.act(|st| st.replace(s.robot, Some(s.q)));
             }
         };
         let rename = {
@@ -150,7 +147,7 @@ pub fn Library() -> impl IntoView {
                         browser::now_ms(),
                     ) {
                         Ok(()) => refresh(),
-                        Err(e) => ctx.error.set(Some(e)),
+                        Err(e) => ctx.fail(e),
                     }
                 }
             }
@@ -203,7 +200,7 @@ pub fn Library() -> impl IntoView {
                 <button on:click=move |_| {
                     match storage::restore(&mut LocalStorage::open(), &id, &raw) {
                         Ok(()) => { deleted.set(None); refresh(); }
-                        Err(e) => ctx.error.set(Some(e)),
+                        Err(e) => ctx.fail(e),
                     }
                 }>"Undo delete"</button>
             </p>

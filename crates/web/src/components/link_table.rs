@@ -3,7 +3,7 @@
 use leptos::prelude::*;
 use linklab_kin::robot::{JointType, Link};
 
-use crate::app::Ctx;
+use crate::ctx::Ctx;
 use crate::state::Field;
 
 #[component]
@@ -13,7 +13,7 @@ pub fn LinkTable() -> impl IntoView {
     let paste = RwSignal::new(String::new());
     let rows = move || {
         let units = ctx.units.get();
-        ctx.robot.with(|r| {
+        ctx.with_robot(|r| {
             r.links
                 .iter()
                 .enumerate()
@@ -67,7 +67,10 @@ pub fn LinkTable() -> impl IntoView {
             <button on:click=move |_| {
                 let units = ctx.units.get_untracked();
                 let text = paste.get_untracked();
-                ctx.act(|s| crate::state::parse_dh_table(&text, units).and_then(|links| s.replace_links(links)));
+                match crate::state::parse_dh_table(&text, units) {
+                    Ok(links) => ctx.act(|s| s.replace_links(links)),
+                    Err(e) => ctx.fail(e),
+                }
             }>"Create links from table"</button>
         </details>
     }
@@ -83,9 +86,12 @@ fn link_row(ctx: Ctx, i: usize, l: &Link, units: crate::units::Units) -> impl In
             let value = units.show(q, f.get(l));
             let label = format!("{} {} ({})", l.name, f.label(), units.symbol(q));
             let used = f.applies(joint);
+            let path = format!("links[{i}].{}", f.key());
+            let bad = move || ctx.marks(&path);
             view! {
                 <td>
                     <input class="num" type="text" inputmode="decimal" aria-label=label prop:value=value
+                        class:invalid=bad.clone() aria-invalid=move || bad().to_string()
                         disabled=!used
                         on:focus=move |_| ctx.store.update(|s| s.select(i))
                         on:change=move |ev| {
@@ -102,6 +108,7 @@ fn link_row(ctx: Ctx, i: usize, l: &Link, units: crate::units::Units) -> impl In
             <th scope="row">{i + 1}</th>
             <td>
                 <input type="text" aria-label=format!("Link {} name", i + 1) prop:value=name
+                    class:invalid=move || ctx.marks(&format!("links[{i}].name"))
                     on:focus=move |_| ctx.store.update(|s| s.select(i))
                     on:change=move |ev| {
                         let text = event_target_value(&ev);

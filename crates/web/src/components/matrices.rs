@@ -2,8 +2,8 @@
 
 use leptos::prelude::*;
 
-use crate::app::Ctx;
-use crate::readout::matrix_text;
+use crate::ctx::Ctx;
+use crate::readout::{condition_text, matrix_text};
 use crate::units::{format_number, Quantity};
 
 fn matrix_view<R: AsRef<[f64]>>(title: &'static str, rows: &[R]) -> impl IntoView + use<R> {
@@ -46,7 +46,7 @@ pub fn Matrices() -> impl IntoView {
                     <p class="pose">"Roll, pitch, yaw: " {rpy.join(", ")} " " {units.symbol(Quantity::Angle)}</p>
                     <p class:warning=r.near_singular class="singularity" data-testid="singularity">
                         {r.singularity} " Manipulability " {format_number(r.manipulability)}
-                        ", condition number " {if !r.condition_number.is_finite() || r.condition_number > 1e12 { "∞ (singular)".to_string() } else if r.condition_number > 1e4 { format!("{:.3e}", r.condition_number) } else { format_number(r.condition_number) }}
+                        ", condition number " {condition_text(r.condition_number)}
                     </p>
                     {matrix_view("Selected link, relative to previous frame", &r.t_prev_sel)}
                     {matrix_view("Selected link, relative to base", &r.t_world_sel)}

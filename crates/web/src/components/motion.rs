@@ -7,8 +7,9 @@ use std::rc::Rc;
 use leptos::prelude::*;
 use linklab_kin::trajectory::JointTrajectory;
 
-use crate::app::{Ctx, Overlay};
+use crate::ctx::{Ctx, Overlay};
 use crate::plan;
+use crate::plot::PlotScale;
 use crate::units::{format_number, Quantity};
 
 /// Samples in a planned move.
@@ -25,39 +26,17 @@ fn plot(title: &'static str, t: &[f64], series: &[Vec<f64>], unit: &str) -> impl
     const W: f64 = 300.0;
     const H: f64 = 90.0;
     let n = series.first().map(Vec::len).unwrap_or(0);
-    let (lo, hi) = series
-        .iter()
-        .flatten()
-        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &v| {
-            (a.min(v), b.max(v))
-        });
-    let (lo, hi) = if hi - lo < 1e-12 {
-        (lo - 1.0, hi + 1.0)
-    } else {
-        (lo, hi)
-    };
-    let t_max = t.last().copied().unwrap_or(1.0).max(1e-9);
+    let scale = PlotScale::of(t, series);
     let lines = (0..n)
         .map(|j| {
-            let pts = t
-                .iter()
-                .zip(series)
-                .map(|(tk, row)| {
-                    format!(
-                        "{:.1},{:.1}",
-                        tk / t_max * W,
-                        H - (row[j] - lo) / (hi - lo) * H
-                    )
-                })
-                .collect::<Vec<_>>()
-                .join(" ");
+            let pts = scale.polyline(t, series, j, W, H);
             let color = linklab_kin::scene::PALETTE[j % linklab_kin::scene::PALETTE.len()];
             view! { <polyline points=pts fill="none" stroke=color stroke-width="1.5" /> }
         })
         .collect_view();
     view! {
         <figure class="plot">
-            <figcaption>{title} <span class="unit">{format!(" {} … {} {unit}", format_number(lo), format_number(hi))}</span></figcaption>
+            <figcaption>{title} <span class="unit">{format!(" {} … {} {unit}", format_number(scale.lo), format_number(scale.hi))}</span></figcaption>
             <svg viewBox=format!("0 0 {W} {H}") role="img" aria-label=title preserveAspectRatio="none">{lines}</svg>
         </figure>
     }
@@ -106,7 +85,7 @@ pub fn Motion() -> impl IntoView {
         let target = match read_target() {
             Ok(t) => t,
             Err(e) => {
-                ctx.error.set(Some(e));
+                ctx.fail(e);
                 return None;
             }
         };
@@ -178,12 +157,10 @@ pub fn Motion() -> impl IntoView {
         let play = play.clone();
         move |_| {
             let Some(qf) = solve() else { return };
-            let secs: f64 = match duration.get_untracked().trim().parse::<f64>() {
-                Ok(d) if d.is_finite() && d > 0.0 && d <= 600.0 => d,
-                _ => {
-                    ctx.error.set(Some(
-                        "move duration: enter seconds between 0 and 600".into(),
-                    ));
+            let secs = match plan::parse_duration(&duration.get_untracked()) {
+                Ok(d) => d,
+                Err(e) => {
+                    ctx.fail(e);
                     return;
                 }
             };

@@ -4,7 +4,7 @@
 use leptos::prelude::*;
 use linklab_kin::robot::JointType;
 
-use crate::app::Ctx;
+use crate::ctx::Ctx;
 use crate::state::Prop;
 use crate::units::Quantity;
 
@@ -14,7 +14,7 @@ pub fn LinkProperties() -> impl IntoView {
     let panel = move || {
         let units = ctx.units.get();
         let i = ctx.store.with(|s| s.selected());
-        ctx.robot.with(|r| {
+        ctx.with_robot(|r| {
             let Some(l) = r.links.get(i) else { return ().into_any() };
             let jq = if l.joint == JointType::Revolute { Quantity::Angle } else { Quantity::Length };
             let name = l.name.clone();
@@ -25,10 +25,13 @@ pub fn LinkProperties() -> impl IntoView {
                     let unit = if p.quantity() == Quantity::Plain { p.si_unit().to_string() } else { units.symbol(p.quantity()).to_string() };
                     let value = if p == Prop::Radius && l.radius.is_none() { String::new() } else { units.show(p.quantity(), p.get(l)) };
                     let label = format!("{} {}", name, p.label());
+                    let path = format!("links[{i}].{}", p.key());
+                    let bad = move || ctx.marks(&path);
                     view! {
                         <label class="prop">
                             <span>{format!("{} ", p.label())} <span class="unit">{unit}</span></span>
                             <input type="text" inputmode="decimal" aria-label=label prop:value=value
+                                class:invalid=bad.clone() aria-invalid=move || bad().to_string()
                                 placeholder=if p == Prop::Radius { "auto" } else { "" }
                                 on:change=move |ev| {
                                     let text = event_target_value(&ev);
@@ -48,7 +51,7 @@ pub fn LinkProperties() -> impl IntoView {
                                 let text = event_target_value(&ev);
                                 match units.parse(jq, &text) {
                                     Ok(v) => { ctx.store.update(|s| s.set_joint(i, v)); ctx.error.set(None); }
-                                    Err(e) => ctx.error.set(Some(format!("links[{i}] joint value: {e}"))),
+                                    Err(e) => ctx.error.set(Some(linklab_kin::ValidationError::single(format!("links[{i}]"), format!("joint value: {e}")))),
                                 }
                             } />
                     </label>

@@ -15,8 +15,9 @@ use wasm_bindgen::prelude::Closure;
 use wasm_bindgen::JsCast;
 use web_sys::{HtmlCanvasElement, HtmlElement};
 
-use crate::app::Ctx;
 use crate::browser;
+use crate::ctx::Ctx;
+use crate::labels::{axis_label_at, grid_label};
 
 /// Pointer travel (px) below which a press-release is a click (picking), not a drag.
 const CLICK_SLOP_PX: f64 = 4.0;
@@ -72,55 +73,6 @@ impl Overlay {
             self.grid_scale.set_text_content(Some(&text));
         }
     }
-}
-
-/// Space kept between an axis label's centre and the canvas edge (css px).
-const LABEL_MARGIN_PX: f32 = 14.0;
-
-/// Where the segment `origin` → `end` (world, m) leaves a `w` × `h` canvas, less the label
-/// margin (by bisection: a line projects to a line), or `end` when it stays on; None when the
-/// origin is not on the canvas.
-fn axis_label_at(
-    camera: &Camera,
-    origin: [f32; 3],
-    end: [f32; 3],
-    w: f32,
-    h: f32,
-) -> Option<(f32, f32)> {
-    let on_canvas = |t: f32| {
-        let p = [0, 1, 2].map(|k| origin[k] + (end[k] - origin[k]) * t);
-        camera.project(p, w, h).filter(|&(x, y)| {
-            (LABEL_MARGIN_PX..=w - LABEL_MARGIN_PX).contains(&x)
-                && (LABEL_MARGIN_PX..=h - LABEL_MARGIN_PX).contains(&y)
-        })
-    };
-    let mut best = on_canvas(0.0)?;
-    if let Some(p) = on_canvas(1.0) {
-        return Some(p);
-    }
-    let (mut inside, mut outside) = (0.0, 1.0);
-    for _ in 0..16 {
-        let mid = 0.5 * (inside + outside);
-        match on_canvas(mid) {
-            Some(p) => {
-                best = p;
-                inside = mid;
-            }
-            None => outside = mid,
-        }
-    }
-    Some(best)
-}
-
-/// The grid's cell size in words: "grid 50 mm", "grid 2 m".
-fn grid_label(spacing_m: f32) -> String {
-    let (value, unit) = if spacing_m < 1.0 {
-        (spacing_m as f64 * 1000.0, "mm")
-    } else {
-        (spacing_m as f64, "m")
-    };
-    // 1-2-5 steps: three decimals are plenty, and hide f32 noise.
-    format!("grid {} {unit}", (value * 1000.0).round() / 1000.0)
 }
 
 type Shared = Rc<RefCell<ViewState>>;
@@ -447,13 +399,13 @@ pub fn Viewport() -> impl IntoView {
             <label>
                 "Background "
                 <input type="color" aria-label="Background colour"
-                    prop:value=move || ctx.robot.with(|r| r.view.clone().unwrap_or_default().background)
+                    prop:value=move || ctx.with_robot(|r| r.view.clone().unwrap_or_default().background)
                     on:change=move |ev| { let c = event_target_value(&ev); ctx.act(|s| s.set_view_colors(Some(&c), None)); } />
             </label>
             <label>
                 "Grid "
                 <input type="color" aria-label="Grid colour"
-                    prop:value=move || ctx.robot.with(|r| r.view.clone().unwrap_or_default().grid)
+                    prop:value=move || ctx.with_robot(|r| r.view.clone().unwrap_or_default().grid)
                     on:change=move |ev| { let c = event_target_value(&ev); ctx.act(|s| s.set_view_colors(None, Some(&c))); } />
             </label>
             <label>

@@ -1,8 +1,10 @@
 //! The link-table actions: cell edits, add / insert / delete / move / duplicate.
 
 use linklab_kin::robot::{default_qlim, Convention, JointType, Link};
+use linklab_kin::ValidationError;
 
-use super::Store;
+use super::errors::no_link;
+use super::store::Store;
 use crate::units::{Quantity, Units};
 
 /// An editable link-table cell.
@@ -108,10 +110,6 @@ impl Field {
     }
 }
 
-fn messages(e: linklab_kin::ValidationError) -> String {
-    e.to_string()
-}
-
 impl Store {
     /// Sets one cell from typed text in display units. An unparsable or invalid value changes
     /// nothing and returns the message with its place (`links[2].alpha: …`).
@@ -121,32 +119,30 @@ impl Store {
         field: Field,
         text: &str,
         units: Units,
-    ) -> Result<(), String> {
+    ) -> Result<(), ValidationError> {
         let joint = self
             .robot()
             .links
             .get(link)
-            .ok_or_else(|| format!("there is no link {}", link + 1))?
+            .ok_or_else(|| no_link(link))?
             .joint;
         let v = units
             .parse(field.quantity(joint), text)
-            .map_err(|m| format!("links[{link}].{}: {m}", field.key()))?;
+            .map_err(|m| ValidationError::single(format!("links[{link}].{}", field.key()), m))?;
         self.edit(None, |r| field.set(&mut r.links[link], v))
-            .map_err(messages)
     }
 
-    pub fn set_name(&mut self, link: usize, name: &str) -> Result<(), String> {
+    pub fn set_name(&mut self, link: usize, name: &str) -> Result<(), ValidationError> {
         if link >= self.robot().links.len() {
-            return Err(format!("there is no link {}", link + 1));
+            return Err(no_link(link));
         }
         self.edit(None, |r| r.links[link].name = name.to_string())
-            .map_err(messages)
     }
 
     /// Changes a joint's type; its limits, home and offset reset to that type's defaults.
-    pub fn set_joint_type(&mut self, link: usize, joint: JointType) -> Result<(), String> {
+    pub fn set_joint_type(&mut self, link: usize, joint: JointType) -> Result<(), ValidationError> {
         if link >= self.robot().links.len() {
-            return Err(format!("there is no link {}", link + 1));
+            return Err(no_link(link));
         }
         self.edit(None, |r| {
             let l = &mut r.links[link];
@@ -157,11 +153,10 @@ impl Store {
                 l.offset = 0.0;
             }
         })
-        .map_err(messages)
     }
 
-    pub fn set_convention(&mut self, c: Convention) -> Result<(), String> {
-        self.edit(None, |r| r.convention = c).map_err(messages)
+    pub fn set_convention(&mut self, c: Convention) -> Result<(), ValidationError> {
+        self.edit(None, |r| r.convention = c)
     }
 
     /// Sets the viewport colours kept with the design (`#rrggbb`).
@@ -169,7 +164,7 @@ impl Store {
         &mut self,
         background: Option<&str>,
         grid: Option<&str>,
-    ) -> Result<(), String> {
+    ) -> Result<(), ValidationError> {
         self.edit(None, |r| {
             let v = r.view.get_or_insert_with(Default::default);
             if let Some(b) = background {
@@ -179,12 +174,11 @@ impl Store {
                 v.grid = g.to_string();
             }
         })
-        .map_err(messages)
     }
 
     /// Replaces every link with `links` (a pasted table), joints at home; one undoable edit.
-    pub fn replace_links(&mut self, links: Vec<Link>) -> Result<(), String> {
-        self.edit(Some(0), |r| r.links = links).map_err(messages)?;
+    pub fn replace_links(&mut self, links: Vec<Link>) -> Result<(), ValidationError> {
+        self.edit(Some(0), |r| r.links = links)?;
         let home = self.robot().q_home();
         self.set_joints(&home);
         Ok(())
@@ -220,43 +214,44 @@ impl Store {
     }
 
     /// Adds a link at the end and selects it.
-    pub fn add_link(&mut self) -> Result<(), String> {
+    pub fn add_link(&mut self) -> Result<(), ValidationError> {
         let n = self.robot().links.len();
         self.insert_link(n)
     }
 
     /// Inserts a new link at `index` (0 = before the first) and selects it.
-    pub fn insert_link(&mut self, index: usize) -> Result<(), String> {
+    pub fn insert_link(&mut self, index: usize) -> Result<(), ValidationError> {
         let index = index.min(self.robot().links.len());
         let link = self.new_link(index);
         let mut q = self.q().to_vec();
         q.insert(index, link.home);
-        self.edit(Some(index), |r| r.links.insert(index, link))
-            .map_err(messages)?;
+        self.edit(Some(index), |r| r.links.insert(index, link))?;
         self.set_joints(&q);
         Ok(())
     }
 
     /// Deletes link `index`; the last link cannot be deleted (a robot needs one).
-    pub fn delete_link(&mut self, index: usize) -> Result<(), String> {
+    pub fn delete_link(&mut self, index: usize) -> Result<(), ValidationError> {
         if self.robot().links.len() <= 1 {
-            return Err("an arm needs at least one link".into());
+            return Err(ValidationError::single(
+                "links",
+                "an arm needs at least one link",
+            ));
         }
         if index >= self.robot().links.len() {
-            return Err(format!("there is no link {}", index + 1));
+            return Err(no_link(index));
         }
         let mut q = self.q().to_vec();
         q.remove(index);
         self.edit(Some(index.saturating_sub(1)), |r| {
             r.links.remove(index);
-        })
-        .map_err(messages)?;
+        })?;
         self.set_joints(&q);
         Ok(())
     }
 
     /// Swaps link `index` with its neighbour `index + delta` (delta = ±1).
-    pub fn move_link(&mut self, index: usize, delta: isize) -> Result<(), String> {
+    pub fn move_link(&mut self, index: usize, delta: isize) -> Result<(), ValidationError> {
         let n = self.robot().links.len();
         let Some(other) = index
             .checked_add_signed(delta)
@@ -266,22 +261,20 @@ impl Store {
         };
         let mut q = self.q().to_vec();
         q.swap(index, other);
-        self.edit(Some(other), |r| r.links.swap(index, other))
-            .map_err(messages)?;
+        self.edit(Some(other), |r| r.links.swap(index, other))?;
         self.set_joints(&q);
         Ok(())
     }
 
     /// Inserts a copy of link `index` after it and selects the copy.
-    pub fn duplicate_link(&mut self, index: usize) -> Result<(), String> {
+    pub fn duplicate_link(&mut self, index: usize) -> Result<(), ValidationError> {
         let Some(mut link) = self.robot().links.get(index).cloned() else {
-            return Err(format!("there is no link {}", index + 1));
+            return Err(no_link(index));
         };
         link.name = format!("{} copy", link.name);
         let mut q = self.q().to_vec();
         q.insert(index + 1, q[index]);
-        self.edit(Some(index + 1), |r| r.links.insert(index + 1, link))
-            .map_err(messages)?;
+        self.edit(Some(index + 1), |r| r.links.insert(index + 1, link))?;
         self.set_joints(&q);
         Ok(())
     }
@@ -319,11 +312,16 @@ mod tests {
         let e = s
             .set_field(2, Field::Alpha, "NaN", Units::default())
             .unwrap_err();
-        assert!(e.starts_with("links[2].alpha"), "{e}");
+        assert!(e.to_string().starts_with("links[2].alpha"), "{e}");
+        assert!(
+            super::super::names_field(&e, "links[2].alpha"),
+            "the cell keeps its place"
+        );
         let e = s
             .set_field(0, Field::QlimLo, "500", Units::default())
             .unwrap_err();
-        assert!(e.contains("links[0]"), "{e}");
+        assert!(e.to_string().contains("links[0]"), "{e}");
+        assert!(super::super::names_field(&e, "links[0].qlim[0]"), "{e:?}");
         assert_eq!(s.robot(), &robot);
         assert!(!s.can_undo());
     }
@@ -356,7 +354,11 @@ mod tests {
         let mut s = Store::new(presets::robot("planar3").unwrap()).unwrap();
         s.delete_link(0).unwrap();
         s.delete_link(0).unwrap();
-        assert!(s.delete_link(0).unwrap_err().contains("at least one link"));
+        assert!(s
+            .delete_link(0)
+            .unwrap_err()
+            .to_string()
+            .contains("at least one link"));
         assert_eq!(s.robot().links.len(), 1);
     }
 
@@ -375,6 +377,7 @@ mod tests {
         assert!(s
             .set_view_colors(None, Some("green"))
             .unwrap_err()
+            .to_string()
             .contains("view.grid"));
     }
 

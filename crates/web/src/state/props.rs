@@ -2,8 +2,10 @@
 //! and display (colour, radius), edited for the selected link.
 
 use linklab_kin::robot::Link;
+use linklab_kin::ValidationError;
 
-use super::Store;
+use super::errors::no_link;
+use super::store::Store;
 use crate::units::{Quantity, Units};
 
 /// An editable link property.
@@ -132,28 +134,26 @@ impl Store {
         prop: Prop,
         text: &str,
         units: Units,
-    ) -> Result<(), String> {
+    ) -> Result<(), ValidationError> {
         if link >= self.robot().links.len() {
-            return Err(format!("there is no link {}", link + 1));
+            return Err(no_link(link));
         }
         let v = if prop == Prop::Radius && text.trim().is_empty() {
             0.0
         } else {
             units
                 .parse(prop.quantity(), text)
-                .map_err(|m| format!("links[{link}].{}: {m}", prop.key()))?
+                .map_err(|m| ValidationError::single(format!("links[{link}].{}", prop.key()), m))?
         };
         self.edit(None, |r| prop.set(&mut r.links[link], v))
-            .map_err(|e| e.to_string())
     }
 
     /// Sets a link's display colour (`#rrggbb`).
-    pub fn set_color(&mut self, link: usize, color: &str) -> Result<(), String> {
+    pub fn set_color(&mut self, link: usize, color: &str) -> Result<(), ValidationError> {
         if link >= self.robot().links.len() {
-            return Err(format!("there is no link {}", link + 1));
+            return Err(no_link(link));
         }
         self.edit(None, |r| r.links[link].color = Some(color.to_string()))
-            .map_err(|e| e.to_string())
     }
 }
 
@@ -170,10 +170,16 @@ mod tests {
         assert_eq!(s.robot().links[1].mass, 20.0);
         s.set_property(1, Prop::Inertia(0, 1), "0.01", u).unwrap();
         assert_eq!(s.robot().links[1].inertia[1][0], 0.01);
-        let e = s.set_property(1, Prop::Mass, "-1", u).unwrap_err();
+        let e = s
+            .set_property(1, Prop::Mass, "-1", u)
+            .unwrap_err()
+            .to_string();
         assert!(e.contains("links[1].mass"), "{e}");
         assert_eq!(s.robot().links[1].mass, 20.0);
-        let e = s.set_property(1, Prop::Inertia(0, 0), "-5", u).unwrap_err();
+        let e = s
+            .set_property(1, Prop::Inertia(0, 0), "-5", u)
+            .unwrap_err()
+            .to_string();
         assert!(e.contains("positive semi-definite"), "{e}");
         s.set_property(
             2,
@@ -192,6 +198,7 @@ mod tests {
         assert!(s
             .set_color(0, "blue")
             .unwrap_err()
+            .to_string()
             .contains("links[0].color"));
     }
 }

@@ -1,0 +1,62 @@
+//! What the components share, provided through Leptos context: the store and the signals
+//! derived from it. `app` provides it; every component reads it; it depends on no component.
+
+use leptos::prelude::*;
+use linklab_kin::{Pose, Robot, ValidationError};
+
+use crate::readout::Readout;
+use crate::state::{names_field, Store};
+use crate::units::Units;
+
+/// What the viewport draws on top of the arm: the IK target and a planned move.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Overlay {
+    pub target: Option<Pose>,
+    /// End-effector path of the planned move (world, m).
+    pub path: Vec<[f64; 3]>,
+    /// Way-points of the planned move (world, m).
+    pub waypoints: Vec<[f64; 3]>,
+}
+
+/// Everything the components share.
+#[derive(Clone, Copy)]
+pub struct Ctx {
+    pub store: RwSignal<Store>,
+    pub units: RwSignal<Units>,
+    /// The last error, each problem with its place in the design (`None` when all is well).
+    pub error: RwSignal<Option<ValidationError>>,
+    /// The last piece of good news or advice (saved, copied, opened a shared link…).
+    pub notice: RwSignal<Option<String>>,
+    /// The design's revision: changes on edits, not on slider moves.
+    pub revision: Memo<u64>,
+    pub overlay: RwSignal<Overlay>,
+    /// Frames, tool pose and matrices for the current joint values.
+    pub kin: Memo<(Readout, Vec<Pose>, Pose)>,
+}
+
+impl Ctx {
+    /// Runs a fallible store action, showing its error (or clearing the last one).
+    pub fn act(&self, f: impl FnOnce(&mut Store) -> Result<(), ValidationError>) {
+        let mut result = Ok(());
+        self.store.update(|s| result = f(s));
+        self.error.set(result.err());
+    }
+
+    /// Shows an error that has no place in the design (storage, files, the browser).
+    pub fn fail(&self, message: impl Into<String>) {
+        self.error
+            .set(Some(ValidationError::single("", message.into())));
+    }
+
+    /// Reads the design, re-running the caller when it is edited (not when a joint moves).
+    pub fn with_robot<T>(&self, f: impl FnOnce(&Robot) -> T) -> T {
+        self.revision.track();
+        self.store.with_untracked(|s| f(s.robot()))
+    }
+
+    /// Whether the current error names the field at `path` (`links[2].alpha`), for marking it.
+    pub fn marks(&self, path: &str) -> bool {
+        self.error
+            .with(|e| e.as_ref().is_some_and(|e| names_field(e, path)))
+    }
+}
