@@ -50,7 +50,8 @@ impl Ctx {
 
     /// Reads the design, re-running the caller when it is edited (not when a joint moves).
     pub fn with_robot<T>(&self, f: impl FnOnce(&Robot) -> T) -> T {
-        self.revision.track();
+        // Read, not only track: a memo that was never read has not subscribed to the store.
+        let _ = self.revision.get();
         self.store.with_untracked(|s| f(s.robot()))
     }
 

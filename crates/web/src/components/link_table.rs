@@ -21,19 +21,21 @@ pub fn LinkTable() -> impl IntoView {
                 .collect_view()
         })
     };
+    // The unit follows the display units (a reactive text, so headings update with them).
     let heading = move |f: Field| {
-        let u = ctx.units.get();
-        let q = f.quantity(JointType::Revolute);
-        let unit = u.symbol(q);
-        let unit = if matches!(
-            f,
-            Field::Offset | Field::QlimLo | Field::QlimHi | Field::Home
-        ) {
-            format!("{unit} | {}", u.symbol(f.quantity(JointType::Prismatic)))
-        } else {
-            unit.to_string()
+        let unit = move || {
+            let u = ctx.units.get();
+            let unit = u.symbol(f.quantity(JointType::Revolute));
+            if matches!(
+                f,
+                Field::Offset | Field::QlimLo | Field::QlimHi | Field::Home
+            ) {
+                format!(" ({unit} | {})", u.symbol(f.quantity(JointType::Prismatic)))
+            } else {
+                format!(" ({unit})")
+            }
         };
-        view! { <th scope="col">{f.label()}<span class="unit">{format!(" ({unit})")}</span></th> }
+        view! { <th scope="col">{f.label()}<span class="unit">{unit}</span></th> }
     };
     view! {
         <div class="row-actions" role="toolbar" aria-label="Link actions">
