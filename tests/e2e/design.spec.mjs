@@ -7,6 +7,7 @@ import assert from 'node:assert/strict';
 import {
   WAIT_MS, AUTOSAVE_WAIT_MS, openBrowser, openApp, waitForTable, readTable, readEe, slider, setSlider, setCell,
   alertText, waitForAlert, planarFk,
+  story,
 } from './helpers.mjs';
 
 const A = [0.5, 0.4, 0.3];
@@ -38,7 +39,9 @@ describe('designing an arm by hand', { timeout: 6 * WAIT_MS }, () => {
     await browser?.close();
   });
 
-  test('deletes links down to one; the last one cannot be deleted', async () => {
+  const step = story('designing a planar 3R arm by hand: delete, build, move, reload, undo');
+
+  step('deletes links down to one; the last one cannot be deleted', async () => {
     const rows = page.getByRole('table', { name: 'Links' }).locator('tbody tr');
     const start = await rows.count();
     assert.ok(start > 1, `the default arm should have several links, has ${start}`);
@@ -57,7 +60,7 @@ describe('designing an arm by hand', { timeout: 6 * WAIT_MS }, () => {
     assert.equal(await rows.count(), 1, 'the last link is still there');
   });
 
-  test('builds a planar 3R arm with Add link and cell edits', async () => {
+  step('builds a planar 3R arm with Add link and cell edits', async () => {
     // The link left is whichever was last; name it L1 so the arm reads L1, L2, L3.
     const [first] = await readTable(page);
     if (first.name !== 'L1') {
@@ -96,7 +99,7 @@ describe('designing an arm by hand', { timeout: 6 * WAIT_MS }, () => {
     assertClose(await readEe(page), [A[0] + A[1] + A[2], 0, 0], 'end effector at home');
   });
 
-  test('moving the L1 slider to 30° puts the end effector where FK says', async (t) => {
+  step('moving the L1 slider to 30° puts the end effector where FK says', async (t) => {
     const names = (await readTable(page)).map((r) => r.name);
     assert.deepEqual(names, ['L1', 'L2', 'L3']);
     const kept = await setSlider(page, 'L1', 30);
@@ -119,7 +122,7 @@ describe('designing an arm by hand', { timeout: 6 * WAIT_MS }, () => {
     built = await readTable(page);
   });
 
-  test('a reload brings back the same arm and joint values (autosave)', async () => {
+  step('a reload brings back the same arm and joint values (autosave)', async () => {
     assert.ok(built, 'needs the arm of the previous test');
     const before = await readEe(page);
     await page.waitForTimeout(AUTOSAVE_WAIT_MS);
@@ -164,7 +167,7 @@ describe('designing an arm by hand', { timeout: 6 * WAIT_MS }, () => {
     }
   }
 
-  test('Undo / Redo buttons and Ctrl+Z / Ctrl+Shift+Z / Ctrl+Y revert and reapply an edit (model)', async () => {
+  step('Undo / Redo buttons and Ctrl+Z / Ctrl+Shift+Z / Ctrl+Y revert and reapply an edit (model)', async () => {
     const name = (await readTable(page))[2].name;
     const label = `${name} a (m)`;
     const undo = page.getByRole('button', { name: 'Undo', exact: true });
@@ -198,7 +201,7 @@ describe('designing an arm by hand', { timeout: 6 * WAIT_MS }, () => {
     await expectEe(edited, 'end effector after Ctrl+Y');
   });
 
-  test('after Undo / Redo the link table shows the restored values', async () => {
+  step('after Undo / Redo the link table shows the restored values', async () => {
     const name = (await readTable(page))[1].name;
     const label = `${name} a (m)`;
     const undo = page.getByRole('button', { name: 'Undo', exact: true });

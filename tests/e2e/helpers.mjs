@@ -3,6 +3,7 @@
 // Everything here finds elements by accessible role / label or data-testid and reads values
 // (input.value, textContent), never markup.
 
+import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { launch, appUrl, watchErrors } from './browser.mjs';
 
@@ -183,4 +184,34 @@ export async function waitFramesAbove(page, n, timeout = WAIT_MS) {
     n,
     { timeout },
   );
+}
+
+/**
+ * The steps of one story, as subtests of a single test, run in order: each step starts where the
+ * one before it ended (the same page, the state it left), so the dependency is explicit. After a
+ * failed step the rest are skipped, naming it, and the test fails.
+ *
+ *   const step = story('designing an arm by hand');
+ *   step('deletes links down to one', async (t) => { … });
+ */
+export function story(name, options = {}) {
+  const steps = [];
+  test(`${name} (steps in order)`, options, async (t) => {
+    let failed = null;
+    for (const [title, fn] of steps) {
+      if (failed) {
+        await t.test(title, { skip: `needs the failed step "${failed}"` }, () => {});
+        continue;
+      }
+      await t.test(title, async (st) => {
+        try {
+          await fn(st);
+        } catch (e) {
+          failed = title;
+          throw e;
+        }
+      });
+    }
+  });
+  return (title, fn) => steps.push([title, fn]);
 }

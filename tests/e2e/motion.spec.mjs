@@ -5,7 +5,7 @@
 
 import { describe, test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { WAIT_MS, AUTOSAVE_WAIT_MS, openBrowser, openApp, readEe, waitForAlert, frames, waitFramesAbove } from './helpers.mjs';
+import { WAIT_MS, AUTOSAVE_WAIT_MS, openBrowser, openApp, readEe, waitForAlert, frames, waitFramesAbove, story } from './helpers.mjs';
 
 describe('IK, moves and link properties', { timeout: 4 * WAIT_MS }, () => {
   let browser;
@@ -25,7 +25,9 @@ describe('IK, moves and link properties', { timeout: 4 * WAIT_MS }, () => {
   const target = (name) => page.getByRole('textbox', { name: new RegExp(`^Target ${name} \\(`) });
   const button = (name) => page.getByRole('button', { name, exact: true });
 
-  test('a reachable target is reached and the readout agrees', async () => {
+  const step = story('IK then a move to the target');
+
+  step('a reachable target is reached and the readout agrees', async () => {
     await button('Use current pose').click();
     const z0 = Number(await target('z').inputValue());
     await target('x').fill('0.3');
@@ -39,7 +41,7 @@ describe('IK, moves and link properties', { timeout: 4 * WAIT_MS }, () => {
     assert.ok(Math.abs(x - 0.3) < 1e-4 && Math.abs(y - 0.2) < 1e-4 && Math.abs(z - (z0 - 0.3)) < 1e-4, `tool at ${x}, ${y}, ${z}`);
   });
 
-  test('an unreachable target says so and leaves the joints alone', async () => {
+  step('an unreachable target says so and leaves the joints alone', async () => {
     const before = await readEe(page);
     await target('x').fill('10');
     await button('Solve IK').click();
@@ -47,7 +49,7 @@ describe('IK, moves and link properties', { timeout: 4 * WAIT_MS }, () => {
     assert.deepEqual(await readEe(page), before);
   });
 
-  test('a move plays back to the target, draws its path and plots', async () => {
+  step('a move plays back to the target, draws its path and plots', async () => {
     // From the Puma 560 at home (reloading the preset resets the joints).
     await page.getByRole('combobox', { name: 'Preset' }).selectOption('puma560');
     await button('Use current pose').click();

@@ -11,6 +11,7 @@ import { baseUrl } from './browser.mjs';
 import {
   WAIT_MS, AUTOSAVE_WAIT_MS, openBrowser, openApp, waitForTable, readTable, readEe, slider, setSlider, setCell,
   alertText, waitForAlert, readStorage, readLibrary, metric,
+  story,
 } from './helpers.mjs';
 
 const WORKING_KEY = 'linklab.v1.working';
@@ -76,7 +77,9 @@ describe('persistence: files, share links and storage', { timeout: 10 * WAIT_MS 
     return { path, text: readFileSync(path, 'utf8'), name: d.suggestedFilename() };
   }
 
-  test('Export JSON then Import JSON brings back the exported design', async () => {
+  const step = story('files, share links and storage, one after another');
+
+  step('Export JSON then Import JSON brings back the exported design', async () => {
     const exported = await exportJson(page, 'exported.json');
     exportedText = exported.text;
     const json = JSON.parse(exportedText);
@@ -106,11 +109,11 @@ describe('persistence: files, share links and storage', { timeout: 10 * WAIT_MS 
     assert.deepEqual(await readEe(page), pumaEe, 'the end effector is back at the exported arm\'s home pose');
   });
 
-  test('after the import the link table shows the imported values', async () => {
+  step('after the import the link table shows the imported values', async () => {
     assert.deepEqual(await readTable(page), pumaTable, 'the table shows the imported (exported) arm');
   });
 
-  test('an invalid design file changes nothing and shows an error', async () => {
+  step('an invalid design file changes nothing and shows an error', async () => {
     assert.ok(exportedText, 'needs the exported file of the previous test');
     const json = JSON.parse(exportedText);
     json.links[1].alpha = 'x';
@@ -127,7 +130,7 @@ describe('persistence: files, share links and storage', { timeout: 10 * WAIT_MS 
     assert.deepEqual(await readEe(page), beforeEe, 'the pose is unchanged');
   });
 
-  test('an invalid design file lists every problem (bad alpha AND negative mass)', async () => {
+  step('an invalid design file lists every problem (bad alpha AND negative mass)', async () => {
     assert.ok(exportedText, 'needs the exported file of the first test');
     const json = JSON.parse(exportedText);
     json.links[1].alpha = 'x';
@@ -143,7 +146,7 @@ describe('persistence: files, share links and storage', { timeout: 10 * WAIT_MS 
     assert.match(msg, /links\[2\]\.mass/, `the message names links[2].mass as well: ${JSON.stringify(msg)}`);
   });
 
-  test('a shared link opens the same arm and pose and leaves the library alone', async () => {
+  step('a shared link opens the same arm and pose and leaves the library alone', async () => {
     // A non-default arm and pose, and one saved design in the library.
     await page.getByRole('button', { name: 'Delete link', exact: true }).click();
     const names = (await readTable(page)).map((r) => r.name);
@@ -186,7 +189,7 @@ describe('persistence: files, share links and storage', { timeout: 10 * WAIT_MS 
     }
   });
 
-  test('share URL length of the default Puma 560', async (t) => {
+  step('share URL length of the default Puma 560', async (t) => {
     const ctx = await browser.newContext({ viewport: { width: 1280, height: 900 } });
     try {
       const { page: p } = await openApp(ctx);
@@ -202,7 +205,7 @@ describe('persistence: files, share links and storage', { timeout: 10 * WAIT_MS 
     }
   });
 
-  test('a garbage share fragment says so and loads the default design', async () => {
+  step('a garbage share fragment says so and loads the default design', async () => {
     const ctx = await browser.newContext({ viewport: { width: 1280, height: 900 } });
     try {
       const { page: p } = await openApp(ctx, { hash: '#d=1.' + 'zz!!~~not-a-design~~' });
@@ -215,7 +218,7 @@ describe('persistence: files, share links and storage', { timeout: 10 * WAIT_MS 
     }
   });
 
-  test('a truncated share link says so and loads the working design', async () => {
+  step('a truncated share link says so and loads the working design', async () => {
     assert.ok(sharedUrl, 'needs the share URL of an earlier test');
     await page.waitForTimeout(AUTOSAVE_WAIT_MS);
     const working = await readTable(page);
@@ -235,7 +238,7 @@ describe('persistence: files, share links and storage', { timeout: 10 * WAIT_MS 
     }
   });
 
-  test('corrupted localStorage entries are reported, listed, kept, and the good one still opens', async () => {
+  step('corrupted localStorage entries are reported, listed, kept, and the good one still opens', async () => {
     const ctx = await browser.newContext({ viewport: { width: 1280, height: 900 } });
     try {
       const { page: p } = await openApp(ctx);

@@ -4,7 +4,7 @@
 
 import { describe, test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { WAIT_MS, AUTOSAVE_WAIT_MS, openBrowser, openApp, waitForTable, readTable, slider } from './helpers.mjs';
+import { WAIT_MS, AUTOSAVE_WAIT_MS, openBrowser, openApp, waitForTable, readTable, slider, story } from './helpers.mjs';
 
 const PAYLOAD = '<img src=x onerror=alert(1)>';
 
@@ -57,7 +57,9 @@ describe('a link named like HTML stays text', { timeout: 4 * WAIT_MS }, () => {
     );
   }
 
-  test('renaming link 1 creates no element and fires no dialog', async () => {
+  const step = story('a renamed link, then a reload');
+
+  step('renaming link 1 creates no element and fires no dialog', async () => {
     assert.equal(await page.locator('img').count(), 0, 'the app itself has no <img>');
     const name = page.getByLabel('Link 1 name', { exact: true });
     await name.fill(PAYLOAD);
@@ -69,7 +71,7 @@ describe('a link named like HTML stays text', { timeout: 4 * WAIT_MS }, () => {
     await assertInert('after renaming');
   });
 
-  test('the name stays text after a reload from the autosaved copy', async () => {
+  step('the name stays text after a reload from the autosaved copy', async () => {
     await page.waitForTimeout(AUTOSAVE_WAIT_MS);
     await page.reload({ waitUntil: 'load', timeout: WAIT_MS });
     await waitForTable(page);

@@ -7,7 +7,7 @@
 use serde_json::{Map, Value};
 
 use crate::robot::{
-    default_qlim, Convention, JointType, Link, Robot, ViewSettings, DEFAULT_GRAVITY, LINK_FIELDS,
+    default_qlim, Convention, JointType, Link, LinkField, Robot, ViewSettings, DEFAULT_GRAVITY,
 };
 use crate::validate::{self, Issues, ValidationError};
 
@@ -301,21 +301,21 @@ impl Reader {
             );
             return None;
         };
-        self.unknown_fields(obj, &prefix, &LINK_FIELDS);
-        let joint = match obj.get("joint") {
+        self.unknown_fields(obj, &prefix, &LinkField::ALL.map(LinkField::key));
+        let joint = match obj.get(LinkField::Joint.key()) {
             None => JointType::Revolute,
             Some(Value::String(s)) if s == "revolute" => JointType::Revolute,
             Some(Value::String(s)) if s == "prismatic" => JointType::Prismatic,
             Some(v) => {
                 self.0.push(
-                    format!("{prefix}joint"),
+                    LinkField::Joint.path(i, &[]),
                     format!("expected \"revolute\" or \"prismatic\", found {v}"),
                 );
                 JointType::Revolute
             }
         };
         let mut link = Link::new(
-            self.string(obj, &prefix, "name")
+            self.string(obj, &prefix, LinkField::Name.key())
                 .unwrap_or_else(|| format!("L{}", i + 1)),
             joint,
             0.0,
@@ -323,46 +323,46 @@ impl Reader {
             0.0,
             0.0,
         );
-        let num = |r: &mut Reader, key: &str, dst: &mut f64| {
-            if let Some(x) = r.opt_number(obj, &prefix, key) {
+        let num = |r: &mut Reader, field: LinkField, dst: &mut f64| {
+            if let Some(x) = r.opt_number(obj, &prefix, field.key()) {
                 *dst = x;
             }
         };
-        num(self, "a", &mut link.a);
-        num(self, "alpha", &mut link.alpha);
-        num(self, "d", &mut link.d);
-        num(self, "theta", &mut link.theta);
-        num(self, "offset", &mut link.offset);
-        num(self, "mass", &mut link.mass);
-        num(self, "motor_inertia", &mut link.motor_inertia);
-        num(self, "gear_ratio", &mut link.gear_ratio);
-        num(self, "viscous", &mut link.viscous);
+        num(self, LinkField::A, &mut link.a);
+        num(self, LinkField::Alpha, &mut link.alpha);
+        num(self, LinkField::D, &mut link.d);
+        num(self, LinkField::Theta, &mut link.theta);
+        num(self, LinkField::Offset, &mut link.offset);
+        num(self, LinkField::Mass, &mut link.mass);
+        num(self, LinkField::MotorInertia, &mut link.motor_inertia);
+        num(self, LinkField::GearRatio, &mut link.gear_ratio);
+        num(self, LinkField::Viscous, &mut link.viscous);
         link.qlim = self
             .array::<2>(obj, &prefix, "qlim")
             .unwrap_or(default_qlim(joint));
-        link.home = match self.opt_number(obj, &prefix, "home") {
+        link.home = match self.opt_number(obj, &prefix, LinkField::Home.key()) {
             Some(h) => h,
             None if (link.qlim[0]..=link.qlim[1]).contains(&0.0) => 0.0,
             None => 0.5 * (link.qlim[0] + link.qlim[1]),
         };
-        if let Some(c) = self.array::<3>(obj, &prefix, "com") {
+        if let Some(c) = self.array::<3>(obj, &prefix, LinkField::Com.key()) {
             link.com = c;
         }
-        if let Some(c) = self.array::<2>(obj, &prefix, "coulomb") {
+        if let Some(c) = self.array::<2>(obj, &prefix, LinkField::Coulomb.key()) {
             link.coulomb = c;
         }
-        if let Some(v) = obj.get("inertia") {
-            if let Some(m) = self.rows::<3>(v, &format!("{prefix}inertia")) {
+        if let Some(v) = obj.get(LinkField::Inertia.key()) {
+            if let Some(m) = self.rows::<3>(v, &LinkField::Inertia.path(i, &[])) {
                 link.inertia = m;
             }
         }
-        link.color = match obj.get("color") {
+        link.color = match obj.get(LinkField::Color.key()) {
             None | Some(Value::Null) => None,
-            Some(_) => self.string(obj, &prefix, "color"),
+            Some(_) => self.string(obj, &prefix, LinkField::Color.key()),
         };
-        link.radius = match obj.get("radius") {
+        link.radius = match obj.get(LinkField::Radius.key()) {
             None | Some(Value::Null) => None,
-            Some(_) => self.opt_number(obj, &prefix, "radius"),
+            Some(_) => self.opt_number(obj, &prefix, LinkField::Radius.key()),
         };
         Some(link)
     }

@@ -174,25 +174,84 @@ impl Robot {
     }
 }
 
-/// The fields of a link in the design file, in file order: the one list the codec, the share
-/// encoding and the app's tables follow.
-pub const LINK_FIELDS: [&str; 18] = [
-    "name",
-    "joint",
-    "a",
-    "alpha",
-    "d",
-    "theta",
-    "offset",
-    "qlim",
-    "home",
-    "mass",
-    "com",
-    "inertia",
-    "motor_inertia",
-    "gear_ratio",
-    "viscous",
-    "coulomb",
-    "color",
-    "radius",
-];
+/// A field of a link in the design file: the one list of their names, which the codec, the
+/// validation messages, the share encoding's slots and the app's tables follow.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum LinkField {
+    Name,
+    Joint,
+    A,
+    Alpha,
+    D,
+    Theta,
+    Offset,
+    Qlim,
+    Home,
+    Mass,
+    Com,
+    Inertia,
+    MotorInertia,
+    GearRatio,
+    Viscous,
+    Coulomb,
+    Color,
+    Radius,
+}
+
+impl LinkField {
+    /// Every field, in file order.
+    pub const ALL: [LinkField; 18] = [
+        LinkField::Name,
+        LinkField::Joint,
+        LinkField::A,
+        LinkField::Alpha,
+        LinkField::D,
+        LinkField::Theta,
+        LinkField::Offset,
+        LinkField::Qlim,
+        LinkField::Home,
+        LinkField::Mass,
+        LinkField::Com,
+        LinkField::Inertia,
+        LinkField::MotorInertia,
+        LinkField::GearRatio,
+        LinkField::Viscous,
+        LinkField::Coulomb,
+        LinkField::Color,
+        LinkField::Radius,
+    ];
+
+    /// The field's name in the design file.
+    pub fn key(self) -> &'static str {
+        match self {
+            LinkField::Name => "name",
+            LinkField::Joint => "joint",
+            LinkField::A => "a",
+            LinkField::Alpha => "alpha",
+            LinkField::D => "d",
+            LinkField::Theta => "theta",
+            LinkField::Offset => "offset",
+            LinkField::Qlim => "qlim",
+            LinkField::Home => "home",
+            LinkField::Mass => "mass",
+            LinkField::Com => "com",
+            LinkField::Inertia => "inertia",
+            LinkField::MotorInertia => "motor_inertia",
+            LinkField::GearRatio => "gear_ratio",
+            LinkField::Viscous => "viscous",
+            LinkField::Coulomb => "coulomb",
+            LinkField::Color => "color",
+            LinkField::Radius => "radius",
+        }
+    }
+
+    /// The path of this field of link `link` (0-based), or of an element of it:
+    /// `LinkField::Qlim.path(2, &[0])` is `links[2].qlim[0]`.
+    pub fn path(self, link: usize, index: &[usize]) -> String {
+        let mut p = format!("links[{link}].{}", self.key());
+        for k in index {
+            p.push_str(&format!("[{k}]"));
+        }
+        p
+    }
+}

@@ -40,8 +40,9 @@ mod part {
     pub const LINKS: usize = 7;
 }
 
-/// Where each field of a link record sits (`,`-separated). New fields go at the end, so old links
-/// keep their meaning.
+/// Where each field of a link record sits (`,`-separated): the scalars of the design file's
+/// [`crate::robot::LinkField`]s in file order. New fields go at the end, so old links keep their
+/// meaning.
 mod slot {
     pub const NAME: usize = 0;
     pub const JOINT: usize = 1;

@@ -3,7 +3,7 @@
 use std::fmt;
 
 use crate::pose::{has_affine_last_row, has_rotation_block, matrix3_from_rows};
-use crate::robot::{Link, Robot};
+use crate::robot::{Link, LinkField, Robot};
 
 /// The most links a design may have; far past any real arm, small enough to stay responsive.
 pub const MAX_LINKS: usize = 10_000;
@@ -139,27 +139,28 @@ pub fn check(robot: &Robot) -> Result<(), ValidationError> {
 }
 
 fn check_link(issues: &mut Issues, i: usize, l: &Link) {
-    let p = |field: &str| format!("links[{i}].{field}");
+    let p = |field: LinkField| field.path(i, &[]);
+    let e = |field: LinkField, k: usize| field.path(i, &[k]);
     if l.name.chars().count() > 100 {
-        issues.push(p("name"), "longer than 100 characters");
+        issues.push(p(LinkField::Name), "longer than 100 characters");
     }
-    issues.number(|| p("a"), l.a, MAX_LENGTH_M, "m");
-    issues.number(|| p("alpha"), l.alpha, MAX_ANGLE_RAD, "rad");
-    issues.number(|| p("d"), l.d, MAX_LENGTH_M, "m");
-    issues.number(|| p("theta"), l.theta, MAX_ANGLE_RAD, "rad");
+    issues.number(|| p(LinkField::A), l.a, MAX_LENGTH_M, "m");
+    issues.number(|| p(LinkField::Alpha), l.alpha, MAX_ANGLE_RAD, "rad");
+    issues.number(|| p(LinkField::D), l.d, MAX_LENGTH_M, "m");
+    issues.number(|| p(LinkField::Theta), l.theta, MAX_ANGLE_RAD, "rad");
     let (max_q, unit) = if l.is_revolute() {
         (MAX_ANGLE_RAD, "rad")
     } else {
         (MAX_LENGTH_M, "m")
     };
-    issues.number(|| p("offset"), l.offset, max_q, unit);
-    let lo_ok = issues.number(|| p("qlim[0]"), l.qlim[0], max_q, unit);
-    let hi_ok = issues.number(|| p("qlim[1]"), l.qlim[1], max_q, unit);
-    let home_ok = issues.number(|| p("home"), l.home, max_q, unit);
+    issues.number(|| p(LinkField::Offset), l.offset, max_q, unit);
+    let lo_ok = issues.number(|| e(LinkField::Qlim, 0), l.qlim[0], max_q, unit);
+    let hi_ok = issues.number(|| e(LinkField::Qlim, 1), l.qlim[1], max_q, unit);
+    let home_ok = issues.number(|| p(LinkField::Home), l.home, max_q, unit);
     if lo_ok && hi_ok {
         if l.qlim[0] > l.qlim[1] {
             issues.push(
-                p("qlim"),
+                p(LinkField::Qlim),
                 format!(
                     "lower limit {} is above upper limit {}",
                     l.qlim[0], l.qlim[1]
@@ -167,7 +168,7 @@ fn check_link(issues: &mut Issues, i: usize, l: &Link) {
             );
         } else if home_ok && !(l.qlim[0]..=l.qlim[1]).contains(&l.home) {
             issues.push(
-                p("home"),
+                p(LinkField::Home),
                 format!(
                     "{} is outside the limits [{}, {}]",
                     l.home, l.qlim[0], l.qlim[1]
@@ -175,32 +176,39 @@ fn check_link(issues: &mut Issues, i: usize, l: &Link) {
             );
         }
     }
-    issues.non_negative(|| p("mass"), l.mass, MAX_MASS_KG, "kg");
+    issues.non_negative(|| p(LinkField::Mass), l.mass, MAX_MASS_KG, "kg");
     for (k, c) in l.com.iter().enumerate() {
-        issues.number(|| format!("links[{i}].com[{k}]"), *c, MAX_LENGTH_M, "m");
+        issues.number(|| e(LinkField::Com, k), *c, MAX_LENGTH_M, "m");
     }
-    check_inertia(issues, &p("inertia"), &l.inertia);
-    issues.non_negative(|| p("motor_inertia"), l.motor_inertia, 1.0e3, "kg·m²");
-    issues.number(|| p("gear_ratio"), l.gear_ratio, 1.0e6, "");
-    issues.non_negative(|| p("viscous"), l.viscous, 1.0e6, "N·m·s/rad");
-    if issues.number(|| p("coulomb[0]"), l.coulomb[0], 1.0e6, "N·m") && l.coulomb[0] < 0.0 {
+    check_inertia(issues, &p(LinkField::Inertia), &l.inertia);
+    issues.non_negative(
+        || p(LinkField::MotorInertia),
+        l.motor_inertia,
+        1.0e3,
+        "kg·m²",
+    );
+    issues.number(|| p(LinkField::GearRatio), l.gear_ratio, 1.0e6, "");
+    issues.non_negative(|| p(LinkField::Viscous), l.viscous, 1.0e6, "N·m·s/rad");
+    if issues.number(|| e(LinkField::Coulomb, 0), l.coulomb[0], 1.0e6, "N·m") && l.coulomb[0] < 0.0
+    {
         issues.push(
-            p("coulomb[0]"),
+            e(LinkField::Coulomb, 0),
             format!("Tc+ must not be negative (got {})", l.coulomb[0]),
         );
     }
-    if issues.number(|| p("coulomb[1]"), l.coulomb[1], 1.0e6, "N·m") && l.coulomb[1] > 0.0 {
+    if issues.number(|| e(LinkField::Coulomb, 1), l.coulomb[1], 1.0e6, "N·m") && l.coulomb[1] > 0.0
+    {
         issues.push(
-            p("coulomb[1]"),
+            e(LinkField::Coulomb, 1),
             format!("Tc− must not be positive (got {})", l.coulomb[1]),
         );
     }
     if let Some(color) = &l.color {
-        check_color(issues, &p("color"), color);
+        check_color(issues, &p(LinkField::Color), color);
     }
     if let Some(r) = l.radius {
-        if issues.number(|| p("radius"), r, 10.0, "m") && r <= 0.0 {
-            issues.push(p("radius"), format!("must be positive (got {r})"));
+        if issues.number(|| p(LinkField::Radius), r, 10.0, "m") && r <= 0.0 {
+            issues.push(p(LinkField::Radius), format!("must be positive (got {r})"));
         }
     }
 }

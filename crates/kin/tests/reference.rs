@@ -59,7 +59,6 @@ reference_test!(forward_kinematics_and_link_frames, {
 reference_test!(jacobians_and_manipulability, {
     for (model, rb) in reference_models() {
         let name = rb["name"].as_str().unwrap();
-        let n = model.dof();
         let mut data = Data::new(&model);
         for (k, case) in rb["fk_cases"].as_array().unwrap().iter().enumerate() {
             let q = vec_of(&case["q"]);

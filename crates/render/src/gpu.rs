@@ -16,6 +16,18 @@ pub(crate) struct Globals {
     pub params: [f32; 4],
 }
 
+/// The buffer layout of `T`s laid end to end, read per vertex or per instance.
+fn layout_of<T>(
+    step_mode: wgpu::VertexStepMode,
+    attributes: &'static [wgpu::VertexAttribute],
+) -> wgpu::VertexBufferLayout<'static> {
+    wgpu::VertexBufferLayout {
+        array_stride: std::mem::size_of::<T>() as wgpu::BufferAddress,
+        step_mode,
+        attributes,
+    }
+}
+
 /// A vertex of the unit meshes.
 #[repr(C)]
 #[derive(Clone, Copy, Debug, Pod, Zeroable)]
@@ -29,11 +41,7 @@ impl MeshVertex {
         wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x3];
 
     pub fn layout() -> wgpu::VertexBufferLayout<'static> {
-        wgpu::VertexBufferLayout {
-            array_stride: std::mem::size_of::<MeshVertex>() as wgpu::BufferAddress,
-            step_mode: wgpu::VertexStepMode::Vertex,
-            attributes: &Self::ATTRIBUTES,
-        }
+        layout_of::<Self>(wgpu::VertexStepMode::Vertex, &Self::ATTRIBUTES)
     }
 }
 
@@ -55,11 +63,7 @@ impl InstanceRaw {
     ];
 
     pub fn layout() -> wgpu::VertexBufferLayout<'static> {
-        wgpu::VertexBufferLayout {
-            array_stride: std::mem::size_of::<InstanceRaw>() as wgpu::BufferAddress,
-            step_mode: wgpu::VertexStepMode::Instance,
-            attributes: &Self::ATTRIBUTES,
-        }
+        layout_of::<Self>(wgpu::VertexStepMode::Instance, &Self::ATTRIBUTES)
     }
 }
 
@@ -76,11 +80,7 @@ impl LineVertex {
         wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x4];
 
     pub fn layout() -> wgpu::VertexBufferLayout<'static> {
-        wgpu::VertexBufferLayout {
-            array_stride: std::mem::size_of::<LineVertex>() as wgpu::BufferAddress,
-            step_mode: wgpu::VertexStepMode::Vertex,
-            attributes: &Self::ATTRIBUTES,
-        }
+        layout_of::<Self>(wgpu::VertexStepMode::Vertex, &Self::ATTRIBUTES)
     }
 }
 

@@ -1,7 +1,7 @@
 //! The link table: one row per link, every DH cell editable, and the row actions.
 
 use leptos::prelude::*;
-use linklab_kin::robot::{JointType, Link};
+use linklab_kin::robot::{JointType, Link, LinkField};
 
 use crate::ctx::Ctx;
 use crate::state::Field;
@@ -88,7 +88,7 @@ fn link_row(ctx: Ctx, i: usize, l: &Link, units: crate::units::Units) -> impl In
             let value = units.show(q, f.get(l));
             let label = format!("{} {} ({})", l.name, f.label(), units.symbol(q));
             let used = f.applies(joint);
-            let path = format!("links[{i}].{}", f.key());
+            let path = f.path(i);
             let bad = move || ctx.marks(&path);
             view! {
                 <td>
@@ -110,7 +110,7 @@ fn link_row(ctx: Ctx, i: usize, l: &Link, units: crate::units::Units) -> impl In
             <th scope="row">{i + 1}</th>
             <td>
                 <input type="text" aria-label=format!("Link {} name", i + 1) prop:value=name
-                    class:invalid=move || ctx.marks(&format!("links[{i}].name"))
+                    class:invalid=move || ctx.marks(&LinkField::Name.path(i, &[]))
                     on:focus=move |_| ctx.store.update(|s| s.select(i))
                     on:change=move |ev| {
                         let text = event_target_value(&ev);

@@ -25,7 +25,7 @@ pub fn LinkProperties() -> impl IntoView {
                     let unit = if p.quantity() == Quantity::Plain { p.si_unit().to_string() } else { units.symbol(p.quantity()).to_string() };
                     let value = if p == Prop::Radius && l.radius.is_none() { String::new() } else { units.show(p.quantity(), p.get(l)) };
                     let label = format!("{} {}", name, p.label());
-                    let path = format!("links[{i}].{}", p.key());
+                    let path = p.path(i);
                     let bad = move || ctx.marks(&path);
                     view! {
                         <label class="prop">

@@ -1,6 +1,6 @@
 //! The link-table actions: cell edits, add / insert / delete / move / duplicate.
 
-use linklab_kin::robot::{default_qlim, Convention, JointType, Link};
+use linklab_kin::robot::{default_qlim, Convention, JointType, Link, LinkField};
 use linklab_kin::ValidationError;
 
 use super::errors::no_link;
@@ -46,17 +46,17 @@ impl Field {
         }
     }
 
-    /// The design-file field name, for messages.
-    pub fn key(self) -> &'static str {
+    /// The cell's place in the design, `links[2].qlim[0]` (for messages and marking the cell).
+    pub fn path(self, link: usize) -> String {
         match self {
-            Field::A => "a",
-            Field::Alpha => "alpha",
-            Field::D => "d",
-            Field::Theta => "theta",
-            Field::Offset => "offset",
-            Field::QlimLo => "qlim[0]",
-            Field::QlimHi => "qlim[1]",
-            Field::Home => "home",
+            Field::A => LinkField::A.path(link, &[]),
+            Field::Alpha => LinkField::Alpha.path(link, &[]),
+            Field::D => LinkField::D.path(link, &[]),
+            Field::Theta => LinkField::Theta.path(link, &[]),
+            Field::Offset => LinkField::Offset.path(link, &[]),
+            Field::QlimLo => LinkField::Qlim.path(link, &[0]),
+            Field::QlimHi => LinkField::Qlim.path(link, &[1]),
+            Field::Home => LinkField::Home.path(link, &[]),
         }
     }
 
@@ -128,7 +128,7 @@ impl Store {
             .joint;
         let v = units
             .parse(field.quantity(joint), text)
-            .map_err(|m| ValidationError::single(format!("links[{link}].{}", field.key()), m))?;
+            .map_err(|m| ValidationError::single(field.path(link), m))?;
         self.edit(None, |r| field.set(&mut r.links[link], v))
     }
 

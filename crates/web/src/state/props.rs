@@ -1,7 +1,7 @@
 //! Link properties beyond the DH table: dynamics (mass, centre of mass, inertia, motor, friction)
 //! and display (colour, radius), edited for the selected link.
 
-use linklab_kin::robot::Link;
+use linklab_kin::robot::{Link, LinkField};
 use linklab_kin::ValidationError;
 
 use super::errors::no_link;
@@ -78,18 +78,21 @@ impl Prop {
         }
     }
 
-    pub fn key(self) -> String {
-        match self {
-            Prop::Mass => "mass".into(),
-            Prop::Com(k) => format!("com[{k}]"),
-            Prop::Inertia(r, c) => format!("inertia[{r}][{c}]"),
-            Prop::MotorInertia => "motor_inertia".into(),
-            Prop::GearRatio => "gear_ratio".into(),
-            Prop::Viscous => "viscous".into(),
-            Prop::CoulombPlus => "coulomb[0]".into(),
-            Prop::CoulombMinus => "coulomb[1]".into(),
-            Prop::Radius => "radius".into(),
-        }
+    /// The property's place in the design, `links[2].inertia[0][1]` (for messages and marking
+    /// the field).
+    pub fn path(self, link: usize) -> String {
+        let (field, index): (LinkField, &[usize]) = match self {
+            Prop::Mass => (LinkField::Mass, &[]),
+            Prop::Com(k) => return LinkField::Com.path(link, &[k]),
+            Prop::Inertia(r, c) => return LinkField::Inertia.path(link, &[r, c]),
+            Prop::MotorInertia => (LinkField::MotorInertia, &[]),
+            Prop::GearRatio => (LinkField::GearRatio, &[]),
+            Prop::Viscous => (LinkField::Viscous, &[]),
+            Prop::CoulombPlus => (LinkField::Coulomb, &[0]),
+            Prop::CoulombMinus => (LinkField::Coulomb, &[1]),
+            Prop::Radius => (LinkField::Radius, &[]),
+        };
+        field.path(link, index)
     }
 
     /// The value (SI); the radius reads 0 when automatic.
@@ -143,7 +146,7 @@ impl Store {
         } else {
             units
                 .parse(prop.quantity(), text)
-                .map_err(|m| ValidationError::single(format!("links[{link}].{}", prop.key()), m))?
+                .map_err(|m| ValidationError::single(prop.path(link), m))?
         };
         self.edit(None, |r| prop.set(&mut r.links[link], v))
     }
