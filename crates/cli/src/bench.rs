@@ -6,6 +6,8 @@ use std::time::Instant;
 
 use linklab_kin::dynamics::{inertia_matrix, rne, RneTerms};
 use linklab_kin::rng::SplitMix64;
+use linklab_kin::robot::TrajectorySpec;
+use linklab_kin::trajectory::plan::{benchmark_line, plan};
 use linklab_kin::{fk, ik, jacobian, Data, Model};
 use nalgebra::DMatrix;
 
@@ -40,6 +42,24 @@ fn time_op(mut f: impl FnMut(usize)) -> (f64, f64) {
         .collect();
     per_call.sort_by(f64::total_cmp);
     (per_call[BATCHES / 2], per_call[0])
+}
+
+/// Samples in the planned Cartesian line.
+const PLAN_SAMPLES: usize = 1000;
+
+/// The first pool configuration that can follow [`benchmark_line`] from it, and that line.
+fn cartesian_spec(model: &Model, pool: &[Vec<f64>]) -> (TrajectorySpec, Vec<f64>) {
+    let q = pool
+        .iter()
+        .take(16)
+        .find(|q| {
+            plan(model, &benchmark_line(model, q, PLAN_SAMPLES), q)
+                .segments
+                .iter()
+                .all(|s| s.computed)
+        })
+        .unwrap_or(&pool[0]);
+    (benchmark_line(model, q, PLAN_SAMPLES), q.clone())
 }
 
 pub fn run(model: &Model, json: bool) {
@@ -117,6 +137,19 @@ pub fn run(model: &Model, json: bool) {
         }),
         String::new(),
     );
+    let (spec, seed) = cartesian_spec(model, &pool);
+    let mut computed = false;
+    let timing = time_op(|_| {
+        let p = plan(model, &spec, &seed);
+        computed = p.segments.iter().all(|s| s.computed) && p.samples.t.len() == PLAN_SAMPLES;
+        black_box(&p);
+    });
+    let extra = if json {
+        format!(",\"samples\":{PLAN_SAMPLES},\"computed\":{computed}")
+    } else {
+        format!("   {PLAN_SAMPLES} samples, computed: {computed}")
+    };
+    report("plan_cartesian", timing, extra);
     let stats = ik::trac_ik_protocol(model, IK_SAMPLES, 7);
     let extra = if json {
         format!(

@@ -3,6 +3,7 @@
 
 mod bench;
 mod ops;
+mod plan;
 
 use std::io::{self, BufRead, Read, Write};
 use std::process::ExitCode;
@@ -15,6 +16,9 @@ usage:
       OP: fk | jacobian | ik | rne | inertia | gravload | coriolis | fdyn | jtraj | ctraj
   linklab share encode < design.json      print the share-link fragment
   linklab share decode < fragment         print the design JSON
+  linklab plan --robot FILE [--csv]        the design's trajectory: a JSON line per sample
+                                          {t,q,qd,qdd,tau}, then per way-point
+                                          {waypoint,status,err_pos,err_rot}; --csv: the samples CSV
   linklab bench --robot FILE|preset:NAME [--json]
   linklab presets                         list the built-in robots";
 
@@ -45,6 +49,10 @@ fn run(args: &[String]) -> Result<(), String> {
             Ok(())
         }
         "share" => share_cmd(args.get(1).map(String::as_str)),
+        "plan" => {
+            let model = load_model(&robot_arg(&args[1..])?)?;
+            plan::run(&model, args.iter().any(|a| a == "--csv"))
+        }
         "bench" => {
             let model = load_model(&robot_arg(&args[1..])?)?;
             bench::run(&model, args.iter().any(|a| a == "--json"));

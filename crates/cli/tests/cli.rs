@@ -166,3 +166,89 @@ fn bench_json_has_every_operation() {
     let ik = &l[4];
     assert!(ik["success_rate"].as_f64().unwrap() >= 0.0 && ik["ns_mean"].as_f64().unwrap() > 0.0);
 }
+
+/// The Puma 560 design file with a 3-way-point trajectory: a joint start, then two poses on a
+/// Cartesian line, and a fourth point out of reach.
+fn puma_with_trajectory(dir: &std::path::Path) -> std::path::PathBuf {
+    let mut design: Value =
+        serde_json::from_str(include_str!("../../kin/presets/puma560.json")).unwrap();
+    design["trajectory"] = serde_json::json!({
+        "rate_hz": 50,
+        "waypoints": [
+            { "t": 0, "q": [0, 0.8, -0.8, 0, 0.8, 0], "interp": "joint_quintic" },
+            { "t": 1, "xyz": [0.45, 0.15, 0.3], "rpy": [0, std::f64::consts::FRAC_PI_2, 0], "interp": "joint_quintic" },
+            { "t": 2, "xyz": [0.45, -0.15, 0.3], "rpy": [0, std::f64::consts::FRAC_PI_2, 0], "interp": "cartesian_line" },
+            { "t": 3, "xyz": [3, 0, 0], "rpy": [0, 0, 0], "interp": "joint_trapezoidal" }
+        ]
+    });
+    let path = dir.join("puma-trajectory.json");
+    std::fs::write(&path, design.to_string()).unwrap();
+    path
+}
+
+#[test]
+fn plan_writes_samples_then_way_points_and_the_csv_holds_the_same_numbers() {
+    let dir = std::env::temp_dir().join(format!("linklab-cli-plan-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let file = puma_with_trajectory(&dir);
+    let file = file.to_str().unwrap();
+    let out = linklab(&["plan", "--robot", file], "");
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let l = lines(&out);
+    let (samples, waypoints): (Vec<&Value>, Vec<&Value>) =
+        l.iter().partition(|v| v.get("t").is_some());
+    // Two computed segments (0–1 s, 1–2 s) at 50 per second; the last one is not computed.
+    assert_eq!(samples.len(), 101);
+    assert_eq!(samples[100]["t"], 2.0);
+    for s in &samples {
+        for key in ["q", "qd", "qdd", "tau"] {
+            assert_eq!(s[key].as_array().unwrap().len(), 6, "{key}");
+        }
+    }
+    let status: Vec<&str> = waypoints
+        .iter()
+        .map(|w| w["status"].as_str().unwrap())
+        .collect();
+    assert_eq!(
+        status,
+        ["converged", "converged", "converged", "unreachable"]
+    );
+    assert!(waypoints[3]["err_pos"].as_f64().unwrap() > 1.0);
+    assert_eq!(waypoints[1]["waypoint"], 2);
+
+    let csv = linklab(&["plan", "--robot", file, "--csv"], "");
+    assert!(csv.status.success());
+    let text = String::from_utf8(csv.stdout).unwrap();
+    let mut rows = text.lines();
+    assert!(rows
+        .next()
+        .unwrap()
+        .starts_with("t_s,q1,q2,q3,q4,q5,q6,qd1,"));
+    let row50: Vec<f64> = rows
+        .nth(50)
+        .unwrap()
+        .split(',')
+        .map(|v| v.parse().unwrap())
+        .collect();
+    let q50: Vec<f64> = samples[50]["q"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|v| v.as_f64().unwrap())
+        .collect();
+    assert_eq!(
+        &row50[1..7],
+        &q50[..],
+        "the CSV and the JSON lines give the same numbers"
+    );
+    assert_eq!(text.lines().count(), 102);
+
+    let none = linklab(&["plan", "--robot", "preset:puma560"], "");
+    assert!(!none.status.success());
+    assert!(String::from_utf8_lossy(&none.stderr).contains("no \"trajectory\""));
+    std::fs::remove_dir_all(&dir).ok();
+}

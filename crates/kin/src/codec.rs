@@ -7,7 +7,8 @@
 use serde_json::{Map, Value};
 
 use crate::robot::{
-    default_qlim, Convention, JointType, Link, LinkField, Robot, ViewSettings, DEFAULT_GRAVITY,
+    default_qlim, Convention, Goal, Interp, JointType, Link, LinkField, Robot, TrajectorySpec,
+    ViewSettings, Waypoint, DEFAULT_GRAVITY, DEFAULT_RATE_HZ,
 };
 use crate::validate::{self, Issues, ValidationError};
 
@@ -28,6 +29,7 @@ const ROBOT_FIELDS: &[&str] = &[
     "tool",
     "links",
     "view",
+    "trajectory",
 ];
 
 /// Parses and validates a design file. On failure, every problem found, each with its path.
@@ -149,6 +151,10 @@ fn read_v1(obj: &Map<String, Value>) -> Result<Robot, ValidationError> {
             None
         }
     };
+    let trajectory = match obj.get("trajectory") {
+        None | Some(Value::Null) => None,
+        Some(v) => r.trajectory(v),
+    };
     let issues = r.0;
     let robot = Robot {
         name,
@@ -158,6 +164,7 @@ fn read_v1(obj: &Map<String, Value>) -> Result<Robot, ValidationError> {
         tool,
         links,
         view,
+        trajectory,
     };
     // Value checks run even when some fields had the wrong type, so every problem shows at
     // once; a field that failed to read was defaulted and is reported once, by its type error.
@@ -290,6 +297,138 @@ impl Reader {
             Value::Null => None,
             v => self.rows::<4>(v, key),
         }
+    }
+
+    fn trajectory(&mut self, v: &Value) -> Option<TrajectorySpec> {
+        let Some(obj) = v.as_object() else {
+            self.0.push(
+                "trajectory",
+                format!("expected an object, found {}", kind(v)),
+            );
+            return None;
+        };
+        self.unknown_fields(obj, "trajectory.", &["rate_hz", "waypoints"]);
+        let rate_hz = self
+            .opt_number(obj, "trajectory.", "rate_hz")
+            .unwrap_or(DEFAULT_RATE_HZ);
+        let mut waypoints = Vec::new();
+        match obj.get("waypoints") {
+            Some(Value::Array(items)) if items.len() > validate::MAX_WAYPOINTS => self.0.push(
+                "trajectory.waypoints",
+                format!(
+                    "{} way-points is more than the {} supported",
+                    items.len(),
+                    validate::MAX_WAYPOINTS
+                ),
+            ),
+            Some(Value::Array(items)) => {
+                waypoints = items
+                    .iter()
+                    .enumerate()
+                    .map(|(i, item)| self.waypoint(item, i))
+                    .collect();
+            }
+            Some(v) => self.0.push(
+                "trajectory.waypoints",
+                format!("expected an array of way-points, found {}", kind(v)),
+            ),
+            None => self.0.push("trajectory.waypoints", "missing"),
+        }
+        Some(TrajectorySpec { rate_hz, waypoints })
+    }
+
+    /// Reads way-point `i`. Whatever cannot be read is reported and stands in as a neutral value
+    /// (0, the identity, no joints), so the way-points after it keep their places in the value
+    /// checks; the stand-ins' own value problems fall under the type problem already reported.
+    fn waypoint(&mut self, v: &Value, i: usize) -> Waypoint {
+        let path = format!("trajectory.waypoints[{i}]");
+        let prefix = format!("{path}.");
+        let stand_in = Waypoint {
+            t: 0.0,
+            goal: Goal::Joints { q: Vec::new() },
+            interp: Interp::default(),
+        };
+        let Some(obj) = v.as_object() else {
+            self.0.push(
+                path,
+                format!("expected a way-point object, found {}", kind(v)),
+            );
+            return stand_in;
+        };
+        self.unknown_fields(obj, &prefix, &["t", "q", "xyz", "rpy", "T", "interp"]);
+        let t = match obj.get("t") {
+            Some(_) => self.opt_number(obj, &prefix, "t").unwrap_or(0.0),
+            None => {
+                self.0.push(format!("{prefix}t"), "missing");
+                0.0
+            }
+        };
+        let interp = match obj.get("interp") {
+            None => Interp::default(),
+            Some(Value::String(s)) => Interp::parse(s).unwrap_or_else(|| {
+                self.0.push(
+                    format!("{prefix}interp"),
+                    format!(
+                        "{s:?} is not one of {}",
+                        Interp::ALL.map(|i| format!("\"{}\"", i.key())).join(", ")
+                    ),
+                );
+                Interp::default()
+            }),
+            Some(v) => {
+                self.0.push(
+                    format!("{prefix}interp"),
+                    format!("expected a string, found {}", kind(v)),
+                );
+                Interp::default()
+            }
+        };
+        let has = |k: &str| obj.contains_key(k);
+        let goal = match (has("q"), has("xyz") || has("rpy"), has("T")) {
+            (true, false, false) => match obj.get("q") {
+                Some(Value::Array(items)) => Goal::Joints {
+                    q: items
+                        .iter()
+                        .enumerate()
+                        .map(|(k, x)| self.number(x, &format!("{prefix}q[{k}]")).unwrap_or(0.0))
+                        .collect(),
+                },
+                Some(v) => {
+                    self.0.push(
+                        format!("{prefix}q"),
+                        format!("expected an array of joint values, found {}", kind(v)),
+                    );
+                    stand_in.goal
+                }
+                None => stand_in.goal,
+            },
+            (false, true, false) => {
+                for k in ["xyz", "rpy"] {
+                    if !has(k) {
+                        self.0
+                            .push(format!("{prefix}{k}"), "missing (a pose needs xyz and rpy)");
+                    }
+                }
+                Goal::Pose {
+                    xyz: self.array::<3>(obj, &prefix, "xyz").unwrap_or([0.0; 3]),
+                    rpy: self.array::<3>(obj, &prefix, "rpy").unwrap_or([0.0; 3]),
+                }
+            }
+            (false, false, true) => Goal::Matrix {
+                t: obj
+                    .get("T")
+                    .and_then(|v| self.rows::<4>(v, &format!("{prefix}T")))
+                    .unwrap_or(crate::pose::pose_to_rows(&crate::pose::Pose::identity())),
+            },
+            _ => {
+                self.0.push(
+                    path,
+                    "a way-point has exactly one of joint values \"q\", a pose \"xyz\" + \"rpy\", or a matrix \"T\"",
+                );
+                stand_in.goal
+            }
+        };
+        Waypoint { t, goal, interp }
     }
 
     fn link(&mut self, v: &Value, i: usize) -> Option<Link> {

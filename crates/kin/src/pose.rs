@@ -35,6 +35,14 @@ pub fn pose_to_rows(t: &Pose) -> [[f64; 4]; 4] {
     std::array::from_fn(|r| std::array::from_fn(|c| h[(r, c)]))
 }
 
+/// A pose from a position (m) and roll, pitch, yaw (rad): `R = Rz(yaw) Ry(pitch) Rx(roll)`.
+pub fn pose_from_xyz_rpy(xyz: [f64; 3], rpy: [f64; 3]) -> Pose {
+    Pose::from_parts(
+        Translation3::new(xyz[0], xyz[1], xyz[2]),
+        Rotation3::from_euler_angles(rpy[0], rpy[1], rpy[2]),
+    )
+}
+
 /// Any matrix as a list of rows (for JSON and the app's tables).
 pub fn matrix_rows<R: Dim, C: Dim, S: RawStorage<f64, R, C>>(
     m: &Matrix<f64, R, C, S>,

@@ -1,11 +1,12 @@
 //! The design as saved in the `linklab.robot` JSON file: [`Robot`], its [`Link`]s and view
-//! settings (SI units, radians). Plain data: [`crate::validate`] checks it and
-//! [`crate::model::Model`] turns it into what the algorithms read.
+//! settings, its trajectory's way-points (SI units, radians). Plain data: [`crate::codec`] reads
+//! it (strictly, field by field), [`crate::validate`] checks it and [`crate::model::Model`] turns
+//! it into what the algorithms read.
 
-use serde::{Deserialize, Serialize};
+use serde::Serialize;
 
 /// Which Denavit–Hartenberg form the whole arm uses.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Default)]
 #[serde(rename_all = "lowercase")]
 pub enum Convention {
     /// `A_i = Rz(θ) Tz(d) Tx(a) Rx(α)`; joint i moves about/along `z_{i-1}`.
@@ -16,7 +17,7 @@ pub enum Convention {
 }
 
 /// The kind of joint at the start of a link.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Default)]
 #[serde(rename_all = "lowercase")]
 pub enum JointType {
     /// θ = q + offset (radians).
@@ -27,7 +28,7 @@ pub enum JointType {
 }
 
 /// One link of the design file (SI units, radians).
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Link {
     pub name: String,
     pub joint: JointType,
@@ -113,7 +114,7 @@ pub fn default_qlim(joint: JointType) -> [f64; 2] {
 }
 
 /// Display settings kept with a design.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct ViewSettings {
     /// Viewport background `#rrggbb`.
     pub background: String,
@@ -131,7 +132,7 @@ impl Default for ViewSettings {
 }
 
 /// A whole design: the `linklab.robot` file, version 1.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Robot {
     pub name: String,
     pub convention: Convention,
@@ -145,6 +146,9 @@ pub struct Robot {
     /// Viewport colours; `None` uses the defaults.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub view: Option<ViewSettings>,
+    /// Timed way-points to plan a motion through; `None` when the design has none.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub trajectory: Option<TrajectorySpec>,
 }
 
 /// Gravity used when a design gives none (m/s²).
@@ -160,6 +164,7 @@ impl Robot {
             tool: None,
             links,
             view: None,
+            trajectory: None,
         }
     }
 
@@ -254,4 +259,89 @@ impl LinkField {
         }
         p
     }
+}
+
+/// How the segment that ends at a way-point moves.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum Interp {
+    /// Each joint on a rest-to-rest quintic (the Toolbox's `jtraj`).
+    #[default]
+    JointQuintic,
+    /// Each joint on a trapezoidal velocity profile (LSPB).
+    JointTrapezoidal,
+    /// The tool on a straight line with slerped orientation (the Toolbox's `ctraj`), solved by IK
+    /// sample by sample.
+    CartesianLine,
+}
+
+impl Interp {
+    pub const ALL: [Interp; 3] = [
+        Interp::JointQuintic,
+        Interp::JointTrapezoidal,
+        Interp::CartesianLine,
+    ];
+
+    /// The name in the design file and in CSV files.
+    pub fn key(self) -> &'static str {
+        match self {
+            Interp::JointQuintic => "joint_quintic",
+            Interp::JointTrapezoidal => "joint_trapezoidal",
+            Interp::CartesianLine => "cartesian_line",
+        }
+    }
+
+    /// The words the app shows.
+    pub fn label(self) -> &'static str {
+        match self {
+            Interp::JointQuintic => "joint quintic",
+            Interp::JointTrapezoidal => "joint trapezoidal",
+            Interp::CartesianLine => "Cartesian line",
+        }
+    }
+
+    /// Reads a [`Interp::key`] or a [`Interp::label`].
+    pub fn parse(s: &str) -> Option<Interp> {
+        Interp::ALL
+            .into_iter()
+            .find(|i| i.key() == s || i.label() == s)
+    }
+}
+
+/// What a way-point asks of the arm.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+#[serde(untagged)]
+pub enum Goal {
+    /// Joint values (rad or m), one per link.
+    Joints { q: Vec<f64> },
+    /// A tool pose in the world: position (m) and roll, pitch, yaw (rad,
+    /// `R = Rz(yaw) Ry(pitch) Rx(roll)`).
+    Pose { xyz: [f64; 3], rpy: [f64; 3] },
+    /// A tool pose as a row-major homogeneous matrix.
+    Matrix {
+        #[serde(rename = "T")]
+        t: [[f64; 4]; 4],
+    },
+}
+
+/// One timed way-point of a trajectory.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Waypoint {
+    /// When the arm is there (s).
+    pub t: f64,
+    #[serde(flatten)]
+    pub goal: Goal,
+    /// How the segment that ends here moves (unused on the first way-point).
+    pub interp: Interp,
+}
+
+/// Samples per second a trajectory is planned at unless it says otherwise.
+pub const DEFAULT_RATE_HZ: f64 = 100.0;
+
+/// The way-points a design's trajectory passes through, and its sample rate.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct TrajectorySpec {
+    /// Samples per second.
+    pub rate_hz: f64,
+    pub waypoints: Vec<Waypoint>,
 }

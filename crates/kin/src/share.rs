@@ -17,12 +17,16 @@ use base64::Engine;
 use std::f64::consts::PI;
 
 use crate::robot::{
-    default_qlim, Convention, JointType, Link, Robot, ViewSettings, DEFAULT_GRAVITY,
+    default_qlim, Convention, Goal, Interp, JointType, Link, Robot, TrajectorySpec, ViewSettings,
+    Waypoint, DEFAULT_GRAVITY, DEFAULT_RATE_HZ,
 };
 use crate::validate::{self, ValidationError};
 
-/// Tag of the current encoding.
+/// Tag of the encoding of a design without a trajectory (the first one: such links stay as they
+/// were).
 pub const TAG: &str = "1.";
+/// Tag of the encoding with a trajectory part: [`part::TRAJECTORY`] before the links.
+pub const TAG_TRAJECTORY: &str = "2.";
 /// Longest fragment accepted (characters): far above any real arm, small enough to be safe.
 pub const MAX_FRAGMENT_CHARS: usize = 256 * 1024;
 /// Largest decompressed payload accepted (bytes): bounds a deflate bomb.
@@ -37,8 +41,17 @@ mod part {
     pub const TOOL: usize = 4;
     pub const VIEW: usize = 5;
     pub const Q: usize = 6;
+    /// Encoding 1: the links start here.
     pub const LINKS: usize = 7;
+    /// Encoding 2: the trajectory sits here and the links start after it.
+    pub const TRAJECTORY: usize = 7;
 }
+
+/// The trajectory part (encoding 2): `rate|way-point|way-point|…`, each way-point
+/// `t,interp,kind,values…` with interp `` (joint quintic), `t` (joint trapezoidal) or `c`
+/// (Cartesian line), kind `q` (joint values), `p` (x, y, z, roll, pitch, yaw) or `T` (the top
+/// three rows of the matrix), and the rate empty for the default.
+const WAYPOINT_SEP: char = '|';
 
 /// Where each field of a link record sits (`,`-separated): the scalars of the design file's
 /// [`crate::robot::LinkField`]s in file order. New fields go at the end, so old links keep their
@@ -111,12 +124,19 @@ pub fn encode(robot: &Robot, q: Option<&[f64]>) -> String {
     if let Some(q) = q.filter(|q| q.len() == home.len() && !bits_equal(q, &home)) {
         fields[part::Q] = numbers(q);
     }
+    let tag = match &robot.trajectory {
+        Some(spec) => {
+            fields.push(trajectory_record(spec));
+            TAG_TRAJECTORY
+        }
+        None => TAG,
+    };
     for (i, l) in robot.links.iter().enumerate() {
         fields.push(link_record(i, l));
     }
     let payload = fields.join(";");
     let packed = miniz_oxide::deflate::compress_to_vec(payload.as_bytes(), 10);
-    format!("{TAG}{}", URL_SAFE_NO_PAD.encode(packed))
+    format!("{tag}{}", URL_SAFE_NO_PAD.encode(packed))
 }
 
 fn link_record(i: usize, l: &Link) -> String {
@@ -181,6 +201,91 @@ fn link_record(i: usize, l: &Link) -> String {
         f.pop();
     }
     f.join(",")
+}
+
+fn trajectory_record(spec: &TrajectorySpec) -> String {
+    let mut parts = vec![if spec.rate_hz.to_bits() == DEFAULT_RATE_HZ.to_bits() {
+        String::new()
+    } else {
+        number(spec.rate_hz)
+    }];
+    for w in &spec.waypoints {
+        let interp = match w.interp {
+            Interp::JointQuintic => "",
+            Interp::JointTrapezoidal => "t",
+            Interp::CartesianLine => "c",
+        };
+        let (kind, values) = match &w.goal {
+            Goal::Joints { q } => ("q", numbers(q)),
+            Goal::Pose { xyz, rpy } => ("p", numbers(&[xyz.as_slice(), rpy.as_slice()].concat())),
+            Goal::Matrix { t } => ("T", numbers(&t[..3].concat())),
+        };
+        parts.push(format!("{},{interp},{kind},{values}", number(w.t)));
+    }
+    parts.join(&WAYPOINT_SEP.to_string())
+}
+
+fn read_trajectory(field: &str) -> Result<TrajectorySpec, Bad> {
+    let mut parts = field.split(WAYPOINT_SEP);
+    let rate_hz = match parts.next().unwrap_or("") {
+        "" => DEFAULT_RATE_HZ,
+        t => parse_number(t, "trajectory")?,
+    };
+    let waypoints = parts
+        .enumerate()
+        .map(|(i, record)| {
+            let place = format!("trajectory.waypoints[{i}]");
+            let f: Vec<&str> = record.split(',').collect();
+            if f.len() < 3 {
+                return Err(Bad(format!("{place}: too few fields")));
+            }
+            let interp = match f[1] {
+                "" => Interp::JointQuintic,
+                "t" => Interp::JointTrapezoidal,
+                "c" => Interp::CartesianLine,
+                other => return Err(Bad(format!("{place}: unknown interpolation {other:?}"))),
+            };
+            let values = f[3..]
+                .iter()
+                .map(|t| parse_number(t, &place))
+                .collect::<Result<Vec<f64>, Bad>>()?;
+            let expect = |n: usize| {
+                if values.len() == n {
+                    Ok(())
+                } else {
+                    Err(Bad(format!(
+                        "{place}: expected {n} numbers, found {}",
+                        values.len()
+                    )))
+                }
+            };
+            let goal = match f[2] {
+                "q" => Goal::Joints { q: values.clone() },
+                "p" => {
+                    expect(6)?;
+                    Goal::Pose {
+                        xyz: [values[0], values[1], values[2]],
+                        rpy: [values[3], values[4], values[5]],
+                    }
+                }
+                "T" => {
+                    expect(12)?;
+                    let mut t = [[0.0, 0.0, 0.0, 1.0]; 4];
+                    for r in 0..3 {
+                        t[r].copy_from_slice(&values[4 * r..4 * r + 4]);
+                    }
+                    Goal::Matrix { t }
+                }
+                other => return Err(Bad(format!("{place}: unknown way-point kind {other:?}"))),
+            };
+            Ok(Waypoint {
+                t: parse_number(f[0], &place)?,
+                goal,
+                interp,
+            })
+        })
+        .collect::<Result<Vec<_>, _>>()?;
+    Ok(TrajectorySpec { rate_hz, waypoints })
 }
 
 fn bits_equal(a: &[f64], b: &[f64]) -> bool {
@@ -391,12 +496,17 @@ fn read_link(i: usize, record: &str) -> Result<Link, Bad> {
     Ok(l)
 }
 
-fn read_payload(payload: &str) -> Result<Shared, Bad> {
+fn read_payload(payload: &str, with_trajectory: bool) -> Result<Shared, Bad> {
     let fields: Vec<&str> = payload.split(';').collect();
-    if fields.len() <= part::LINKS {
+    let first_link = if with_trajectory {
+        part::TRAJECTORY + 1
+    } else {
+        part::LINKS
+    };
+    if fields.len() <= first_link {
         return Err(Bad("the link holds no arm (too few fields)".into()));
     }
-    if fields.len() - part::LINKS > validate::MAX_LINKS {
+    if fields.len() - first_link > validate::MAX_LINKS {
         return Err(Bad(format!(
             "the link holds more than {} links",
             validate::MAX_LINKS
@@ -428,7 +538,12 @@ fn read_payload(payload: &str) -> Result<Shared, Bad> {
             })
         }
     };
-    let links = fields[part::LINKS..]
+    let trajectory = if with_trajectory {
+        Some(read_trajectory(fields[part::TRAJECTORY])?)
+    } else {
+        None
+    };
+    let links = fields[first_link..]
         .iter()
         .enumerate()
         .map(|(i, r)| read_link(i, r))
@@ -445,6 +560,7 @@ fn read_payload(payload: &str) -> Result<Shared, Bad> {
         tool,
         links,
         view,
+        trajectory,
     };
     Ok(Shared { robot, q })
 }
@@ -468,16 +584,25 @@ pub fn decode(fragment: &str) -> Result<Shared, ValidationError> {
             fragment.len()
         )));
     }
-    let Some(body) = fragment.strip_prefix(TAG) else {
-        let tag = fragment.split('.').next().unwrap_or("");
-        return Err(bad(
-            if fragment.contains('.') && !tag.is_empty() && tag.chars().all(|c| c.is_ascii_digit())
-            {
-                format!("this link was made by a newer LinkLab (encoding {tag}); this one reads encoding 1")
-            } else {
-                "this is not a LinkLab design link (it has no format tag)".into()
-            },
-        ));
+    let (body, with_trajectory) = match (
+        fragment.strip_prefix(TAG),
+        fragment.strip_prefix(TAG_TRAJECTORY),
+    ) {
+        (Some(body), _) => (body, false),
+        (None, Some(body)) => (body, true),
+        (None, None) => {
+            let tag = fragment.split('.').next().unwrap_or("");
+            return Err(bad(
+                if fragment.contains('.')
+                    && !tag.is_empty()
+                    && tag.chars().all(|c| c.is_ascii_digit())
+                {
+                    format!("this link was made by a newer LinkLab (encoding {tag}); this one reads encodings 1 and 2")
+                } else {
+                    "this is not a LinkLab design link (it has no format tag)".into()
+                },
+            ));
+        }
     };
     let packed = URL_SAFE_NO_PAD.decode(body).map_err(|e| {
         bad(format!(
@@ -490,8 +615,8 @@ pub fn decode(fragment: &str) -> Result<Shared, ValidationError> {
         })?;
     let payload = std::str::from_utf8(&bytes)
         .map_err(|_| bad("the link is damaged (its contents are not text)".into()))?;
-    let shared =
-        read_payload(payload).map_err(|Bad(m)| bad(format!("the link is damaged: {m}")))?;
+    let shared = read_payload(payload, with_trajectory)
+        .map_err(|Bad(m)| bad(format!("the link is damaged: {m}")))?;
     validate::check(&shared.robot)?;
     if let Some(q) = &shared.q {
         if let Some(i) = q.iter().position(|v| !v.is_finite()) {

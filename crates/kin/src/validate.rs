@@ -3,7 +3,7 @@
 use std::fmt;
 
 use crate::pose::{has_affine_last_row, has_rotation_block, matrix3_from_rows};
-use crate::robot::{Link, LinkField, Robot};
+use crate::robot::{Goal, Link, LinkField, Robot, TrajectorySpec};
 
 /// The most links a design may have; far past any real arm, small enough to stay responsive.
 pub const MAX_LINKS: usize = 10_000;
@@ -13,6 +13,8 @@ pub const MAX_LENGTH_M: f64 = 1.0e3;
 pub const MAX_ANGLE_RAD: f64 = 1.0e3;
 /// Largest mass (kg) accepted per link.
 pub const MAX_MASS_KG: f64 = 1.0e6;
+/// Latest way-point time accepted (s): a bit over a day.
+pub const MAX_TIME_S: f64 = 1.0e5;
 
 /// One problem found in a design: where (`links[3].alpha`) and what.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -127,6 +129,9 @@ pub fn check(robot: &Robot) -> Result<(), ValidationError> {
             check_link(&mut issues, i, link);
         }
     }
+    if let Some(spec) = &robot.trajectory {
+        check_trajectory(&mut issues, robot, spec);
+    }
     if let Some(view) = &robot.view {
         check_color(&mut issues, "view.background", &view.background);
         check_color(&mut issues, "view.grid", &view.grid);
@@ -209,6 +214,105 @@ fn check_link(issues: &mut Issues, i: usize, l: &Link) {
     if let Some(r) = l.radius {
         if issues.number(|| p(LinkField::Radius), r, 10.0, "m") && r <= 0.0 {
             issues.push(p(LinkField::Radius), format!("must be positive (got {r})"));
+        }
+    }
+}
+
+/// The most way-points a trajectory may have.
+pub const MAX_WAYPOINTS: usize = 10_000;
+/// Sample rates accepted (samples per second).
+pub const RATE_HZ_RANGE: (f64, f64) = (1.0, 10_000.0);
+/// The most samples a trajectory may plan to (duration × rate).
+pub const MAX_SAMPLES: f64 = 1.0e6;
+
+fn check_trajectory(issues: &mut Issues, robot: &Robot, spec: &TrajectorySpec) {
+    let (lo, hi) = RATE_HZ_RANGE;
+    if !spec.rate_hz.is_finite() || spec.rate_hz < lo || spec.rate_hz > hi {
+        issues.push(
+            "trajectory.rate_hz",
+            format!(
+                "{} is not a sample rate from {lo} to {hi} per second",
+                spec.rate_hz
+            ),
+        );
+    }
+    if spec.waypoints.len() > MAX_WAYPOINTS {
+        issues.push(
+            "trajectory.waypoints",
+            format!(
+                "{} way-points is more than the {MAX_WAYPOINTS} supported",
+                spec.waypoints.len()
+            ),
+        );
+        return;
+    }
+    let n = robot.links.len();
+    let mut t_prev: Option<f64> = None;
+    for (i, w) in spec.waypoints.iter().enumerate() {
+        let p = |field: &str| format!("trajectory.waypoints[{i}].{field}");
+        if issues.number(|| p("t"), w.t, MAX_TIME_S, "s") {
+            if w.t < 0.0 {
+                issues.push(p("t"), format!("must not be negative (got {})", w.t));
+            }
+            if let Some(tp) = t_prev.filter(|&tp| !(w.t > tp)) {
+                issues.push(
+                    p("t"),
+                    format!("{} s is not later than the way-point before ({tp} s)", w.t),
+                );
+            }
+            t_prev = Some(w.t);
+        }
+        match &w.goal {
+            Goal::Joints { q } => {
+                if q.len() != n {
+                    issues.push(
+                        p("q"),
+                        format!("has {} joint values; the arm has {n} joints", q.len()),
+                    );
+                } else {
+                    for (k, (v, l)) in q.iter().zip(&robot.links).enumerate() {
+                        let (max, unit) = if l.is_revolute() {
+                            (MAX_ANGLE_RAD, "rad")
+                        } else {
+                            (MAX_LENGTH_M, "m")
+                        };
+                        issues.number(
+                            || format!("trajectory.waypoints[{i}].q[{k}]"),
+                            *v,
+                            max,
+                            unit,
+                        );
+                    }
+                }
+            }
+            Goal::Pose { xyz, rpy } => {
+                for (k, v) in xyz.iter().enumerate() {
+                    issues.number(
+                        || format!("trajectory.waypoints[{i}].xyz[{k}]"),
+                        *v,
+                        MAX_LENGTH_M,
+                        "m",
+                    );
+                }
+                for (k, v) in rpy.iter().enumerate() {
+                    issues.number(
+                        || format!("trajectory.waypoints[{i}].rpy[{k}]"),
+                        *v,
+                        MAX_ANGLE_RAD,
+                        "rad",
+                    );
+                }
+            }
+            Goal::Matrix { t } => check_transform(issues, &p("T"), t),
+        }
+    }
+    if let (Some(first), Some(last)) = (spec.waypoints.first(), spec.waypoints.last()) {
+        let samples = (last.t - first.t) * spec.rate_hz;
+        if samples > MAX_SAMPLES {
+            issues.push(
+                "trajectory",
+                format!("{samples:.0} samples is more than the {MAX_SAMPLES:.0} supported: shorten it or lower rate_hz"),
+            );
         }
     }
 }

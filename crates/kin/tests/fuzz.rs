@@ -3,9 +3,20 @@
 //! The default run does 20,000 cases per parser; `LINKLAB_FUZZ_CASES=1000000 cargo test
 //! --release -p linklab-kin --test fuzz` is the long run (figures in the issue note).
 
+mod common;
+
 use linklab_kin::codec::{parse_robot, robot_to_json};
 use linklab_kin::rng::SplitMix64;
+use linklab_kin::robot::Robot;
+use linklab_kin::trajectory::plan::plan;
 use linklab_kin::{presets, share, Model};
+
+/// Every preset, and the Puma 560 with a trajectory (joint values, poses, a matrix).
+fn seed_designs() -> Vec<Robot> {
+    let mut robots: Vec<Robot> = presets::PRESETS.iter().map(|p| p.robot()).collect();
+    robots.push(common::puma_with_trajectory());
+    robots
+}
 
 fn cases() -> usize {
     std::env::var("LINKLAB_FUZZ_CASES")
@@ -55,9 +66,9 @@ fn mutate(rng: &mut SplitMix64, bytes: &mut Vec<u8>) {
 
 #[test]
 fn design_file_parser_never_panics() {
-    let seeds: Vec<Vec<u8>> = presets::PRESETS
+    let seeds: Vec<Vec<u8>> = seed_designs()
         .iter()
-        .map(|p| robot_to_json(&p.robot()).into_bytes())
+        .map(|r| robot_to_json(r).into_bytes())
         .collect();
     let mut rng = SplitMix64::new(1);
     let mut accepted = 0usize;
@@ -76,6 +87,24 @@ fn design_file_parser_never_panics() {
                 .vector
                 .iter()
                 .all(|v| v.is_finite()));
+            // And a parsed trajectory plans (a short one now and then: IK is the slow part).
+            if let Some(spec) = model.robot().trajectory.as_ref() {
+                let span = spec.waypoints.last().map_or(0.0, |w| w.t)
+                    - spec.waypoints.first().map_or(0.0, |w| w.t);
+                if accepted.is_multiple_of(16)
+                    && span * spec.rate_hz <= 500.0
+                    && spec.waypoints.len() <= 8
+                {
+                    let p = plan(&model, spec, &q);
+                    assert!(p
+                        .samples
+                        .q
+                        .iter()
+                        .flatten()
+                        .chain(p.tau.iter().flatten())
+                        .all(|v| v.is_finite()));
+                }
+            }
             accepted += 1;
         }
     }
@@ -87,9 +116,9 @@ fn design_file_parser_never_panics() {
 
 #[test]
 fn share_decoder_never_panics() {
-    let seeds: Vec<String> = presets::PRESETS
+    let seeds: Vec<String> = seed_designs()
         .iter()
-        .map(|p| share::encode(&p.robot(), None))
+        .map(|r| share::encode(r, None))
         .collect();
     let mut rng = SplitMix64::new(2);
     for k in 0..cases() {

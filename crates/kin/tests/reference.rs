@@ -14,8 +14,6 @@ use nalgebra::{DMatrix, Vector3};
 #[cfg(target_family = "wasm")]
 wasm_bindgen_test::wasm_bindgen_test_configure!(run_in_browser);
 
-const TOL: f64 = 1e-9;
-
 macro_rules! reference_test {
     ($name:ident, $body:block) => {
         #[cfg_attr(not(target_family = "wasm"), test)]
@@ -180,12 +178,3 @@ reference_test!(ctraj_straight_line_poses, {
         }
     }
 });
-
-fn to4(v: &serde_json::Value) -> [[f64; 4]; 4] {
-    let m = mat_of(v);
-    let mut out = [[0.0; 4]; 4];
-    for r in 0..4 {
-        out[r].copy_from_slice(&m[r]);
-    }
-    out
-}

@@ -6,6 +6,7 @@
 use linklab_kin::dynamics::{inertia_matrix, rne, RneTerms};
 use linklab_kin::ik::{IkOptions, IkSolver, IkTarget, LevenbergMarquardt};
 use linklab_kin::rng::SplitMix64;
+use linklab_kin::trajectory::plan::{benchmark_line, plan};
 use linklab_kin::{fk, jacobian, presets, Data, Model, Pose};
 use nalgebra::DMatrix;
 use wasm_bindgen::prelude::*;
@@ -99,13 +100,29 @@ fn wasm_hot_path_medians() {
                 )
                 .pos_err_m
         });
+        // The planning benchmark: a 1000-sample Cartesian line with torques (as `linklab bench`).
+        let start = pool
+            .iter()
+            .take(16)
+            .find(|q| {
+                plan(&model, &benchmark_line(&model, q, 1000), q)
+                    .segments
+                    .iter()
+                    .all(|s| s.computed)
+            })
+            .expect("a pool configuration follows the benchmark line");
+        let line_spec = benchmark_line(&model, start, 1000);
+        let plan_ns = median_ns(1, |_| {
+            sink += plan(&model, &line_spec, start).tau.len() as f64
+        });
         let line = format!(
-            "wasm bench {key}: fk {fk_ns:.0} ns, fk+jacobian {fkj_ns:.0} ns, rne {rne_ns:.0} ns, inertia {crba_ns:.0} ns, ik {:.1} µs (medians)",
-            ik_ns / 1000.0
+            "wasm bench {key}: fk {fk_ns:.0} ns, fk+jacobian {fkj_ns:.0} ns, rne {rne_ns:.0} ns, inertia {crba_ns:.0} ns, ik {:.1} µs, plan 1000-sample Cartesian line {:.2} ms (medians)",
+            ik_ns / 1000.0,
+            plan_ns / 1e6
         );
         log(&line);
         assert!(sink.is_finite());
-        for v in [fk_ns, fkj_ns, rne_ns, crba_ns, ik_ns] {
+        for v in [fk_ns, fkj_ns, rne_ns, crba_ns, ik_ns, plan_ns] {
             assert!(v.is_finite() && v > 0.0, "{line}");
         }
     }

@@ -4,15 +4,6 @@
 use linklab_kin::ik::{self, IkOptions, IkResult, IkStatus, IkTarget};
 use linklab_kin::trajectory::{self, JointTrajectory};
 use linklab_kin::{fk, Model, Pose};
-use nalgebra::{Rotation3, Translation3};
-
-/// A target pose from position (m) and roll-pitch-yaw (rad, `R = Rz(yaw) Ry(pitch) Rx(roll)`).
-pub fn target_pose(p_m: [f64; 3], rpy_rad: [f64; 3]) -> Pose {
-    Pose::from_parts(
-        Translation3::new(p_m[0], p_m[1], p_m[2]),
-        Rotation3::from_euler_angles(rpy_rad[0], rpy_rad[1], rpy_rad[2]),
-    )
-}
 
 /// Plain words for an IK outcome.
 pub fn describe(r: &IkResult, length_unit: &str, length_factor: f64) -> String {
@@ -79,6 +70,7 @@ pub fn joint_move(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use linklab_kin::pose::pose_from_xyz_rpy;
 
     #[test]
     fn durations_are_positive_finite_seconds_up_to_the_limit() {
@@ -122,7 +114,7 @@ mod tests {
         let model = Model::new(presets::robot("puma560").unwrap()).unwrap();
         let r = solve(
             &model,
-            target_pose([5.0, 0.0, 0.0], [0.0; 3]),
+            pose_from_xyz_rpy([5.0, 0.0, 0.0], [0.0; 3]),
             false,
             &model.robot().q_home(),
         );
@@ -132,7 +124,7 @@ mod tests {
 
     #[test]
     fn rpy_matches_the_readout_convention() {
-        let t = target_pose([0.1, 0.2, 0.3], [0.1, -0.2, 0.3]);
+        let t = pose_from_xyz_rpy([0.1, 0.2, 0.3], [0.1, -0.2, 0.3]);
         let (r, p, y) = t.rotation.euler_angles();
         assert!((r - 0.1).abs() < 1e-12 && (p + 0.2).abs() < 1e-12 && (y - 0.3).abs() < 1e-12);
     }

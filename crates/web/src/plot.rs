@@ -20,7 +20,8 @@ impl PlotScale {
             .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &v| {
                 (a.min(v), b.max(v))
             });
-        let (lo, hi) = if !(hi - lo >= 1e-12) {
+        // NaN-aware on purpose: an empty series leaves lo = ∞, hi = −∞.
+        let (lo, hi) = if (hi - lo).is_nan() || hi - lo < 1e-12 {
             let mid = if lo.is_finite() { 0.5 * (lo + hi) } else { 0.0 };
             (mid - 1.0, mid + 1.0)
         } else {

@@ -107,7 +107,7 @@ pub fn cartesian_path(
 
 /// The central finite difference `(x[k+1] − x[k−1]) / (t[k+1] − t[k−1])` of sampled vectors `x`
 /// at times `t` (s), one-sided at the ends; 0 where the times coincide.
-fn central_difference(t: &[f64], x: &[Vec<f64>]) -> Vec<Vec<f64>> {
+pub(crate) fn central_difference(t: &[f64], x: &[Vec<f64>]) -> Vec<Vec<f64>> {
     let m = t.len();
     (0..m)
         .map(|k| {

@@ -2,9 +2,22 @@
 //! LinkLab models, and tolerance checks that say what differed.
 #![allow(dead_code)]
 
-use linklab_kin::robot::{JointType, Link, Robot};
+use linklab_kin::robot::{Goal, Interp, JointType, Link, Robot, TrajectorySpec, Waypoint};
 use linklab_kin::{Convention, Model};
 use serde_json::Value;
+
+/// Agreement required with the reference data, relative to each value's scale.
+pub const TOL: f64 = 1e-9;
+
+/// A row-major 4×4 matrix from a JSON array of rows.
+pub fn to4(v: &Value) -> [[f64; 4]; 4] {
+    let m = mat_of(v);
+    let mut out = [[0.0; 4]; 4];
+    for r in 0..4 {
+        out[r].copy_from_slice(&m[r]);
+    }
+    out
+}
 
 pub const RTB_CASES: &str = include_str!("../../../../tests/fixtures/rtb-cases.json");
 
@@ -132,4 +145,48 @@ pub fn pose_rows(t: &linklab_kin::Pose) -> Vec<f64> {
         .flatten()
         .copied()
         .collect()
+}
+
+/// The Puma 560 with a 4-way-point trajectory of the kind a user types.
+pub fn puma_with_trajectory() -> Robot {
+    let mut robot = linklab_kin::presets::robot("puma560").unwrap();
+    robot.trajectory = Some(TrajectorySpec {
+        rate_hz: 100.0,
+        waypoints: vec![
+            Waypoint {
+                t: 0.0,
+                goal: Goal::Joints { q: robot.q_home() },
+                interp: Interp::JointQuintic,
+            },
+            Waypoint {
+                t: 1.0,
+                goal: Goal::Pose {
+                    xyz: [0.45, 0.15, 0.3],
+                    rpy: [0.0, 90f64.to_radians(), 0.0],
+                },
+                interp: Interp::JointQuintic,
+            },
+            Waypoint {
+                t: 2.5,
+                goal: Goal::Pose {
+                    xyz: [0.45, -0.15, 0.3],
+                    rpy: [0.0, 90f64.to_radians(), 0.0],
+                },
+                interp: Interp::CartesianLine,
+            },
+            Waypoint {
+                t: 4.0,
+                goal: Goal::Matrix {
+                    t: [
+                        [0.0, 0.0, 1.0, 0.4],
+                        [0.0, 1.0, 0.0, 0.0],
+                        [-1.0, 0.0, 0.0, 0.2],
+                        [0.0, 0.0, 0.0, 1.0],
+                    ],
+                },
+                interp: Interp::JointTrapezoidal,
+            },
+        ],
+    });
+    robot
 }

@@ -11,6 +11,7 @@ use crate::ctx::{Ctx, Overlay};
 use crate::plan;
 use crate::plot::PlotScale;
 use crate::units::{format_number, Quantity};
+use linklab_kin::pose::pose_from_xyz_rpy;
 
 /// Samples in a planned move.
 const MOVE_SAMPLES: usize = 121;
@@ -77,7 +78,7 @@ pub fn Motion() -> impl IntoView {
                 .parse(q, &fields[k].get_untracked())
                 .map_err(|e| format!("target {}: {e}", names[k]))?;
         }
-        Ok(plan::target_pose([v[0], v[1], v[2]], [v[3], v[4], v[5]]))
+        Ok(pose_from_xyz_rpy([v[0], v[1], v[2]], [v[3], v[4], v[5]]))
     };
 
     // Solve; on success optionally plan the move there. Returns the solution when reached.
