@@ -159,11 +159,24 @@ fn bench_json_has_every_operation() {
     assert!(out.status.success());
     let l = lines(&out);
     let ops: Vec<&str> = l.iter().map(|v| v["op"].as_str().unwrap()).collect();
-    assert_eq!(ops, ["fk", "fk_jacobian", "rne", "inertia", "ik"]);
+    assert_eq!(
+        ops,
+        [
+            "fk",
+            "fk_jacobian",
+            "rne",
+            "inertia",
+            "plan_cartesian",
+            "ik"
+        ]
+    );
     for v in &l {
         assert!(v["ns_median"].as_f64().unwrap() > 0.0 && v["ns_min"].as_f64().unwrap() > 0.0);
     }
-    let ik = &l[4];
+    // The planar arm cannot follow a line that turns the tool out of its plane: it says so.
+    assert_eq!(l[4]["samples"], 1000);
+    assert_eq!(l[4]["computed"], false);
+    let ik = &l[5];
     assert!(ik["success_rate"].as_f64().unwrap() >= 0.0 && ik["ns_mean"].as_f64().unwrap() > 0.0);
 }
 
