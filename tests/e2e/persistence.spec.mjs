@@ -98,7 +98,7 @@ describe('persistence: files, share links and storage', { timeout: 10 * WAIT_MS 
     const changed = await exportJson(page, 'changed.json');
     assert.notEqual(changed.text, exportedText, 'the arm was changed before importing');
 
-    await page.locator('input[type=file]').setInputFiles(exported.path);
+    await page.locator('input[type=file][accept^=".json"]').setInputFiles(exported.path);
     await page.waitForFunction(() => /Imported/.test(document.querySelector('[role=status]')?.textContent ?? ''), null, {
       timeout: 10_000,
     });
@@ -122,7 +122,7 @@ describe('persistence: files, share links and storage', { timeout: 10 * WAIT_MS 
     writeFileSync(path, JSON.stringify(json, null, 1));
     const before = await readTable(page);
     const beforeEe = await readEe(page);
-    await page.locator('input[type=file]').setInputFiles(path);
+    await page.locator('input[type=file][accept^=".json"]').setInputFiles(path);
     const msg = await waitForAlert(page);
     assert.match(msg, /invalid\.json/, `the message names the file: ${msg}`);
     assert.match(msg, /nothing changed/i, `the message says nothing changed: ${msg}`);
@@ -137,7 +137,7 @@ describe('persistence: files, share links and storage', { timeout: 10 * WAIT_MS 
     json.links[2].mass = -1;
     const path = join(dir, 'two-problems.json');
     writeFileSync(path, JSON.stringify(json, null, 1));
-    await page.locator('input[type=file]').setInputFiles(path);
+    await page.locator('input[type=file][accept^=".json"]').setInputFiles(path);
     await page.waitForFunction(() => /two-problems\.json/.test(document.querySelector('[role=alert]')?.textContent ?? ''), null, {
       timeout: 10_000,
     });

@@ -5,6 +5,7 @@ mod common;
 
 use common::puma_with_trajectory;
 use linklab_kin::codec::{parse_robot, robot_to_json, robot_to_value};
+use linklab_kin::trajectory::waypoints_csv;
 use linklab_kin::{presets, share};
 use serde_json::json;
 
@@ -84,4 +85,41 @@ fn a_damaged_trajectory_in_a_link_says_so() {
     // The same payload read as the first encoding: a link record is not a trajectory.
     let err = share::decode(&format!("{}{body}", share::TAG)).unwrap_err();
     assert_eq!(err.issues[0].path.split('.').next(), Some("link"), "{err}");
+}
+
+#[test]
+fn way_points_survive_csv_export_and_import_exactly() {
+    let robot = puma_with_trajectory();
+    let spec = robot.trajectory.clone().unwrap();
+    let csv = waypoints_csv::to_csv(&spec, &robot.links);
+    let header = csv.lines().next().unwrap();
+    assert!(
+        header.starts_with("t_s,x_m,y_m,z_m,roll_rad,pitch_rad,yaw_rad,q1_rad,"),
+        "{header}"
+    );
+    assert!(header.ends_with("T34_m,interp"), "{header}");
+    let back = waypoints_csv::from_csv(&csv, &robot.links, spec.rate_hz).unwrap();
+    assert_eq!(back, spec, "bit for bit");
+}
+
+#[test]
+fn a_bad_csv_names_every_bad_cell_and_returns_nothing() {
+    let robot = puma_with_trajectory();
+    let text = "t_s,x_m,y_m,z_m,roll_rad,pitch_rad,yaw_rad,interp,speed\n\
+                0,0.4,0,0.3,0,0,0,joint_quintic,\n\
+                abc,0.4,0,0.3,0,0,0,joint_quintic,\n\
+                2,0.4,x,0.3,0,0,0,spline,\n\
+                3,,,,,,,,\n";
+    let err = waypoints_csv::from_csv(text, &robot.links, 100.0).unwrap_err();
+    let places: Vec<&str> = err.issues.iter().map(|i| i.path.as_str()).collect();
+    for want in [
+        "row 1, column 9",
+        "row 3, column t_s",
+        "row 4, column y_m",
+        "row 4, column interp",
+        "row 5",
+    ] {
+        assert!(places.contains(&want), "no problem at {want}: {err}");
+    }
+    assert!(waypoints_csv::from_csv("", &robot.links, 100.0).is_err());
 }

@@ -8,6 +8,7 @@ use crate::browser::{self, LocalStorage};
 use crate::components::library::{install_drop_target, Library};
 use crate::components::motion::Motion;
 use crate::components::properties::LinkProperties;
+use crate::components::trajectory::Trajectory;
 use crate::components::{
     joints::JointSliders, link_table::LinkTable, matrices::Matrices, viewport::Viewport,
 };
@@ -171,6 +172,9 @@ pub fn App() -> impl IntoView {
                 <Matrices />
                 <Motion />
                 <Library />
+            </section>
+            <section class="panel trajectory-panel" aria-labelledby="trajectory-heading">
+                <Trajectory />
             </section>
         </main>
     }

@@ -83,6 +83,61 @@ pub fn download(file_name: &str, text: &str, mime: &str) -> Result<(), String> {
     Ok(())
 }
 
+/// Draws SVG markup onto a canvas at twice `width` × `height` (crisp on a projector) and
+/// downloads it as a PNG file. The drawing happens once the image has loaded.
+pub fn download_svg_as_png(
+    file_name: &str,
+    svg: &str,
+    width: u32,
+    height: u32,
+) -> Result<(), String> {
+    let fail = |what: &str| format!("could not export the image ({what})");
+    let document = web_sys::window()
+        .and_then(|w| w.document())
+        .ok_or_else(|| fail("no document"))?;
+    let img = web_sys::HtmlImageElement::new().map_err(|_| fail("image"))?;
+    let src = format!(
+        "data:image/svg+xml;charset=utf-8,{}",
+        String::from(js_sys::encode_uri_component(svg))
+    );
+    let (name, image) = (file_name.to_string(), img.clone());
+    let draw = wasm_bindgen::closure::Closure::once_into_js(move || {
+        let canvas: web_sys::HtmlCanvasElement = match document.create_element("canvas") {
+            Ok(c) => c.unchecked_into(),
+            Err(_) => return,
+        };
+        canvas.set_width(2 * width);
+        canvas.set_height(2 * height);
+        let Some(ctx) = canvas
+            .get_context("2d")
+            .ok()
+            .flatten()
+            .and_then(|c| c.dyn_into::<web_sys::CanvasRenderingContext2d>().ok())
+        else {
+            return;
+        };
+        let (w, h) = (2.0 * width as f64, 2.0 * height as f64);
+        if ctx
+            .draw_image_with_html_image_element_and_dw_and_dh(&image, 0.0, 0.0, w, h)
+            .is_err()
+        {
+            return;
+        }
+        let Ok(url) = canvas.to_data_url_with_type("image/png") else {
+            return;
+        };
+        if let Ok(a) = document.create_element("a") {
+            let a: web_sys::HtmlAnchorElement = a.unchecked_into();
+            a.set_href(&url);
+            a.set_download(&name);
+            a.click();
+        }
+    });
+    img.set_onload(Some(draw.unchecked_ref()));
+    img.set_src(&src);
+    Ok(())
+}
+
 /// The URL fragment without `#` (empty when none).
 pub fn fragment() -> String {
     web_sys::window()

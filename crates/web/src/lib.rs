@@ -5,6 +5,7 @@
 
 pub mod labels;
 pub mod plan;
+pub mod playback;
 pub mod plot;
 pub mod readout;
 pub mod startup;

@@ -60,6 +60,25 @@ impl PlotScale {
     }
 }
 
+/// Tick values for an axis over `lo..=hi`: a 1-2-5 step giving about `count` ticks, every tick
+/// inside the range.
+pub fn ticks(lo: f64, hi: f64, count: usize) -> Vec<f64> {
+    if !lo.is_finite() || !hi.is_finite() || hi <= lo || count == 0 {
+        return Vec::new();
+    }
+    let raw = (hi - lo) / count as f64;
+    let e = 10f64.powf(raw.log10().floor());
+    let step = e * match raw / e {
+        m if m < 1.5 => 1.0,
+        m if m < 3.5 => 2.0,
+        m if m < 7.5 => 5.0,
+        _ => 10.0,
+    };
+    let first = (lo / step).ceil() as i64;
+    let last = (hi / step).floor() as i64;
+    (first..=last).map(|k| k as f64 * step).collect()
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -88,5 +107,17 @@ mod tests {
         assert_eq!((s.lo, s.hi, s.t_max), (-1.0, 1.0, 1.0));
         let s = PlotScale::of(&[0.0, 1.0], &[vec![f64::NAN], vec![2.0]]);
         assert_eq!((s.lo, s.hi), (1.0, 3.0));
+    }
+
+    #[test]
+    fn ticks_are_round_steps_inside_the_range() {
+        assert_eq!(
+            ticks(0.0, 1.0, 5),
+            vec![0.0, 0.2, 0.4, 0.6000000000000001, 0.8, 1.0]
+        );
+        let t = ticks(-3.7, 12.2, 4);
+        assert_eq!(t, vec![0.0, 5.0, 10.0]);
+        assert!(ticks(1.0, 1.0, 5).is_empty());
+        assert!(ticks(0.0, f64::NAN, 5).is_empty());
     }
 }

@@ -8,6 +8,7 @@ pub mod joint;
 pub mod plan;
 pub mod profile;
 pub mod via;
+pub mod waypoints_csv;
 
 pub use cartesian::{cartesian_path, ctraj_poses, CartesianError};
 pub use joint::{jtraj, linspace, lspb, JointTrajectory};

@@ -1,4 +1,4 @@
-//! The Leptos components. They read the store through [`crate::app::Ctx`] and change it only
+//! The Leptos components. They read the store through [`crate::ctx::Ctx`] and change it only
 //! through `Store` actions; they hold no maths.
 
 pub mod joints;
@@ -7,4 +7,5 @@ pub mod link_table;
 pub mod matrices;
 pub mod motion;
 pub mod properties;
+pub mod trajectory;
 pub mod viewport;

@@ -9,9 +9,11 @@ mod errors;
 mod paste;
 mod props;
 mod store;
+mod trajectory;
 
 pub use actions::Field;
 pub use errors::names_field;
 pub use paste::parse_dh_table;
 pub use props::Prop;
 pub use store::{Store, HISTORY_LIMIT};
+pub use trajectory::{parse_matrix, xyz_rpy, WaypointCell, POSE_CELLS};

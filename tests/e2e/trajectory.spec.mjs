@@ -1,0 +1,211 @@
+// End-to-end: the trajectory panel on the Puma 560. Way-points typed into the "Way-points"
+// table compute with a status per point; playback moves the arm; the plots' last values and the
+// samples CSV equal `linklab plan` on the exported design file; an unreachable point and a wrist
+// singularity say so; the way-point CSV round-trips and a bad one changes nothing; a share link
+// reopens the way-points; the plots export as PNG and SVG files.
+
+import { describe, test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { execFileSync } from 'node:child_process';
+import { mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { dirname, join } from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { WAIT_MS, openBrowser, openApp, waitForAlert, story } from './helpers.mjs';
+
+const ROOT = join(dirname(fileURLToPath(import.meta.url)), '..', '..');
+const DEG = 180 / Math.PI;
+
+/** The way-points to type: x, y, z (m) and roll, pitch, yaw (°), Cartesian lines after the first. */
+const POSES = [
+  [0.45, 0.15, 0.3, 0, 90, 0],
+  [0.45, -0.15, 0.3, 0, 90, 0],
+  [0.35, -0.15, 0.45, 0, 90, 0],
+];
+const NAMES = ['x', 'y', 'z', 'roll', 'pitch', 'yaw'];
+
+/** The way-point table as data: per row, its time and every value cell (as shown). */
+async function readWaypoints(page) {
+  return page.evaluate(() => {
+    const table = document.querySelector('table[aria-label="Way-points"]');
+    return [...table.querySelectorAll('tbody tr')].map((tr) => ({
+      cells: Object.fromEntries([...tr.querySelectorAll('input')].map((i) => [i.getAttribute('aria-label'), i.value])),
+      interp: tr.querySelector('select[aria-label=Interpolation]').value,
+      status: tr.querySelector('td.status').textContent,
+      failed: tr.classList.contains('failed'),
+    }));
+  });
+}
+
+async function setCell(page, label, value) {
+  const cell = page.getByLabel(label, { exact: true });
+  await cell.fill(String(value));
+  await cell.press('Enter');
+  await page.waitForFunction(([l, v]) => {
+    const el = [...document.querySelectorAll('table[aria-label="Way-points"] input')].find((i) => i.getAttribute('aria-label') === l);
+    return el && Number(el.value) === v;
+  }, [label, Number(value)], { timeout: 5_000 });
+}
+
+async function statuses(page) {
+  return (await readWaypoints(page)).map((r) => r.status);
+}
+
+async function compute(page) {
+  await page.getByRole('button', { name: 'Compute', exact: true }).click();
+  await page.waitForFunction(() => [...document.querySelectorAll('table[aria-label="Way-points"] td.status')].every((td) => td.textContent !== 'not computed'), null, { timeout: 20_000 });
+}
+
+describe('the trajectory panel', { timeout: 10 * WAIT_MS }, () => {
+  let browser;
+  let context;
+  let page;
+  let errors;
+  let dir;
+
+  before(async () => {
+    dir = mkdtempSync(join(tmpdir(), 'linklab-traj-'));
+    ({ browser, context } = await openBrowser('webgpu'));
+    ({ page, errors } = await openApp(context));
+  });
+
+  after(async () => {
+    await browser?.close();
+    if (dir) rmSync(dir, { recursive: true, force: true });
+  });
+
+  async function download(button, file, within = page) {
+    const d = page.waitForEvent('download', { timeout: 10_000 });
+    await within.getByRole('button', { name: button, exact: true }).click();
+    const path = join(dir, file);
+    await (await d).saveAs(path);
+    return path;
+  }
+
+  const step = story('a 3-way-point Cartesian trajectory on the Puma 560');
+
+  step('three way-points typed into the table compute, every point converged', async () => {
+    for (let i = 0; i < POSES.length; i++) {
+      await page.getByRole('button', { name: 'Add way-point', exact: true }).click();
+      await page.getByLabel(`Way-point ${i + 1} x (m)`, { exact: true }).waitFor({ timeout: 5_000 });
+      for (let k = 0; k < 6; k++) {
+        const unit = k < 3 ? 'm' : '°';
+        await setCell(page, `Way-point ${i + 1} ${NAMES[k]} (${unit})`, POSES[i][k]);
+      }
+      if (i > 0) {
+        await page.locator('table[aria-label="Way-points"] tbody tr').nth(i).locator('select[aria-label=Interpolation]').selectOption('cartesian_line');
+      }
+    }
+    const rows = await readWaypoints(page);
+    assert.deepEqual(rows.map((r) => r.cells[`Way-point ${rows.indexOf(r) + 1} t (s)`]), ['0', '1', '2']);
+    assert.deepEqual(rows.map((r) => r.interp), ['joint_quintic', 'cartesian_line', 'cartesian_line']);
+    await compute(page);
+    assert.deepEqual(await statuses(page), ['converged', 'converged', 'converged']);
+  });
+
+  step('playback moves the arm and scrubbing sets the time', async () => {
+    const x0 = await page.getByTestId('ee-x').textContent();
+    await page.getByLabel('Speed', { exact: true }).selectOption('4');
+    await page.getByRole('button', { name: 'Play', exact: true }).click();
+    await page.waitForFunction(() => /^2 s$/.test(document.querySelector('[data-testid=playback-time]').textContent), null, { timeout: 10_000 });
+    assert.notEqual(await page.getByTestId('ee-x').textContent(), x0, 'the arm moved');
+    await page.getByLabel('Playback time', { exact: true }).evaluate((el) => {
+      el.value = '1';
+      el.dispatchEvent(new Event('input', { bubbles: true }));
+    });
+    await page.waitForFunction(() => /^1 s$/.test(document.querySelector('[data-testid=playback-time]').textContent), null, { timeout: 5_000 });
+    // At t = 1 s the tool is at way-point 2.
+    const x = Number(await page.getByTestId('ee-x').textContent());
+    assert.ok(Math.abs(x - POSES[1][0]) < 1e-4, `tool x at t = 1 s is ${x}`);
+    // Clicking a plot scrubs too.
+    const plot = page.getByRole('figure', { name: 'Joint position' }).locator('svg');
+    const box = await plot.boundingBox();
+    await page.mouse.click(box.x + box.width * 0.98, box.y + box.height / 2);
+    const t = Number((await page.getByTestId('playback-time').textContent()).replace(' s', ''));
+    assert.ok(t > 1.8, `a click near the right end of the plot scrubs to ${t} s`);
+    assert.match(await page.getByTestId('plot-hover').textContent(), /^Joint position at t = /);
+  });
+
+  step('the samples equal linklab plan on the exported design file to 1e-9', async () => {
+    const design = await download('Export JSON', 'design.json');
+    const samples = readFileSync(await download('Export samples CSV', 'samples.csv'), 'utf8').trim().split('\n');
+    const planned = execFileSync('cargo', ['run', '--quiet', '-p', 'linklab-cli', '--', 'plan', '--robot', design, '--csv'], { cwd: ROOT, encoding: 'utf8', maxBuffer: 64 << 20 }).trim().split('\n');
+    assert.equal(samples[0], planned[0], 'the same columns');
+    assert.equal(samples.length, planned.length, 'the same samples');
+    for (const k of [1, Math.floor(samples.length / 2), samples.length - 1]) {
+      const a = samples[k].split(',').map(Number);
+      const b = planned[k].split(',').map(Number);
+      a.forEach((v, i) => assert.ok(Math.abs(v - b[i]) <= 1e-9 * Math.max(1, Math.abs(b[i])), `row ${k}, column ${samples[0].split(',')[i]}: ${v} vs ${b[i]}`));
+    }
+  });
+
+  step('the plots export as PNG and SVG files', async () => {
+    const figure = page.getByRole('figure', { name: 'Joint torque' });
+    const svg = readFileSync(await download('Export SVG', 'torque.svg', figure), 'utf8');
+    assert.match(svg, /^<svg[^>]*xmlns="http:\/\/www.w3.org\/2000\/svg"/);
+    assert.equal((svg.match(/<polyline /g) || []).length, 6, 'one line per joint');
+    const png = readFileSync(await download('Export PNG', 'torque.png', figure));
+    assert.deepEqual([...png.subarray(0, 8)], [0x89, 0x50, 0x4e, 0x47, 0x0d, 0x0a, 0x1a, 0x0a], 'a PNG signature');
+    assert.ok(png.length > 2000, `a PNG of ${png.length} bytes`);
+  });
+
+  step('the way-point CSV round-trips exactly; a bad CSV changes nothing and names the cells', async () => {
+    const before = await readWaypoints(page);
+    const path = await download('Export CSV', 'waypoints.csv');
+    const text = readFileSync(path, 'utf8');
+    assert.match(text.split('\n')[0], /^t_s,x_m,y_m,z_m,roll_rad,pitch_rad,yaw_rad,q1_rad/);
+    await page.locator('input[type=file][accept^=".csv"]').setInputFiles(path);
+    await page.waitForFunction(() => /Imported the way-points/.test(document.querySelector('[role=status]')?.textContent ?? ''), null, { timeout: 5_000 });
+    assert.deepEqual((await readWaypoints(page)).map((r) => r.cells), before.map((r) => r.cells));
+    const bad = join(dir, 'bad.csv');
+    writeFileSync(bad, 't_s,x_m,y_m,z_m,roll_rad,pitch_rad,yaw_rad,interp\n0,0.4,0,0.3,0,0,0,joint_quintic\nsoon,0.4,0,0.3,0,0,0,spline\n');
+    await page.locator('input[type=file][accept^=".csv"]').setInputFiles(bad);
+    const msg = await waitForAlert(page);
+    assert.match(msg, /bad\.csv was not imported/);
+    assert.match(msg, /row 3, column t_s/);
+    assert.match(msg, /row 3, column interp/);
+    assert.deepEqual((await readWaypoints(page)).map((r) => r.cells), before.map((r) => r.cells), 'nothing changed');
+  });
+
+  step('the share link reopens the design with the same way-points', async () => {
+    const before = await readWaypoints(page);
+    await page.getByRole('button', { name: 'Copy link', exact: true }).click();
+    const field = page.locator('input[aria-label="Share link"]');
+    await field.waitFor({ state: 'visible', timeout: 10_000 });
+    const url = await field.inputValue();
+    const other = await context.newPage();
+    await other.goto(url, { waitUntil: 'load', timeout: WAIT_MS });
+    await other.getByRole('table', { name: 'Way-points' }).locator('tbody tr').nth(2).waitFor({ timeout: WAIT_MS });
+    assert.deepEqual((await readWaypoints(other)).map((r) => [r.cells, r.interp]), before.map((r) => [r.cells, r.interp]));
+    await other.close();
+  });
+
+  step('an unreachable way-point is flagged and the others still compute', async () => {
+    await setCell(page, 'Way-point 2 x (m)', 3);
+    await compute(page);
+    const rows = await readWaypoints(page);
+    assert.match(rows[1].status, /^unreachable \(position error [0-9.]+ m/);
+    assert.ok(rows[1].failed, 'the failed point is highlighted');
+    assert.equal(rows[0].status, 'converged');
+    assert.equal(rows[2].status, 'converged');
+    assert.match(await page.getByTestId('segment-problems').textContent(), /way-point 2 is unreachable/);
+    await setCell(page, 'Way-point 2 x (m)', POSES[1][0]);
+  });
+
+  step('a way-point at a wrist singularity says "near a singularity"', async () => {
+    // Joint values with q5 = 0 line up the Puma's wrist axes.
+    await page.locator('table[aria-label="Way-points"] tbody tr').nth(2).locator('select[aria-label="Way-point 3 target"]').selectOption('joints');
+    for (const [j, v] of [[1, 20], [2, 30], [3, -40], [4, 10], [5, 0], [6, 15]]) {
+      const cell = page.getByLabel(`Way-point 3 q${j} (°)`, { exact: true });
+      await cell.fill(String(v));
+      await cell.press('Enter');
+    }
+    await page.locator('table[aria-label="Way-points"] tbody tr').nth(2).locator('select[aria-label=Interpolation]').selectOption('joint_quintic');
+    await compute(page);
+    assert.equal((await statuses(page))[2], 'near a singularity');
+  });
+
+  test('raised no page error', () => {
+    assert.deepEqual(errors.pageErrors, []);
+  });
+});
