@@ -27,18 +27,22 @@ describe('IK, moves and link properties', { timeout: 4 * WAIT_MS }, () => {
 
   const step = story('IK then a move to the target');
 
-  step('a reachable target is reached and the readout agrees', async () => {
+  step('a reachable target is solved and previewed as the ghost arm; the arm stays; it can become a way-point', async () => {
     await button('Use current pose').click();
     const z0 = Number(await target('z').inputValue());
+    const before = await readEe(page);
     await target('x').fill('0.3');
     await target('y').fill('0.2');
     await target('z').fill(String(z0 - 0.3));
     await button('Solve IK').click();
     const status = page.getByTestId('ik-status');
     await page.waitForFunction(() => document.querySelector('[data-testid=ik-status]')?.textContent.length > 0);
-    assert.match(await status.textContent(), /^Reached the target/);
-    const [x, y, z] = await readEe(page);
-    assert.ok(Math.abs(x - 0.3) < 1e-4 && Math.abs(y - 0.2) < 1e-4 && Math.abs(z - (z0 - 0.3)) < 1e-4, `tool at ${x}, ${y}, ${z}`);
+    assert.match(await status.textContent(), /^Reached the target.*Shown as the ghost arm/);
+    assert.deepEqual(await readEe(page), before, 'solving does not move the arm');
+    await button('Add to way-points').click();
+    const x = page.getByLabel('Way-point 1 x (m)', { exact: true });
+    await x.waitFor({ timeout: 5_000 });
+    assert.ok(Math.abs(Number(await x.inputValue()) - 0.3) < 1e-9, 'the target is the new way-point');
   });
 
   step('an unreachable target says so and leaves the joints alone', async () => {

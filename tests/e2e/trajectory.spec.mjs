@@ -11,7 +11,7 @@ import { mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { WAIT_MS, openBrowser, openApp, waitForAlert, story } from './helpers.mjs';
+import { WAIT_MS, openBrowser, openApp, waitForAlert, story, metric } from './helpers.mjs';
 
 const ROOT = join(dirname(fileURLToPath(import.meta.url)), '..', '..');
 const DEG = 180 / Math.PI;
@@ -118,7 +118,7 @@ describe('the trajectory panel', { timeout: 10 * WAIT_MS }, () => {
     const x = Number(await page.getByTestId('ee-x').textContent());
     assert.ok(Math.abs(x - POSES[1][0]) < 1e-4, `tool x at t = 1 s is ${x}`);
     // Clicking a plot scrubs too.
-    const plot = page.getByRole('figure', { name: 'Joint position' }).locator('svg');
+    const plot = page.getByRole('figure', { name: 'Joint position' }).locator('svg[role=img]');
     const box = await plot.boundingBox();
     await page.mouse.click(box.x + box.width * 0.98, box.y + box.height / 2);
     const t = Number((await page.getByTestId('playback-time').textContent()).replace(' s', ''));
@@ -178,6 +178,31 @@ describe('the trajectory panel', { timeout: 10 * WAIT_MS }, () => {
     await other.getByRole('table', { name: 'Way-points' }).locator('tbody tr').nth(2).waitFor({ timeout: WAIT_MS });
     assert.deepEqual((await readWaypoints(other)).map((r) => [r.cells, r.interp]), before.map((r) => [r.cells, r.interp]));
     await other.close();
+  });
+
+  step('Compute of a 1000- and a 10,000-sample Cartesian trajectory (figures: main-thread task time)', async (t) => {
+    const rate = page.getByLabel('Samples per second', { exact: true });
+    for (const [hz, samples] of [[500, 1001], [5000, 10001]]) {
+      await rate.fill(String(hz));
+      await rate.press('Enter');
+      await page.waitForFunction((v) => document.querySelector('input[type=number]')?.value === String(v), hz, { timeout: 5_000 });
+      const runs = [];
+      for (let k = 0; k < 3; k++) {
+        runs.push(await page.evaluate(() => {
+          const button = [...document.querySelectorAll('button')].find((b) => b.textContent === 'Compute');
+          const t0 = performance.now();
+          button.click();
+          return performance.now() - t0;
+        }));
+      }
+      const lines = readFileSync(await download('Export samples CSV', `samples-${hz}.csv`), 'utf8').trim().split('\n');
+      assert.equal(lines.length - 1, samples, `${samples} samples at ${hz} per second`);
+      runs.sort((a, b) => a - b);
+      metric(`trajectory_compute_ms_${samples - 1}`, { samples, median: runs[1], runs: runs.map((r) => r.toFixed(1)).join(',') });
+      t.diagnostic(`Compute, ${samples} samples (2 Cartesian segments, Puma 560, with torques): median ${runs[1].toFixed(1)} ms of main-thread task`);
+    }
+    await rate.fill('100');
+    await rate.press('Enter');
   });
 
   step('an unreachable way-point is flagged and the others still compute', async () => {

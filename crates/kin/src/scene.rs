@@ -78,6 +78,9 @@ pub struct SceneOptions {
     pub waypoints: Vec<[f64; 3]>,
     /// IK target pose, drawn as a ghost frame.
     pub target: Option<Pose>,
+    /// Link frames (n+1, world) of a second configuration drawn as a faded ghost arm: an IK
+    /// solution previewed before the arm moves there.
+    pub ghost: Option<Vec<Pose>>,
 }
 
 /// Default link colours, cycled.
@@ -126,6 +129,32 @@ pub fn arm_reach(model: &Model) -> f64 {
     reach.max(0.1)
 }
 
+/// Colour of the ghost arm (sRGB): a pale blue that reads as "not there yet" on any background.
+pub const GHOST_COLOR: Rgba = [0.55, 0.7, 0.9, 1.0];
+
+/// Link `i`'s corner between its d and a segments (world, m) from its frames `prev` (i) and `next`
+/// (i + 1), and its joint axis: the origin and the frame whose z it is.
+fn link_corner<'p>(
+    convention: Convention,
+    a: f64,
+    prev: &'p Pose,
+    next: &'p Pose,
+) -> (Vector3<f64>, Vector3<f64>, &'p Pose) {
+    let (o_prev, o_next) = (prev.translation.vector, next.translation.vector);
+    match convention {
+        Convention::Standard => {
+            let z_prev: Vector3<f64> = prev.rotation.matrix().column(2).into_owned();
+            // o_i = o_{i-1} + d·z_{i-1} + a·x_i with x_i ⟂ z_{i-1}: d is the projection.
+            let d = (o_next - o_prev).dot(&z_prev);
+            (o_prev + z_prev * d, o_prev, prev)
+        }
+        Convention::Modified => {
+            let x_prev: Vector3<f64> = prev.rotation.matrix().column(0).into_owned();
+            (o_prev + x_prev * a, o_next, next)
+        }
+    }
+}
+
 /// The scene for link frames `t_world_frames` (n+1, from [`crate::fk::link_frames`]) and tool pose.
 pub fn build(
     model: &Model,
@@ -161,23 +190,9 @@ pub fn build(
             .as_deref()
             .and_then(parse_color)
             .unwrap_or_else(|| parse_color(PALETTE[i % PALETTE.len()]).unwrap_or([0.8; 4]));
-        let prev = &t_world_frames[i];
-        let next = &t_world_frames[i + 1];
-        let o_prev = prev.translation.vector;
-        let o_next = next.translation.vector;
-        // The corner between the d and a segments, and the joint axis (origin, direction).
-        let (corner, axis_origin, axis_pose) = match model.convention() {
-            Convention::Standard => {
-                let z_prev: Vector3<f64> = prev.rotation.matrix().column(2).into_owned();
-                // o_i = o_{i-1} + d·z_{i-1} + a·x_i with x_i ⟂ z_{i-1}: d is the projection.
-                let d = (o_next - o_prev).dot(&z_prev);
-                (o_prev + z_prev * d, o_prev, prev)
-            }
-            Convention::Modified => {
-                let x_prev: Vector3<f64> = prev.rotation.matrix().column(0).into_owned();
-                (o_prev + x_prev * link.a, o_next, next)
-            }
-        };
+        let (prev, next) = (&t_world_frames[i], &t_world_frames[i + 1]);
+        let (o_prev, o_next) = (prev.translation.vector, next.translation.vector);
+        let (corner, axis_origin, axis_pose) = link_corner(model.convention(), link.a, prev, next);
         let id = Some(i as u32);
         for (a, b) in [(o_prev, corner), (corner, o_next)] {
             if (b - a).norm() > 1e-9 {
@@ -243,6 +258,32 @@ pub fn build(
         highlighted: false,
         ghost: false,
     });
+    if let Some(ghost) = opts
+        .ghost
+        .as_ref()
+        .filter(|g| g.len() == t_world_frames.len())
+    {
+        let color = GHOST_COLOR;
+        for (i, link) in model.robot().links.iter().enumerate() {
+            let (prev, next) = (&ghost[i], &ghost[i + 1]);
+            let (corner, _, _) = link_corner(model.convention(), link.a, prev, next);
+            let radius = (link.radius.unwrap_or(default_radius) * 0.7) as f32;
+            for (a, b) in [
+                (prev.translation.vector, corner),
+                (corner, next.translation.vector),
+            ] {
+                if (b - a).norm() > 1e-9 {
+                    scene.cylinders.push(Cylinder {
+                        from: v32(&a),
+                        to: v32(&b),
+                        radius,
+                        color,
+                        link: None,
+                    });
+                }
+            }
+        }
+    }
     if let Some(target) = &opts.target {
         scene.triads.push(Triad {
             origin: v32(&target.translation.vector),
@@ -270,4 +311,53 @@ pub fn build(
     let pad = (default_radius * 3.0) as f32;
     scene.bounds = (lo.map(|v| v - pad), hi.map(|v| v + pad));
     scene
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::{fk, presets};
+
+    #[test]
+    fn a_ghost_arm_is_drawn_faded_beside_the_arm_and_only_when_asked() {
+        let model = Model::new(presets::robot("puma560").unwrap()).unwrap();
+        let q = model.robot().q_home();
+        let (frames, tool) = fk::all_frames(&model, &q);
+        let plain = build(&model, &frames, &tool, &SceneOptions::default());
+        assert!(plain.cylinders.iter().all(|c| c.color != GHOST_COLOR));
+        let (ghost, _) = fk::all_frames(&model, &[0.5, 0.3, -0.2, 0.0, 0.4, 0.0]);
+        let opts = SceneOptions {
+            ghost: Some(ghost.clone()),
+            ..SceneOptions::default()
+        };
+        let with = build(&model, &frames, &tool, &opts);
+        let ghosts: Vec<_> = with
+            .cylinders
+            .iter()
+            .filter(|c| c.color == GHOST_COLOR)
+            .collect();
+        assert!(
+            (3..=2 * model.dof()).contains(&ghosts.len()),
+            "{} ghost segments",
+            ghosts.len()
+        );
+        assert!(
+            ghosts.iter().all(|c| c.link.is_none()),
+            "a ghost cannot be picked"
+        );
+        // The ghost's last segment ends at the ghost's flange.
+        let end = ghost.last().unwrap().translation.vector;
+        assert!(ghosts
+            .iter()
+            .any(|c| (0..3).all(|k| (c.to[k] - end[k] as f32).abs() < 1e-6)));
+        // Frames of another arm are ignored.
+        let wrong = SceneOptions {
+            ghost: Some(ghost[..3].to_vec()),
+            ..SceneOptions::default()
+        };
+        assert_eq!(
+            build(&model, &frames, &tool, &wrong).cylinders.len(),
+            plain.cylinders.len()
+        );
+    }
 }

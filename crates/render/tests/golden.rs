@@ -265,6 +265,7 @@ fn snake_scene() -> Scene {
         path,
         waypoints,
         target: Some(target),
+        ghost: None,
     };
     scene_for(snake12(), Some(q), &opts)
 }

@@ -16,6 +16,8 @@ pub struct Overlay {
     pub path: Vec<[f64; 3]>,
     /// Way-points of the planned move (world, m).
     pub waypoints: Vec<[f64; 3]>,
+    /// Joint values previewed as the ghost arm (an IK solution the arm has not moved to).
+    pub ghost_q: Option<Vec<f64>>,
 }
 
 /// Everything the components share.

@@ -149,10 +149,23 @@ pub fn Motion() -> impl IntoView {
         }
     };
 
+    // Solving previews the solution as the ghost arm; "Move there" moves the arm.
     let solve_click = move |_| {
-        if let Some(q) = solve() {
-            ctx.store.update(|s| s.set_joints(&q));
+        let q = solve();
+        if q.is_some() {
+            status.update(|s| {
+                s.push_str(" Shown as the ghost arm: Move there to go, or Add to way-points.")
+            });
         }
+        ctx.overlay.update(|o| o.ghost_q = q);
+    };
+    let add_to_waypoints = move |_| match read_target() {
+        Ok(t) => {
+            let v = t.translation.vector;
+            let (r, p, y) = t.rotation.euler_angles();
+            ctx.act(|s| s.add_pose_waypoint([v.x, v.y, v.z], [r, p, y]));
+        }
+        Err(e) => ctx.fail(e),
     };
     let move_click = {
         let play = play.clone();
@@ -174,6 +187,7 @@ pub fn Motion() -> impl IntoView {
             ctx.overlay.update(|o| {
                 o.path = path;
                 o.waypoints = waypoints;
+                o.ghost_q = None;
             });
             planned.set(Some(Planned {
                 traj: traj.clone(),
@@ -229,6 +243,7 @@ pub fn Motion() -> impl IntoView {
             <label>"in " <input type="text" class="short" aria-label="Move duration (s)" prop:value=move || duration.get()
                 on:input=move |ev| duration.set(event_target_value(&ev)) /> " s"</label>
             <button on:click=move_click>"Move there"</button>
+            <button on:click=add_to_waypoints>"Add to way-points"</button>
             <button on:click=replay disabled=move || planned.with(Option::is_none)>"Replay"</button>
             <button on:click=move |_| stop()>"Stop"</button>
             <button on:click=clear>"Clear"</button>

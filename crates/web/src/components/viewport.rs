@@ -177,6 +177,12 @@ pub fn Viewport() -> impl IntoView {
                 path: o.path.clone(),
                 waypoints: o.waypoints.clone(),
                 target: o.target,
+                ghost: o.ghost_q.as_ref().and_then(|q| {
+                    ctx.store.with_untracked(|s| {
+                        (q.len() == s.model().dof())
+                            .then(|| linklab_kin::fk::all_frames(s.model(), q).0)
+                    })
+                }),
             });
             let revision = ctx.store.with(|s| s.revision());
             ctx.kin.with(|(_, frames, tool)| {

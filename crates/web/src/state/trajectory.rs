@@ -95,14 +95,20 @@ impl Store {
         let t_tool = fk::end_effector(self.model(), self.q());
         let v = t_tool.translation.vector;
         let (roll, pitch, yaw) = t_tool.rotation.euler_angles();
+        self.add_pose_waypoint([v.x, v.y, v.z], [roll, pitch, yaw])
+    }
+
+    /// Adds a pose (m; roll, pitch, yaw in rad) as a way-point one second after the last.
+    pub fn add_pose_waypoint(
+        &mut self,
+        xyz: [f64; 3],
+        rpy: [f64; 3],
+    ) -> Result<(), ValidationError> {
         self.edit_trajectory(|s| {
             let t = s.waypoints.last().map_or(0.0, |w| w.t + 1.0);
             s.waypoints.push(Waypoint {
                 t,
-                goal: Goal::Pose {
-                    xyz: [v.x, v.y, v.z],
-                    rpy: [roll, pitch, yaw],
-                },
+                goal: Goal::Pose { xyz, rpy },
                 interp: Interp::JointQuintic,
             });
         })
