@@ -5,7 +5,10 @@
 #     `optimize_for_size` algorithms;
 #   - `-C panic=immediate-abort`: a panic traps at once, without formatting a message, so the
 #     panic strings and most of core::fmt leave the wasm (about 60 KB gzip on the WebGL2 build;
-#     wasm tests and native builds keep their panic messages).
+#     wasm tests and native builds keep their panic messages);
+#   - `-Z fmt-debug=shallow`: derived `Debug` prints only the type's name (about 28 KB gzip on the
+#     WebGL2 build, mostly wgpu's and naga's). The app shows no derived `Debug` output to users:
+#     its messages quote strings with `{:?}`, whose `Debug` is written by hand and unchanged.
 # Both are unstable options; RUSTC_BOOTSTRAP=1 lets the stable toolchain (Rust 1.95, README)
 # take them, for these builds only. Together with the WebGL2 build's pre-translated shaders they
 # keep that build under the 800 KB budget (README.md, "Size").
@@ -15,7 +18,7 @@ set -euo pipefail
 export RUSTC_BOOTSTRAP=1
 export CARGO_UNSTABLE_BUILD_STD=std,panic_abort
 export CARGO_UNSTABLE_BUILD_STD_FEATURES=optimize_for_size
-export CARGO_TARGET_WASM32_UNKNOWN_UNKNOWN_RUSTFLAGS="-Zunstable-options -Cpanic=immediate-abort"
+export CARGO_TARGET_WASM32_UNKNOWN_UNKNOWN_RUSTFLAGS="-Zunstable-options -Cpanic=immediate-abort -Zfmt-debug=shallow"
 
 # Trunk runs cargo --offline (Trunk.toml): fetch first what the builds need, the workspace's
 # crates and the standard library's own (its workspace ships in rust-src with a Cargo.lock).
