@@ -180,7 +180,7 @@ describe('the trajectory panel', { timeout: 10 * WAIT_MS }, () => {
     await other.close();
   });
 
-  step('Compute of a 1000- and a 10,000-sample Cartesian trajectory (figures: main-thread task time)', async (t) => {
+  step('Compute of a 1000- and a 10,000-sample Cartesian trajectory (figures: time and longest main-thread task)', async (t) => {
     const rate = page.getByLabel('Samples per second', { exact: true });
     for (const [hz, samples] of [[500, 1001], [5000, 10001]]) {
       await rate.fill(String(hz));
@@ -188,18 +188,36 @@ describe('the trajectory panel', { timeout: 10 * WAIT_MS }, () => {
       await page.waitForFunction((v) => document.querySelector('input[type=number]')?.value === String(v), hz, { timeout: 5_000 });
       const runs = [];
       for (let k = 0; k < 3; k++) {
-        runs.push(await page.evaluate(() => {
+        runs.push(await page.evaluate(async () => {
+          const long = [];
+          const observer = new PerformanceObserver((list) => long.push(...list.getEntries().map((e) => e.duration)));
+          observer.observe({ type: 'longtask' });
+          const table = document.querySelector('table[aria-label="Way-points"]');
+          const n0 = Number(table.dataset.computes);
           const button = [...document.querySelectorAll('button')].find((b) => b.textContent === 'Compute');
           const t0 = performance.now();
           button.click();
-          return performance.now() - t0;
+          // Applied: the new plan is in the table and the plots; drawn: the next frame after it.
+          await new Promise((resolve) => {
+            const poll = () => (Number(table.dataset.computes) > n0 ? resolve() : setTimeout(poll, 0));
+            poll();
+          });
+          const applied = performance.now() - t0;
+          await new Promise((r) => requestAnimationFrame(() => r()));
+          const drawn = performance.now() - t0;
+          observer.disconnect();
+          return { applied, drawn, longest: long.length ? Math.max(...long) : 0 };
         }));
       }
       const lines = readFileSync(await download('Export samples CSV', `samples-${hz}.csv`), 'utf8').trim().split('\n');
       assert.equal(lines.length - 1, samples, `${samples} samples at ${hz} per second`);
-      runs.sort((a, b) => a - b);
-      metric(`trajectory_compute_ms_${samples - 1}`, { samples, median: runs[1], runs: runs.map((r) => r.toFixed(1)).join(',') });
-      t.diagnostic(`Compute, ${samples} samples (2 Cartesian segments, Puma 560, with torques): median ${runs[1].toFixed(1)} ms of main-thread task`);
+      const med = (key) => runs.map((r) => r[key]).sort((a, b) => a - b)[1];
+      const longest = Math.max(...runs.map((r) => r.longest));
+      metric(`trajectory_compute_ms_${samples - 1}`, { samples, applied_median: med('applied'), drawn_median: med('drawn'), longest_task_ms: longest });
+      t.diagnostic(
+        `Compute, ${samples} samples (2 Cartesian segments, Puma 560, with torques): median ${med('applied').toFixed(1)} ms until applied, ` +
+          `${med('drawn').toFixed(1)} ms until the next frame; longest main-thread task ${longest ? longest.toFixed(1) + ' ms' : 'under 50 ms (no long task)'}`,
+      );
     }
     await rate.fill('100');
     await rate.press('Enter');

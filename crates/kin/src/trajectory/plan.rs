@@ -99,37 +99,140 @@ pub struct PlannedTrajectory {
     pub segments: Vec<SegmentReport>,
 }
 
-/// Plans `spec` for `model`; the first pose way-point's IK is seeded with `q_seed` (rad or m).
-/// `spec` must be valid (see [`crate::validate`]).
+/// Plans `spec` for `model` in one go; the first pose way-point's IK is seeded with `q_seed`
+/// (rad or m). `spec` must be valid (see [`crate::validate`]). [`PlanJob`] plans the same in
+/// slices.
 pub fn plan(model: &Model, spec: &TrajectorySpec, q_seed: &[f64]) -> PlannedTrajectory {
-    let mut planner = Planner {
-        model,
-        ik: LevenbergMarquardt::new(model),
-        data: Data::new(model),
-    };
-    let mut out = PlannedTrajectory::default();
-    let mut seed = q_seed.to_vec();
-    let mut last_included: Option<usize> = None;
-    for (i, wp) in spec.waypoints.iter().enumerate() {
+    let mut job = PlanJob::new(model, spec.clone(), q_seed);
+    while !job.step(usize::MAX) {}
+    job.finish()
+}
+
+/// A plan computed a slice at a time, so that an app stays responsive, shows progress and can
+/// cancel: [`PlanJob::step`] solves at most a given number of Cartesian samples, then returns.
+/// The result is the same as [`plan`]'s, whatever the slices.
+pub struct PlanJob<'m> {
+    planner: Planner<'m>,
+    spec: TrajectorySpec,
+    out: PlannedTrajectory,
+    /// Seed of the next pose way-point's IK (the last reached solution).
+    seed: Vec<f64>,
+    /// The last segment whose samples are in `out` (its end way-point).
+    last_included: Option<usize>,
+    /// The way-point whose segment is being planned.
+    next: usize,
+    /// The Cartesian line of that segment, partly solved.
+    line: Option<Line>,
+}
+
+/// A Cartesian line being solved sample by sample.
+struct Line {
+    times: Vec<f64>,
+    poses: Vec<Pose>,
+    q: Vec<Vec<f64>>,
+    /// Why it cannot be followed, once a sample fails.
+    failed: Option<String>,
+}
+
+impl<'m> PlanJob<'m> {
+    pub fn new(model: &'m Model, spec: TrajectorySpec, q_seed: &[f64]) -> Self {
+        PlanJob {
+            planner: Planner {
+                model,
+                ik: LevenbergMarquardt::new(model),
+                data: Data::new(model),
+            },
+            spec,
+            out: PlannedTrajectory::default(),
+            seed: q_seed.to_vec(),
+            last_included: None,
+            next: 0,
+            line: None,
+        }
+    }
+
+    /// Plans on, solving at most `max_samples` Cartesian samples (joint segments are analytic
+    /// and not counted); true when every way-point is done.
+    pub fn step(&mut self, max_samples: usize) -> bool {
+        let mut budget = max_samples;
+        while self.next < self.spec.waypoints.len() {
+            let i = self.next;
+            let wp = self.spec.waypoints[i].clone();
+            let from = (i > 0)
+                .then(|| &self.out.waypoints[i - 1])
+                .filter(|prev| prev.status.reached() && wp.interp == Interp::CartesianLine)
+                .map(|prev| (prev.q.clone(), self.spec.waypoints[i - 1].t));
+            if let Some((q_prev, t_prev)) = from {
+                let PlanJob {
+                    planner,
+                    line,
+                    spec,
+                    ..
+                } = self;
+                let line = line.get_or_insert_with(|| {
+                    let target = goal_pose(planner.model, &wp.goal);
+                    Line::new(planner.model, &q_prev, &target, t_prev, wp.t, spec.rate_hz)
+                });
+                while line.failed.is_none() && line.q.len() < line.poses.len() {
+                    if budget == 0 {
+                        return false;
+                    }
+                    planner.line_sample(line, &q_prev);
+                    budget -= 1;
+                }
+            }
+            let line = self.line.take();
+            self.finish_waypoint(i, &wp, line.map(Line::into_path));
+            self.next += 1;
+        }
+        true
+    }
+
+    /// Share of the way-points done, 0–1.
+    pub fn progress(&self) -> f64 {
+        let n = self.spec.waypoints.len().max(1) as f64;
+        let within = self
+            .line
+            .as_ref()
+            .map_or(0.0, |l| l.q.len() as f64 / l.poses.len().max(1) as f64);
+        ((self.next as f64 + within) / n).min(1.0)
+    }
+
+    /// The plan, with the torques along its samples.
+    pub fn finish(mut self) -> PlannedTrajectory {
+        self.out.tau = self.planner.torques(&self.out.samples);
+        self.out
+    }
+
+    /// Way-point `i`'s report and the samples of the segment that ends at it; `path` is its
+    /// Cartesian line when one was solved.
+    fn finish_waypoint(
+        &mut self,
+        i: usize,
+        wp: &Waypoint,
+        path: Option<Result<JointTrajectory, String>>,
+    ) {
+        let model = self.planner.model;
         let target = goal_pose(model, &wp.goal);
         let segment = (i > 0).then(|| {
-            let prev = &out.waypoints[i - 1];
+            let prev = &self.out.waypoints[i - 1];
             (
                 prev.status.reached(),
                 prev.q.clone(),
-                spec.waypoints[i - 1].t,
+                self.spec.waypoints[i - 1].t,
             )
         });
         let mut problems = Vec::new();
         // A Cartesian segment from a reached way-point decides this way-point's solution: the
         // path's last sample, so the arm does not switch branch at its end.
-        let mut path = None;
-        if let (Some((true, q_prev, t_prev)), Interp::CartesianLine) = (&segment, wp.interp) {
-            match planner.cartesian(q_prev, &target, *t_prev, wp.t, spec.rate_hz) {
-                Ok(p) => path = Some(p),
-                Err(e) => problems.push(e),
+        let path = match path {
+            Some(Ok(p)) => Some(p),
+            Some(Err(e)) => {
+                problems.push(e);
+                None
             }
-        }
+            None => None,
+        };
         let report = match &path {
             Some(p) => {
                 let q_end = p.q.last().expect("a path has samples");
@@ -146,12 +249,12 @@ pub fn plan(model: &Model, spec: &TrajectorySpec, q_seed: &[f64]) -> PlannedTraj
                         ));
                     }
                 }
-                planner.report_at(&wp.goal, &target, q_end)
+                self.planner.report_at(&wp.goal, &target, q_end)
             }
-            None => planner.solve(&wp.goal, &target, &seed),
+            None => self.planner.solve(&wp.goal, &target, &self.seed),
         };
         if report.status.reached() {
-            seed.clone_from(&report.q);
+            self.seed.clone_from(&report.q);
         }
         if let Some((prev_reached, q_prev, t_prev)) = segment {
             let reached = prev_reached && report.status.reached();
@@ -159,7 +262,7 @@ pub fn plan(model: &Model, spec: &TrajectorySpec, q_seed: &[f64]) -> PlannedTraj
                 problems.push(format!(
                     "way-point {} is {}",
                     i,
-                    out.waypoints[i - 1].status.words()
+                    self.out.waypoints[i - 1].status.words()
                 ));
             }
             if !report.status.reached() {
@@ -172,7 +275,7 @@ pub fn plan(model: &Model, spec: &TrajectorySpec, q_seed: &[f64]) -> PlannedTraj
                     &report.q,
                     t_prev,
                     wp.t,
-                    spec.rate_hz,
+                    self.spec.rate_hz,
                     wp.interp,
                 )),
                 _ => None,
@@ -182,20 +285,45 @@ pub fn plan(model: &Model, spec: &TrajectorySpec, q_seed: &[f64]) -> PlannedTraj
                 problems.extend(limit_problems(model, &s));
                 problems.extend(jump_problems(&s));
                 // Each segment's first sample is the previous one's last: keep it once.
-                let skip = usize::from(last_included == Some(i - 1));
-                append(&mut out.samples, s, skip);
-                last_included = Some(i);
+                let skip = usize::from(self.last_included == Some(i - 1));
+                append(&mut self.out.samples, s, skip);
+                self.last_included = Some(i);
             }
-            out.segments.push(SegmentReport {
+            self.out.segments.push(SegmentReport {
                 end: i,
                 computed,
                 problems,
             });
         }
-        out.waypoints.push(report);
+        self.out.waypoints.push(report);
     }
-    out.tau = planner.torques(&out.samples);
-    out
+}
+
+impl Line {
+    /// The line from the tool pose at `q0` (time `t0`) to `target` (time `t1`, s), nothing solved.
+    fn new(model: &Model, q0: &[f64], target: &Pose, t0: f64, t1: f64, rate_hz: f64) -> Line {
+        let times = segment_times(t0, t1, rate_hz);
+        let local: Vec<f64> = times.iter().map(|t| t - t0).collect();
+        let (poses, _) = ctraj_poses(&fk::end_effector(model, q0), target, &local);
+        Line {
+            q: Vec::with_capacity(times.len()),
+            times,
+            poses,
+            failed: None,
+        }
+    }
+
+    /// The solved line with q̇ and q̈ by central differences, or why it cannot be followed.
+    fn into_path(self) -> Result<JointTrajectory, String> {
+        if let Some(e) = self.failed {
+            return Err(e);
+        }
+        let mut out = JointTrajectory::with_capacity(&self.times);
+        out.qd = central_difference(&self.times, &self.q);
+        out.qdd = central_difference(&self.times, &out.qd);
+        out.q = self.q;
+        Ok(out)
+    }
 }
 
 /// The tool pose a goal asks for (FK for joint values).
@@ -320,48 +448,30 @@ impl Planner<'_> {
         }
     }
 
-    /// The straight line from the tool pose at `q0` (time `t0`) to `target` (time `t1`), every
-    /// sample solved by IK seeded from the one before (without restarts first, so it cannot leave
-    /// the branch unless it must); q̇ and q̈ by central differences.
-    fn cartesian(
-        &mut self,
-        q0: &[f64],
-        target: &Pose,
-        t0: f64,
-        t1: f64,
-        rate_hz: f64,
-    ) -> Result<JointTrajectory, String> {
-        let times = segment_times(t0, t1, rate_hz);
-        let local: Vec<f64> = times.iter().map(|t| t - t0).collect();
-        let start = fk::end_effector(self.model, q0);
-        let (poses, _) = ctraj_poses(&start, target, &local);
+    /// Solves the next sample of `line` by IK seeded from the sample before (from `q0` for the
+    /// first), without restarts first so it cannot leave the branch unless it must.
+    fn line_sample(&mut self, line: &mut Line, q0: &[f64]) {
+        let k = line.q.len();
+        let seed = line.q.last().map_or(q0, Vec::as_slice).to_vec();
+        let goal = IkTarget::pose(line.poses[k]);
         let seeded = IkOptions {
             max_restarts: 0,
             ..IkOptions::default()
         };
-        let mut out = JointTrajectory::with_capacity(&times);
-        let mut seed = q0.to_vec();
-        for (k, pose) in poses.iter().enumerate() {
-            let goal = IkTarget::pose(*pose);
-            let mut r = self.ik.solve(&goal, &seed, &seeded);
-            if !r.status.reached() {
-                r = self.ik.solve(&goal, &seed, &IkOptions::default());
-            }
-            if !r.status.reached() {
-                return Err(format!(
-                    "the straight line cannot be followed at t = {:.3} s: the pose there is {} (position error {:.3e} m)",
-                    times[k],
-                    if r.status == IkStatus::Unreachable { "out of reach" } else { "not solved" },
-                    r.pos_err_m
-                ));
-            }
-            let q = self.nearest_turn(r.q, &seed);
-            seed.clone_from(&q);
-            out.q.push(q);
+        let mut r = self.ik.solve(&goal, &seed, &seeded);
+        if !r.status.reached() {
+            r = self.ik.solve(&goal, &seed, &IkOptions::default());
         }
-        out.qd = central_difference(&times, &out.q);
-        out.qdd = central_difference(&times, &out.qd);
-        Ok(out)
+        if r.status.reached() {
+            line.q.push(self.nearest_turn(r.q, &seed));
+        } else {
+            line.failed = Some(format!(
+                "the straight line cannot be followed at t = {:.3} s: the pose there is {} (position error {:.3e} m)",
+                line.times[k],
+                if r.status == IkStatus::Unreachable { "out of reach" } else { "not solved" },
+                r.pos_err_m
+            ));
+        }
     }
 
     /// `q` with each revolute joint moved by whole turns (2π) towards `reference` where that stays
@@ -541,6 +651,32 @@ mod tests {
             problems[0]
         );
         assert!(problems[0].contains("t = 0.290 s"), "{}", problems[0]);
+    }
+
+    #[test]
+    fn planning_in_slices_gives_the_same_plan_as_in_one_go() {
+        let model = Model::new(crate::presets::robot("puma560").unwrap()).unwrap();
+        let q0 = [0.1, 0.6, -0.4, 0.3, 0.7, -0.2];
+        let mut spec = benchmark_line(&model, &q0, 301);
+        spec.waypoints.push(Waypoint {
+            t: 2.0,
+            goal: Goal::Joints { q: q0.to_vec() },
+            interp: Interp::JointTrapezoidal,
+        });
+        let whole = plan(&model, &spec, &q0);
+        let mut job = PlanJob::new(&model, spec.clone(), &q0);
+        let mut slices = 0;
+        let mut progress = 0.0;
+        while !job.step(7) {
+            slices += 1;
+            assert!(job.progress() >= progress && job.progress() < 1.0);
+            progress = job.progress();
+        }
+        assert!(
+            slices >= 40,
+            "{slices} slices of 7 samples for a 301-sample line"
+        );
+        assert_eq!(job.finish(), whole);
     }
 
     #[test]

@@ -9,7 +9,7 @@ use std::sync::Arc;
 use leptos::prelude::*;
 use leptos::task::spawn_local;
 use linklab_kin::robot::{Goal, Interp, JointType, Link};
-use linklab_kin::trajectory::plan::{plan, samples_csv, PlannedTrajectory, WaypointStatus};
+use linklab_kin::trajectory::plan::{samples_csv, PlanJob, PlannedTrajectory, WaypointStatus};
 use linklab_kin::trajectory::waypoints_csv;
 use linklab_kin::{fk, ValidationError};
 use wasm_bindgen::JsCast;
@@ -26,6 +26,19 @@ use crate::units::{format_number, Quantity, Units};
 struct Computed {
     plan: Arc<PlannedTrajectory>,
     revision: u64,
+}
+
+/// What a plot draws for one plan, in SVG user units.
+#[derive(Clone, PartialEq)]
+struct PlotData {
+    /// Each joint's polyline points (inside the plot area) and colour.
+    lines: Vec<(String, &'static str)>,
+    /// Tick positions (y or x) and labels.
+    y_ticks: Vec<(f64, String)>,
+    x_ticks: Vec<(f64, String)>,
+    /// Joint names and colours.
+    legend: Vec<(String, &'static str)>,
+    unit: String,
 }
 
 /// One quantity plotted against time.
@@ -104,6 +117,13 @@ const MT: f64 = 16.0;
 const MB: f64 = 24.0;
 /// At most this many points per drawn line (the plan may hold many more samples).
 const MAX_POINTS: usize = 800;
+/// Compute plans in slices of about this long (ms) of main-thread time, between which the page
+/// repaints and "Cancel" is heard…
+const SLICE_MS: f64 = 16.0;
+/// …checking the clock every this many Cartesian samples (well under a millisecond of IK).
+const CHECK_SAMPLES: usize = 100;
+/// A Compute that takes longer than this (ms) shows its progress bar and "Cancel".
+const SHOW_PROGRESS_MS: f64 = 100.0;
 
 fn status_text(w: &linklab_kin::trajectory::plan::WaypointReport, units: Units) -> String {
     match w.status {
@@ -152,10 +172,14 @@ pub fn Trajectory() -> impl IntoView {
         }
     };
 
-    let compute = move |_| {
-        let p = ctx
-            .store
-            .with_untracked(|s| plan(s.model(), &s.trajectory(), &s.robot().q_home()));
+    // Compute plans in slices (PlanJob), so the page stays responsive; past SHOW_PROGRESS_MS it
+    // shows a progress bar and "Cancel".
+    let progress = RwSignal::new(None::<f64>);
+    // Plans applied so far (on the table as data-computes, for the specs to wait on).
+    let computes = RwSignal::new(0u32);
+    let computing = StoredValue::new(false);
+    let cancel = StoredValue::new(false);
+    let apply = move |p: PlannedTrajectory, revision: u64| {
         let path: Vec<[f64; 3]> = ctx.store.with_untracked(|s| {
             let step = (p.samples.q.len() / MAX_POINTS).max(1);
             p.samples
@@ -187,8 +211,53 @@ pub fn Trajectory() -> impl IntoView {
         }
         computed.set(Some(Computed {
             plan: Arc::new(p),
-            revision: ctx.revision.get_untracked(),
+            revision,
         }));
+        computes.update(|n| *n += 1);
+    };
+    let compute = move |_| {
+        if computing.get_value() {
+            return;
+        }
+        computing.set_value(true);
+        cancel.set_value(false);
+        let (model, spec, q0, revision) = ctx.store.with_untracked(|s| {
+            (
+                s.model().clone(),
+                s.trajectory(),
+                s.robot().q_home(),
+                s.revision(),
+            )
+        });
+        spawn_local(async move {
+            let start = browser::now_ms();
+            let mut job = PlanJob::new(&model, spec, &q0);
+            loop {
+                let slice = browser::now_ms();
+                let mut done = false;
+                while !done && browser::now_ms() - slice < SLICE_MS {
+                    done = job.step(CHECK_SAMPLES);
+                }
+                if done {
+                    break;
+                }
+                if browser::now_ms() - start > SHOW_PROGRESS_MS {
+                    progress.set(Some(job.progress()));
+                }
+                browser::next_task().await;
+                if cancel.get_value() {
+                    progress.set(None);
+                    computing.set_value(false);
+                    ctx.notice.set(Some(
+                        "Compute was cancelled; the last plan is unchanged.".into(),
+                    ));
+                    return;
+                }
+            }
+            progress.set(None);
+            computing.set_value(false);
+            apply(job.finish(), revision);
+        });
     };
 
     fn frame(
@@ -351,7 +420,7 @@ pub fn Trajectory() -> impl IntoView {
             <button on:click=export_csv>"Export CSV"</button>
         </div>
         <div class="table-scroll">
-            <table aria-label="Way-points" class="waypoints">
+            <table aria-label="Way-points" class="waypoints" data-computes=move || computes.get()>
                 <thead><tr>
                     <th scope="col">"#"</th><th scope="col">"t (s)"</th><th scope="col">"target"</th>
                     <th scope="col">"values"</th><th scope="col">"interpolation"</th><th scope="col">"status"</th>
@@ -369,6 +438,10 @@ pub fn Trajectory() -> impl IntoView {
             <label>"Samples per second " <input type="number" class="short" min="1" max="10000" prop:value=move || rate().to_string()
                 on:change=move |ev| { let v = event_target_value(&ev); ctx.act(|s| s.set_sample_rate(&v)); } /></label>
             <button on:click=compute>"Compute"</button>
+            {move || progress.get().map(|f| view! {
+                <progress aria-label="Compute progress" max="1" value=f></progress>
+                <button on:click=move |_| cancel.set_value(true)>"Cancel"</button>
+            })}
             <button on:click=export_samples>"Export samples CSV"</button>
         </div>
         <ul class="segment-problems" data-testid="segment-problems">{problems}</ul>
@@ -503,62 +576,54 @@ fn series_plot(
 ) -> impl IntoView {
     let svg_ref = NodeRef::<leptos::svg::Svg>::new();
     // The scaled lines, axes and legend of the current plan in display units.
-    let drawing = move || {
+    // The scaled lines, ticks and legend of the current plan in display units, computed once per
+    // plan (or unit) change; playback only moves the cursor.
+    let drawing = Memo::new(move |_| {
         let p = current()?;
         let units = ctx.units.get();
         let links = ctx.with_robot(|r| r.links.clone());
         let factors: Vec<f64> = links.iter().map(|l| series.factor(l, units)).collect();
-        let rows: Vec<Vec<f64>> = series
-            .rows(&p)
-            .iter()
-            .map(|row| row.iter().zip(&factors).map(|(v, k)| v * k).collect())
-            .collect();
         let t = &p.samples.t;
         let (t0, t1) = (t.first().copied()?, t.last().copied()?);
-        let shifted: Vec<f64> = t.iter().map(|x| x - t0).collect();
-        let scale = PlotScale::of(&shifted, &rows);
-        let step = (rows.len() / MAX_POINTS).max(1);
-        let (ts, rs): (Vec<f64>, Vec<Vec<f64>>) = shifted
+        let step = (t.len() / MAX_POINTS).max(1);
+        // Decimated first: only the drawn points are scaled (the range still covers every sample).
+        let all = series.rows(&p);
+        let scale_of =
+            |row: &Vec<f64>| -> Vec<f64> { row.iter().zip(&factors).map(|(v, k)| v * k).collect() };
+        let (lo, hi) = all
             .iter()
-            .zip(&rows)
-            .step_by(step)
-            .map(|(a, b)| (*a, b.clone()))
-            .unzip();
+            .flat_map(|r| r.iter().zip(&factors).map(|(v, k)| v * k))
+            .filter(|v| v.is_finite())
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
+                (a.min(v), b.max(v))
+            });
+        let range = PlotScale::of(&[t1 - t0], &[vec![lo, hi]]);
+        let ts: Vec<f64> = t.iter().step_by(step).map(|x| x - t0).collect();
+        let rs: Vec<Vec<f64>> = all.iter().step_by(step).map(scale_of).collect();
         let (pw, ph) = (W - ML - MR, H - MT - MB);
-        let lines = (0..links.len())
-            .map(|j| {
-                let pts = scale.polyline(&ts, &rs, j, pw, ph);
-                let color = linklab_kin::scene::PALETTE[j % linklab_kin::scene::PALETTE.len()];
-                view! { <polyline points=pts fill="none" stroke=color stroke-width="1.5" transform=format!("translate({ML},{MT})") /> }
-            })
-            .collect_view();
-        let y = move |v: f64| MT + ph - (v - scale.lo) / (scale.hi - scale.lo) * ph;
-        let x = move |tt: f64| ML + (tt - t0) / (t1 - t0).max(1e-9) * pw;
-        let y_ticks = ticks(scale.lo, scale.hi, 4)
-            .into_iter()
-            .map(|v| view! {
-                <line x1=ML - 3.0 x2=W - MR y1=y(v) y2=y(v) class="grid" />
-                <text x=ML - 5.0 y=y(v) + 3.0 text-anchor="end" class="tick">{format_number(v)}</text>
-            })
-            .collect_view();
-        let x_ticks = ticks(t0, t1, 5)
-            .into_iter()
-            .map(|v| view! {
-                <line x1=x(v) x2=x(v) y1=MT y2=H - MB + 3.0 class="grid" />
-                <text x=x(v) y=H - MB + 13.0 text-anchor="middle" class="tick">{format_number(v)}</text>
-            })
-            .collect_view();
-        let legend = links
-            .iter()
-            .enumerate()
-            .map(|(j, l)| {
-                let color = linklab_kin::scene::PALETTE[j % linklab_kin::scene::PALETTE.len()];
-                // A drawn swatch: the page's policy allows no inline styles.
-                view! { <span class="key"><svg class="swatch" viewBox="0 0 10 10" width="10" height="10" aria-hidden="true"><rect width="10" height="10" rx="2" fill=color /></svg>{l.name.clone()}</span> }
-            })
-            .collect_view();
-        Some((lines, y_ticks, x_ticks, legend, series.unit(units), t0, t1))
-    };
+        let y = |v: f64| MT + ph - (v - range.lo) / (range.hi - range.lo) * ph;
+        let x = |tt: f64| ML + (tt - t0) / (t1 - t0).max(1e-9) * pw;
+        let color = |j: usize| linklab_kin::scene::PALETTE[j % linklab_kin::scene::PALETTE.len()];
+        Some(PlotData {
+            lines: (0..links.len())
+                .map(|j| (range.polyline(&ts, &rs, j, pw, ph), color(j)))
+                .collect(),
+            y_ticks: ticks(range.lo, range.hi, 4)
+                .into_iter()
+                .map(|v| (y(v), format_number(v)))
+                .collect(),
+            x_ticks: ticks(t0, t1, 5)
+                .into_iter()
+                .map(|v| (x(v), format_number(v)))
+                .collect(),
+            legend: links
+                .iter()
+                .enumerate()
+                .map(|(j, l)| (l.name.clone(), color(j)))
+                .collect(),
+            unit: series.unit(units),
+        })
+    });
     let cursor_x = move || {
         let p = current()?;
         let t = &p.samples.t;
@@ -623,7 +688,7 @@ fn series_plot(
     view! {
         <figure class="tplot" aria-label=series.title()>
             <figcaption>
-                {series.title()} <span class="unit">{move || drawing().map(|d| format!(" ({})", d.4)).unwrap_or_default()}</span>
+                {series.title()} <span class="unit">{move || drawing.with(|d| d.as_ref().map(|d| format!(" ({})", d.unit)).unwrap_or_default())}</span>
                 <button on:click=export_png>"Export PNG"</button>
                 <button on:click=export_svg>"Export SVG"</button>
             </figcaption>
@@ -637,18 +702,29 @@ fn series_plot(
                     }
                 }>
                 <rect x="0" y="0" width=W height=H fill="#151922" />
-                {move || drawing().map(|(lines, y_ticks, x_ticks, _, unit, _, _)| view! {
-                    {y_ticks}
-                    {x_ticks}
+                {move || drawing.get().map(|d| view! {
+                    {d.y_ticks.into_iter().map(|(y, label)| view! {
+                        <line x1=ML - 3.0 x2=W - MR y1=y y2=y class="grid" />
+                        <text x=ML - 5.0 y=y + 3.0 text-anchor="end" class="tick">{label}</text>
+                    }).collect_view()}
+                    {d.x_ticks.into_iter().map(|(x, label)| view! {
+                        <line x1=x x2=x y1=MT y2=H - MB + 3.0 class="grid" />
+                        <text x=x y=H - MB + 13.0 text-anchor="middle" class="tick">{label}</text>
+                    }).collect_view()}
                     <line x1=ML x2=ML y1=MT y2=H - MB class="axis" />
                     <line x1=ML x2=W - MR y1=H - MB y2=H - MB class="axis" />
                     <text x=W - MR y=H - 4.0 text-anchor="end" class="label">"t (s)"</text>
-                    <text x="4" y="10" class="label">{unit}</text>
-                    {lines}
+                    <text x="4" y="10" class="label">{d.unit}</text>
+                    {d.lines.into_iter().map(|(pts, color)| view! {
+                        <polyline points=pts fill="none" stroke=color stroke-width="1.5" transform=format!("translate({ML},{MT})") />
+                    }).collect_view()}
                 })}
                 {move || cursor_x().map(|x| view! { <line class="cursor" x1=x x2=x y1=MT y2=H - MB stroke="#ffffff" stroke-width="1" /> })}
             </svg>
-            <p class="legend">{move || drawing().map(|d| d.3)}</p>
+            <p class="legend">{move || drawing.get().map(|d| d.legend.into_iter().map(|(name, color)| view! {
+                // A drawn swatch: the page's policy allows no inline styles.
+                <span class="key"><svg class="swatch" viewBox="0 0 10 10" width="10" height="10" aria-hidden="true"><rect width="10" height="10" rx="2" fill=color /></svg>{name}</span>
+            }).collect_view())}</p>
         </figure>
     }
 }
