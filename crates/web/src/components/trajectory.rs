@@ -116,7 +116,7 @@ const MR: f64 = 8.0;
 const MT: f64 = 16.0;
 const MB: f64 = 24.0;
 /// At most this many points per drawn line (the plan may hold many more samples).
-const MAX_POINTS: usize = 800;
+const MAX_POINTS: usize = 500;
 /// Compute plans in slices of about this long (ms) of main-thread time, between which the page
 /// repaints and "Cancel" is heard…
 const SLICE_MS: f64 = 16.0;
