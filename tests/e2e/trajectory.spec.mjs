@@ -56,7 +56,7 @@ async function compute(page) {
   await page.waitForFunction(() => [...document.querySelectorAll('table[aria-label="Way-points"] td.status')].every((td) => td.textContent !== 'not computed'), null, { timeout: 20_000 });
 }
 
-describe('the trajectory panel', { timeout: 10 * WAIT_MS }, () => {
+for (const mode of ['webgpu', 'webgl2']) describe(`the trajectory panel (${mode})`, { timeout: 10 * WAIT_MS }, () => {
   let browser;
   let context;
   let page;
@@ -65,8 +65,8 @@ describe('the trajectory panel', { timeout: 10 * WAIT_MS }, () => {
 
   before(async () => {
     dir = mkdtempSync(join(tmpdir(), 'linklab-traj-'));
-    ({ browser, context } = await openBrowser('webgpu'));
-    ({ page, errors } = await openApp(context));
+    ({ browser, context } = await openBrowser(mode));
+    ({ page, errors } = await openApp(context, { mode }));
   });
 
   after(async () => {
@@ -82,7 +82,7 @@ describe('the trajectory panel', { timeout: 10 * WAIT_MS }, () => {
     return path;
   }
 
-  const step = story('a 3-way-point Cartesian trajectory on the Puma 560');
+  const step = story(`a 3-way-point Cartesian trajectory on the Puma 560 (${mode})`);
 
   step('three way-points typed into the table compute, every point converged', async () => {
     for (let i = 0; i < POSES.length; i++) {
@@ -213,7 +213,7 @@ describe('the trajectory panel', { timeout: 10 * WAIT_MS }, () => {
       assert.equal(lines.length - 1, samples, `${samples} samples at ${hz} per second`);
       const med = (key) => runs.map((r) => r[key]).sort((a, b) => a - b)[1];
       const longest = Math.max(...runs.map((r) => r.longest));
-      metric(`trajectory_compute_ms_${samples - 1}`, { samples, applied_median: med('applied'), drawn_median: med('drawn'), longest_task_ms: longest });
+      metric(`trajectory_compute_ms_${samples - 1}_${mode}`, { samples, applied_median: med('applied'), drawn_median: med('drawn'), longest_task_ms: longest });
       t.diagnostic(
         `Compute, ${samples} samples (2 Cartesian segments, Puma 560, with torques): median ${med('applied').toFixed(1)} ms until applied, ` +
           `${med('drawn').toFixed(1)} ms until the next frame; longest main-thread task ${longest ? longest.toFixed(1) + ' ms' : 'under 50 ms (no long task)'}`,
@@ -221,6 +221,25 @@ describe('the trajectory panel', { timeout: 10 * WAIT_MS }, () => {
     }
     await rate.fill('100');
     await rate.press('Enter');
+  });
+
+  step('a long Compute shows its progress and Cancel stops it, keeping the last plan', async () => {
+    const rate = page.getByLabel('Samples per second', { exact: true });
+    await setCell(page, 'Way-point 3 t (s)', 30);
+    await rate.fill('10000');
+    await rate.press('Enter');
+    await page.getByRole('button', { name: 'Compute', exact: true }).click();
+    const cancel = page.getByRole('button', { name: 'Cancel', exact: true });
+    await cancel.waitFor({ timeout: 10_000 });
+    assert.ok(await page.getByLabel('Compute progress', { exact: true }).isVisible(), 'a progress bar');
+    await cancel.click();
+    await page.waitForFunction(() => /Compute was cancelled/.test(document.querySelector('[role=status]')?.textContent ?? ''), null, { timeout: 10_000 });
+    assert.equal(await cancel.count(), 0, 'the progress bar and Cancel go');
+    await setCell(page, 'Way-point 3 t (s)', 2);
+    await rate.fill('100');
+    await rate.press('Enter');
+    await compute(page);
+    assert.deepEqual(await statuses(page), ['converged', 'converged', 'converged']);
   });
 
   step('an unreachable way-point is flagged and the others still compute', async () => {
