@@ -5,7 +5,7 @@
 
 import { describe, test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { WAIT_MS, AUTOSAVE_WAIT_MS, openBrowser, openApp, readEe, waitForAlert, frames, waitFramesAbove, story } from './helpers.mjs';
+import { WAIT_MS, AUTOSAVE_WAIT_MS, openBrowser, openApp, readEe, waitForAlert, frames, waitFramesAbove, story, setSlider } from './helpers.mjs';
 
 describe('IK, moves and link properties', { timeout: 4 * WAIT_MS }, () => {
   let browser;
@@ -72,6 +72,31 @@ describe('IK, moves and link properties', { timeout: 4 * WAIT_MS }, () => {
     assert.ok(Math.abs(x - (start[0] - 0.2)) < 1e-4 && Math.abs(y - start[1]) < 1e-4 && Math.abs(z - start[2]) < 1e-4, `after the move the tool is at ${x}, ${y}, ${z}`);
     const lines = await page.getByRole('img', { name: 'Joint position q' }).locator('polyline').count();
     assert.equal(lines, 6, 'one curve per joint of the Puma 560');
+  });
+
+  test('dragging the tool handle moves the tool by IK; releasing it is one Undo step', async () => {
+    await page.getByRole('combobox', { name: 'Preset' }).selectOption('puma560');
+    // A pose away from the wrist singularity of the home pose.
+    for (const [name, v] of [['L2', 30], ['L3', -40], ['L5', 45]]) await setSlider(page, name, v);
+    const canvas = page.getByTestId('viewport');
+    await canvas.scrollIntoViewIfNeeded();
+    await page.waitForTimeout(500);
+    const box = await canvas.boundingBox();
+    const tx = box.x + Number(await canvas.getAttribute('data-tool-x'));
+    const ty = box.y + Number(await canvas.getAttribute('data-tool-y'));
+    const hit = await page.evaluate(([x, y]) => document.elementFromPoint(x, y)?.getAttribute('data-testid'), [tx, ty]);
+    assert.equal(hit, 'viewport', `the tool's image at ${tx}, ${ty} is on the canvas`);
+    const before = await readEe(page);
+    await page.mouse.move(tx, ty);
+    await page.mouse.down();
+    await page.mouse.move(tx + 40, ty + 25, { steps: 8 });
+    await page.mouse.up();
+    const after = await readEe(page);
+    const moved = Math.hypot(after[0] - before[0], after[1] - before[1], after[2] - before[2]);
+    assert.ok(moved > 0.01, `the tool moved ${moved} m`);
+    await button('Undo').click();
+    const back = await readEe(page);
+    assert.ok(back.every((v, k) => Math.abs(v - before[k]) < 1e-9), `Undo puts the tool back: ${back} vs ${before}`);
   });
 
   test('link properties: a mass edit applies, a negative mass is refused with its place', async () => {

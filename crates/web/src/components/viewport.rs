@@ -17,6 +17,7 @@ use web_sys::{HtmlCanvasElement, HtmlElement};
 
 use crate::browser;
 use crate::ctx::Ctx;
+use crate::handle;
 use crate::labels::{axis_label_at, grid_label};
 
 /// Pointer travel (px) below which a press-release is a click (picking), not a drag.
@@ -36,6 +37,10 @@ struct ViewState {
     drag: Option<(CssPoint, CssPoint, bool)>,
     /// Active touch pointers for pinch zoom: (id, x, y).
     touches: Vec<(i32, f64, f64)>,
+    /// A drag of the tool handle: the tool pose and joint values when it began, and the press.
+    handle: Option<(linklab_kin::Pose, Vec<f64>, CssPoint)>,
+    /// The tool's origin (world, m): where the handle is.
+    tool: [f32; 3],
     overlay: Option<Overlay>,
 }
 
@@ -114,6 +119,7 @@ fn draw_now(shared: &Shared) {
         canvas,
         frames_drawn,
         overlay,
+        tool,
         ..
     } = &mut *st;
     let (Some(view), Some(canvas)) = (view.as_mut(), canvas.as_ref()) else {
@@ -125,6 +131,12 @@ fn draw_now(shared: &Shared) {
         Ok(()) => {
             if let Some(overlay) = overlay {
                 overlay.update(camera, scene, canvas);
+            }
+            // Where the tool handle shows (css px), for assistive tools and the e2e specs.
+            let (w, h) = (canvas.client_width() as f32, canvas.client_height() as f32);
+            if let Some((x, y)) = camera.project(*tool, w, h) {
+                let _ = canvas.set_attribute("data-tool-x", &format!("{x:.1}"));
+                let _ = canvas.set_attribute("data-tool-y", &format!("{y:.1}"));
             }
             *frames_drawn += 1;
             // Main-thread time of this frame (scene upload, encoding, submit, labels), for the
@@ -166,6 +178,8 @@ pub fn Viewport() -> impl IntoView {
     let shared: Shared = Rc::new(RefCell::new(ViewState::default()));
     let show_frames = RwSignal::new(true);
     let status = RwSignal::new(String::from("Starting the 3D view…"));
+    // What a drag of the tool handle says (empty while the target is reachable).
+    let handle_status = RwSignal::new(String::new());
 
     // Rebuild the scene whenever the pose, design, selection or options change.
     let rebuild = {
@@ -187,6 +201,7 @@ pub fn Viewport() -> impl IntoView {
             let revision = ctx.store.with(|s| s.revision());
             ctx.kin.with(|(_, frames, tool)| {
                 let mut st = shared.borrow_mut();
+                st.tool = tool.translation.vector.map(|c| c as f32).into();
                 st.scene = ctx
                     .store
                     .with_untracked(|s| scene::build(s.model(), frames, tool, &opts));
@@ -298,6 +313,20 @@ pub fn Viewport() -> impl IntoView {
             if ev.pointer_type() == "touch" {
                 st.touches.push((ev.pointer_id(), p.0, p.1));
             }
+            // A press on the tool grabs its handle: the drag moves the tool by IK.
+            let tool = ctx.kin.with_untracked(|(_, _, t)| *t);
+            let origin = tool.translation.vector.map(|c| c as f32);
+            let grabbed = st.canvas.as_ref().is_some_and(|c| {
+                let (w, h) = (c.client_width() as f32, c.client_height() as f32);
+                handle::grabs(&st.camera, origin.into(), p.0 as f32, p.1 as f32, w, h)
+            });
+            if grabbed && ev.button() == 0 {
+                st.handle = Some((tool, ctx.store.with_untracked(|s| s.q().to_vec()), p));
+                if let Some(c) = st.canvas.as_ref() {
+                    let _ = c.set_pointer_capture(ev.pointer_id());
+                }
+                return;
+            }
             st.drag = Some((p, p, ev.button() == 2 || ev.shift_key()));
             if let Some(c) = st.canvas.as_ref() {
                 let _ = c.set_pointer_capture(ev.pointer_id());
@@ -308,6 +337,52 @@ pub fn Viewport() -> impl IntoView {
         let shared = shared.clone();
         move |ev: web_sys::PointerEvent| {
             let p = (ev.offset_x() as f64, ev.offset_y() as f64);
+            let dragged = {
+                let st = shared.borrow();
+                st.handle
+                    .clone()
+                    .zip(
+                        st.canvas
+                            .as_ref()
+                            .map(|c| (c.client_width() as f32, c.client_height() as f32)),
+                    )
+                    .map(|(h, size)| (h, size, st.camera))
+            };
+            if let Some(((start, _, press), (w, h), camera)) = dragged {
+                // Position in the view plane; with Alt or Ctrl held, a turn about the view axis.
+                let turn = ev.alt_key() || ev.ctrl_key();
+                let anchor = start.translation.vector.map(|c| c as f32).into();
+                let position = if turn {
+                    None
+                } else {
+                    handle::drag_point(&camera, anchor, p.0 as f32, p.1 as f32, w, h)
+                };
+                let angle = if turn {
+                    (p.0 - press.0) * handle::TURN_RAD_PER_PX
+                } else {
+                    0.0
+                };
+                let target = handle::dragged_pose(&start, position, camera.back(), angle);
+                let r = ctx.store.with_untracked(|s| {
+                    let opts = linklab_kin::ik::IkOptions {
+                        max_restarts: 2,
+                        ..Default::default()
+                    };
+                    linklab_kin::ik::solve(
+                        s.model(),
+                        &linklab_kin::ik::IkTarget::pose(target),
+                        s.q(),
+                        &opts,
+                    )
+                });
+                ctx.store.update(|s| s.set_joints(&r.q));
+                handle_status.set(if r.status.reached() {
+                    String::new()
+                } else {
+                    "The target has left the arm's workspace: the arm stays at the closest pose it can reach.".into()
+                });
+                return;
+            }
             {
                 let mut st = shared.borrow_mut();
                 if ev.pointer_type() == "touch" && st.touches.len() == 2 {
@@ -349,6 +424,12 @@ pub fn Viewport() -> impl IntoView {
         move |ev: web_sys::PointerEvent| {
             let mut st = shared.borrow_mut();
             st.touches.retain(|t| t.0 != ev.pointer_id());
+            // Releasing the handle is one Undo step.
+            if let Some((_, q_before, _)) = st.handle.take() {
+                drop(st);
+                ctx.store.update(|s| s.record_pose(q_before));
+                return;
+            }
             let Some((start, _, _)) = st.drag.take() else {
                 return;
             };
@@ -422,7 +503,7 @@ pub fn Viewport() -> impl IntoView {
         </div>
         <div class="canvas-wrap">
             <canvas node_ref=canvas_ref data-testid="viewport" data-backend="pending" data-frames="0"
-                aria-label="3D view of the arm (drag to orbit, shift-drag to pan, wheel to zoom, click a link to select it)"
+                aria-label="3D view of the arm (drag to orbit, shift-drag to pan, wheel to zoom, click a link to select it, drag the tool to move it by IK, with Alt or Ctrl to turn it)"
                 role="img" tabindex="0"
                 on:pointerdown=pointer_down on:pointermove=pointer_move on:pointerup=pointer_up
                 on:wheel=wheel on:contextmenu=|ev| ev.prevent_default()></canvas>
@@ -430,6 +511,7 @@ pub fn Viewport() -> impl IntoView {
             <span class="axis-label" data-testid="y-axis-label" node_ref=y_axis_ref hidden=true>"y"</span>
             <p class="grid-scale" data-testid="grid-scale" node_ref=grid_scale_ref></p>
             <p class="canvas-status" hidden=move || status.with(String::is_empty)>{move || status.get()}</p>
+            <p class="canvas-status" data-testid="handle-status" hidden=move || handle_status.with(String::is_empty)>{move || handle_status.get()}</p>
         </div>
     }
 }

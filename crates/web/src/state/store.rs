@@ -167,6 +167,21 @@ impl Store {
         self.selected = i.min(self.robot().links.len().saturating_sub(1));
     }
 
+    /// Records the joint values the arm had before a direct move (a drag of the tool handle) as
+    /// one Undo step; nothing when they did not change.
+    pub fn record_pose(&mut self, q_before: Vec<f64>) {
+        if q_before == self.q {
+            return;
+        }
+        let mut before = self.snapshot();
+        before.q = q_before;
+        self.undo.push(before);
+        if self.undo.len() > HISTORY_LIMIT {
+            self.undo.remove(0);
+        }
+        self.redo.clear();
+    }
+
     /// Moves joint `i` to `value` (rad or m), clamped into its limits. Not an undoable edit.
     pub fn set_joint(&mut self, i: usize, value: f64) {
         if let (Some(q), Some(l)) = (self.q.get_mut(i), self.model.robot().links.get(i)) {

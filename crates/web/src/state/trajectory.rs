@@ -313,6 +313,24 @@ mod tests {
     }
 
     #[test]
+    fn a_direct_move_of_the_arm_is_one_undo_step() {
+        let mut s = puma();
+        let q0 = s.q().to_vec();
+        s.set_joint(0, 0.4);
+        s.set_joint(1, 0.2);
+        s.record_pose(q0.clone());
+        s.undo();
+        assert_eq!(s.q(), &q0[..]);
+        s.redo();
+        assert_eq!((s.q()[0], s.q()[1]), (0.4, 0.2));
+        // Recording without a change adds no step.
+        s.undo();
+        let q = s.q().to_vec();
+        s.record_pose(q);
+        assert!(!s.can_undo());
+    }
+
+    #[test]
     fn a_bad_cell_changes_nothing_and_names_its_place() {
         let mut s = puma();
         let u = Units::default();
