@@ -9,10 +9,8 @@
 use std::f64::consts::TAU;
 
 use super::cartesian::{central_difference, ctraj_poses};
-use super::joint::JointTrajectory;
-use super::profile::{quintic, trapezoidal, Profile1d};
+use super::joint::{jtraj, lspb, JointTrajectory};
 use crate::data::Data;
-use crate::dynamics::{rne, RneTerms};
 use crate::fk;
 use crate::ik::{IkOptions, IkSolver, IkStatus, IkTarget, LevenbergMarquardt};
 use crate::jacobian::{self, NEAR_SINGULAR_INVERSE_CONDITION};
@@ -200,7 +198,7 @@ impl<'m> PlanJob<'m> {
 
     /// The plan, with the torques along its samples.
     pub fn finish(mut self) -> PlannedTrajectory {
-        self.out.tau = self.planner.torques(&self.out.samples);
+        self.out.tau = self.out.samples.torques(self.planner.model);
         self.out
     }
 
@@ -349,7 +347,8 @@ fn segment_times(t0: f64, t1: f64, rate_hz: f64) -> Vec<f64> {
     t
 }
 
-/// A rest-to-rest joint segment from `q0` at `t0` to `q1` at `t1`.
+/// A rest-to-rest joint segment from `q0` at `t0` to `q1` at `t1` (s): the Toolbox's `jtraj`, or
+/// its LSPB for a trapezoidal segment, on the segment's own clock.
 fn joint_segment(
     q0: &[f64],
     q1: &[f64],
@@ -359,28 +358,12 @@ fn joint_segment(
     interp: Interp,
 ) -> JointTrajectory {
     let times = segment_times(t0, t1, rate_hz);
-    let duration = t1 - t0;
-    let profiles: Vec<Profile1d> = q0
-        .iter()
-        .zip(q1)
-        .map(|(&a, &b)| match interp {
-            Interp::JointTrapezoidal => trapezoidal(a, b, duration, None),
-            _ => quintic(a, b, 0.0, 0.0, duration),
-        })
-        .collect();
-    let mut out = JointTrajectory::with_capacity(&times);
-    for &tk in &times {
-        let (q, (qd, qdd)): (Vec<f64>, (Vec<f64>, Vec<f64>)) = profiles
-            .iter()
-            .map(|p| {
-                let (x, v, a) = p.eval(tk - t0);
-                (x, (v, a))
-            })
-            .unzip();
-        out.q.push(q);
-        out.qd.push(qd);
-        out.qdd.push(qdd);
-    }
+    let local: Vec<f64> = times.iter().map(|t| t - t0).collect();
+    let mut out = match interp {
+        Interp::JointTrapezoidal => lspb(q0, q1, &local),
+        _ => jtraj(q0, q1, &local),
+    };
+    out.t = times;
     out
 }
 
@@ -486,26 +469,6 @@ impl Planner<'_> {
             }
         }
         q
-    }
-
-    /// Torques along the samples (N·m or N).
-    fn torques(&mut self, s: &JointTrajectory) -> Vec<Vec<f64>> {
-        let terms = RneTerms::full(self.model);
-        (0..s.t.len())
-            .map(|k| {
-                let mut tau = vec![0.0; self.model.dof()];
-                rne(
-                    self.model,
-                    &mut self.data,
-                    &s.q[k],
-                    &s.qd[k],
-                    &s.qdd[k],
-                    terms,
-                    &mut tau,
-                );
-                tau
-            })
-            .collect()
     }
 }
 

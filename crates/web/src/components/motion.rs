@@ -160,11 +160,7 @@ pub fn Motion() -> impl IntoView {
         ctx.overlay.update(|o| o.ghost_q = q);
     };
     let add_to_waypoints = move |_| match read_target() {
-        Ok(t) => {
-            let v = t.translation.vector;
-            let (r, p, y) = t.rotation.euler_angles();
-            ctx.act(|s| s.add_pose_waypoint([v.x, v.y, v.z], [r, p, y]));
-        }
+        Ok(t) => ctx.act(|s| s.add_pose_waypoint(&t)),
         Err(e) => ctx.fail(e),
     };
     let move_click = {

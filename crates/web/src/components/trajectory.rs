@@ -8,7 +8,7 @@ use std::sync::Arc;
 
 use leptos::prelude::*;
 use leptos::task::spawn_local;
-use linklab_kin::robot::{Goal, Interp, JointType, Link};
+use linklab_kin::robot::{Goal, Interp, JointType, Link, DEFAULT_RATE_HZ};
 use linklab_kin::trajectory::plan::{samples_csv, PlanJob, PlannedTrajectory, WaypointStatus};
 use linklab_kin::trajectory::waypoints_csv;
 use linklab_kin::{fk, ValidationError};
@@ -139,6 +139,23 @@ fn status_text(w: &linklab_kin::trajectory::plan::WaypointReport, units: Units) 
     }
 }
 
+/// The first and last sample times of a plan (s); (0, 0) when it has none.
+fn span(p: &PlannedTrajectory) -> (f64, f64) {
+    let t = &p.samples.t;
+    (
+        t.first().copied().unwrap_or(0.0),
+        t.last().copied().unwrap_or(0.0),
+    )
+}
+
+/// Puts the arm at the sample shown at playback time `t` (s).
+fn show_sample(ctx: Ctx, p: &PlannedTrajectory, t: f64) {
+    if let Some(q) = p.samples.q.get(sample_index(&p.samples.t, t)) {
+        let q = q.clone();
+        ctx.store.update(|s| s.set_joints(&q));
+    }
+}
+
 #[component]
 pub fn Trajectory() -> impl IntoView {
     let ctx = expect_context::<Ctx>();
@@ -157,20 +174,7 @@ pub fn Trajectory() -> impl IntoView {
                 .map(|c| c.plan.clone())
         })
     };
-    let span = move |p: &PlannedTrajectory| {
-        let t = &p.samples.t;
-        (
-            t.first().copied().unwrap_or(0.0),
-            t.last().copied().unwrap_or(0.0),
-        )
-    };
-    // Shows the sample at playback time `t` on the arm.
-    let show_at = move |p: &PlannedTrajectory, t: f64| {
-        if let Some(q) = p.samples.q.get(sample_index(&p.samples.t, t)) {
-            let q = q.clone();
-            ctx.store.update(|s| s.set_joints(&q));
-        }
-    };
+    let show_at = move |p: &PlannedTrajectory, t: f64| show_sample(ctx, p, t);
 
     // Compute plans in slices (PlanJob), so the page stays responsive; past SHOW_PROGRESS_MS it
     // shows a progress bar and "Cancel".
@@ -278,18 +282,11 @@ pub fn Trajectory() -> impl IntoView {
             let Some(c) = computed.get_untracked() else {
                 return;
             };
-            let t = &c.plan.samples.t;
-            let (t0, t1) = (
-                t.first().copied().unwrap_or(0.0),
-                t.last().copied().unwrap_or(0.0),
-            );
+            let (t0, t1) = span(&c.plan);
             let mut h = head.get_untracked();
             h.advance((now - last_ms) / 1000.0, t0, t1);
             head.set(h);
-            if let Some(q) = c.plan.samples.q.get(sample_index(t, h.t)) {
-                let q = q.clone();
-                ctx.store.update(|s| s.set_joints(&q));
-            }
+            show_sample(ctx, &c.plan, h.t);
             if h.playing {
                 frame(ctx, computed, head, token, loop_token, now);
             }
@@ -375,15 +372,11 @@ pub fn Trajectory() -> impl IntoView {
         let units = ctx.units.get();
         let plan = current();
         ctx.with_robot(|r| {
-            let spec = r
-                .trajectory
-                .clone()
-                .unwrap_or_else(|| ctx.store.with_untracked(|s| s.trajectory()));
-            let links = r.links.clone();
-            spec.waypoints
+            r.trajectory
                 .iter()
+                .flat_map(|t| t.waypoints.iter())
                 .enumerate()
-                .map(|(i, w)| waypoint_row(ctx, selected, i, w, &links, units, plan.as_deref()))
+                .map(|(i, w)| waypoint_row(ctx, selected, i, w, &r.links, units, plan.as_deref()))
                 .collect_view()
         })
     };
@@ -399,7 +392,8 @@ pub fn Trajectory() -> impl IntoView {
                 .collect_view()
         })
     };
-    let rate = move || ctx.with_robot(|r| r.trajectory.as_ref().map_or(100.0, |t| t.rate_hz));
+    let rate =
+        move || ctx.with_robot(|r| r.trajectory.as_ref().map_or(DEFAULT_RATE_HZ, |t| t.rate_hz));
 
     view! {
         <h2 id="trajectory-heading">"Trajectory"</h2>
@@ -625,9 +619,8 @@ fn series_plot(
         })
     });
     let cursor_x = move || {
-        let p = current()?;
-        let t = &p.samples.t;
-        let (t0, t1) = (t.first().copied()?, t.last().copied()?);
+        let p = current().filter(|p| !p.samples.t.is_empty())?;
+        let (t0, t1) = span(&p);
         Some(ML + (head.get().t - t0) / (t1 - t0).max(1e-9) * (W - ML - MR))
     };
     let time_at = move |ev: &web_sys::MouseEvent| -> Option<f64> {
@@ -635,9 +628,8 @@ fn series_plot(
         let el: &web_sys::Element = svg.unchecked_ref();
         let rect = el.get_bounding_client_rect();
         let frac = ((ev.client_x() as f64 - rect.left()) / rect.width() * W - ML) / (W - ML - MR);
-        let p = current()?;
-        let t = &p.samples.t;
-        let (t0, t1) = (t.first().copied()?, t.last().copied()?);
+        let p = current().filter(|p| !p.samples.t.is_empty())?;
+        let (t0, t1) = span(&p);
         Some(t0 + frac.clamp(0.0, 1.0) * (t1 - t0))
     };
     let describe = move |t: f64| -> String {

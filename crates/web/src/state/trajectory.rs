@@ -1,7 +1,7 @@
 //! The trajectory actions: the way-point table's rows and cells, the sample rate, a pasted pose
 //! matrix and a CSV import. Every one is an undoable design edit, validated like the link table.
 
-use linklab_kin::pose::{pose_from_rows, pose_to_rows};
+use linklab_kin::pose::{pose_from_rows, Pose};
 use linklab_kin::robot::{Goal, Interp, JointType, TrajectorySpec, Waypoint, DEFAULT_RATE_HZ};
 use linklab_kin::{fk, ValidationError};
 
@@ -33,16 +33,21 @@ fn no_waypoint(i: usize) -> ValidationError {
     )
 }
 
+/// A tool pose as a pose goal: position (m) and roll, pitch, yaw (rad).
+pub fn pose_goal(t: &Pose) -> Goal {
+    let v = t.translation.vector;
+    let (roll, pitch, yaw) = t.rotation.euler_angles();
+    Goal::Pose {
+        xyz: [v.x, v.y, v.z],
+        rpy: [roll, pitch, yaw],
+    }
+}
+
 /// Position (m) and roll, pitch, yaw (rad) of a pose goal or matrix goal.
 pub fn xyz_rpy(goal: &Goal) -> Option<([f64; 3], [f64; 3])> {
     match goal {
         Goal::Pose { xyz, rpy } => Some((*xyz, *rpy)),
-        Goal::Matrix { t } => {
-            let p = pose_from_rows(t);
-            let (r, pi, y) = p.rotation.euler_angles();
-            let v = p.translation.vector;
-            Some(([v.x, v.y, v.z], [r, pi, y]))
-        }
+        Goal::Matrix { t } => xyz_rpy(&pose_goal(&pose_from_rows(t))),
         Goal::Joints { .. } => None,
     }
 }
@@ -93,35 +98,28 @@ impl Store {
     /// it is the first), reached by a joint quintic.
     pub fn add_waypoint(&mut self) -> Result<(), ValidationError> {
         let t_tool = fk::end_effector(self.model(), self.q());
-        let v = t_tool.translation.vector;
-        let (roll, pitch, yaw) = t_tool.rotation.euler_angles();
-        self.add_pose_waypoint([v.x, v.y, v.z], [roll, pitch, yaw])
+        self.add_pose_waypoint(&t_tool)
     }
 
-    /// Adds a pose (m; roll, pitch, yaw in rad) as a way-point one second after the last.
-    pub fn add_pose_waypoint(
-        &mut self,
-        xyz: [f64; 3],
-        rpy: [f64; 3],
-    ) -> Result<(), ValidationError> {
-        self.edit_trajectory(|s| {
-            let t = s.waypoints.last().map_or(0.0, |w| w.t + 1.0);
-            s.waypoints.push(Waypoint {
-                t,
-                goal: Goal::Pose { xyz, rpy },
-                interp: Interp::JointQuintic,
-            });
-        })
+    /// Adds a tool pose as a way-point (x, y, z, roll, pitch, yaw) one second after the last.
+    pub fn add_pose_waypoint(&mut self, t: &Pose) -> Result<(), ValidationError> {
+        self.push_waypoint(pose_goal(t))
     }
 
     /// Adds a pasted 3×4 or 4×4 pose matrix as a way-point one second after the last.
     pub fn add_matrix_waypoint(&mut self, text: &str) -> Result<(), ValidationError> {
         let t = parse_matrix(text).map_err(|m| ValidationError::single("pose matrix", m))?;
+        self.push_waypoint(Goal::Matrix { t })
+    }
+
+    /// Appends `goal` one second after the last way-point (at 0 s when it is the first), reached
+    /// by a joint quintic.
+    fn push_waypoint(&mut self, goal: Goal) -> Result<(), ValidationError> {
         self.edit_trajectory(|s| {
-            let time = s.waypoints.last().map_or(0.0, |w| w.t + 1.0);
+            let t = s.waypoints.last().map_or(0.0, |w| w.t + 1.0);
             s.waypoints.push(Waypoint {
-                t: time,
-                goal: Goal::Matrix { t },
+                t,
+                goal,
                 interp: Interp::JointQuintic,
             });
         })
@@ -241,14 +239,7 @@ impl Store {
             (_, true) => Goal::Joints {
                 q: self.q().to_vec(),
             },
-            (Goal::Joints { q }, false) => {
-                let t = fk::end_effector(self.model(), q);
-                let (xyz, rpy) = xyz_rpy(&Goal::Matrix {
-                    t: pose_to_rows(&t),
-                })
-                .expect("a matrix has a pose");
-                Goal::Pose { xyz, rpy }
-            }
+            (Goal::Joints { q }, false) => pose_goal(&fk::end_effector(self.model(), q)),
         };
         self.edit_trajectory(|s| s.waypoints[i].goal = goal)
     }
