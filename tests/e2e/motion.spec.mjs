@@ -5,7 +5,7 @@
 
 import { describe, test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { WAIT_MS, AUTOSAVE_WAIT_MS, openBrowser, openApp, readEe, waitForAlert, frames, waitFramesAbove, story, setSlider } from './helpers.mjs';
+import { WAIT_MS, AUTOSAVE_WAIT_MS, metric, openBrowser, openApp, readEe, waitForAlert, frames, waitFramesAbove, story, setSlider } from './helpers.mjs';
 
 describe('IK, moves and link properties', { timeout: 4 * WAIT_MS }, () => {
   let browser;
@@ -97,6 +97,84 @@ describe('IK, moves and link properties', { timeout: 4 * WAIT_MS }, () => {
     await button('Undo').click();
     const back = await readEe(page);
     assert.ok(back.every((v, k) => Math.abs(v - before[k]) < 1e-9), `Undo puts the tool back: ${back} vs ${before}`);
+  });
+
+  /** The tool's image on the canvas (page px), after the view has settled. */
+  async function toolOnCanvas() {
+    const canvas = page.getByTestId('viewport');
+    await canvas.scrollIntoViewIfNeeded();
+    await page.waitForTimeout(300);
+    const box = await canvas.boundingBox();
+    return [box.x + Number(await canvas.getAttribute('data-tool-x')), box.y + Number(await canvas.getAttribute('data-tool-y'))];
+  }
+  const joints = (n) => Promise.all(Array.from({ length: n }, (_, j) => page.getByRole('slider', { name: `L${j + 1}`, exact: true }).inputValue().then(Number)));
+
+  test('with Alt held the handle turns the tool about the view axis and keeps its position', async () => {
+    const [tx, ty] = await toolOnCanvas();
+    const before = await readEe(page);
+    const q0 = await joints(6);
+    await page.mouse.move(tx, ty);
+    await page.mouse.down();
+    await page.keyboard.down('Alt');
+    await page.mouse.move(tx + 30, ty, { steps: 6 });
+    await page.keyboard.up('Alt');
+    await page.mouse.up();
+    const after = await readEe(page);
+    const q1 = await joints(6);
+    const moved = Math.hypot(after[0] - before[0], after[1] - before[1], after[2] - before[2]);
+    assert.ok(moved < 1e-3, `the tool stays where it was (moved ${moved} m)`);
+    assert.ok(q1.some((v, j) => Math.abs(v - q0[j]) > 1), `the joints turn the tool: ${q0} → ${q1}`);
+    await button('Undo').click();
+  });
+
+  test('the handle on the 7-DOF preset: main-thread time per drag step (a figure) and the out-of-workspace message', async (t) => {
+    await page.getByRole('combobox', { name: 'Preset' }).selectOption('redundant7');
+    await page.getByRole('slider', { name: 'L7', exact: true }).waitFor({ state: 'attached', timeout: 10_000 });
+    for (const [name, v] of [['L2', 30], ['L4', -60], ['L6', 45]]) await setSlider(page, name, v);
+    const [tx, ty] = await toolOnCanvas();
+    await page.mouse.move(tx, ty);
+    await page.mouse.down();
+    // Drag steps dispatched once per animation frame; each step's time runs from the event to
+    // the end of the tasks it causes (IK, the page's update), plus the next frame's draw.
+    const steps = await page.evaluate(async ([x0, y0, n]) => {
+      const canvas = document.querySelector('[data-testid=viewport]');
+      const frame = () => new Promise((r) => requestAnimationFrame(() => r()));
+      const out = [];
+      for (let i = 1; i <= n; i++) {
+        await frame();
+        const t0 = performance.now();
+        canvas.dispatchEvent(new PointerEvent('pointermove', { clientX: x0 + i, clientY: y0 + (i % 2), buttons: 1, bubbles: true, pointerId: 1 }));
+        await new Promise((r) => setTimeout(r, 0));
+        const busy = performance.now() - t0;
+        const drawn = Number(canvas.dataset.frames);
+        await frame();
+        await frame();
+        out.push({ busy, drag: Number(canvas.dataset.dragMs), frame: Number(canvas.dataset.frameMs), drew: Number(canvas.dataset.frames) > drawn });
+      }
+      return out;
+    }, [tx, ty, 40]);
+    const total = steps.map((s) => s.busy + s.frame).sort((a, b) => a - b);
+    const med = (xs) => [...xs].sort((a, b) => a - b)[Math.floor(xs.length / 2)];
+    metric('handle_drag_step_ms_redundant7', {
+      steps: steps.length,
+      ik_median: med(steps.map((s) => s.drag)),
+      busy_median: med(steps.map((s) => s.busy)),
+      frame_median: med(steps.map((s) => s.frame)),
+      total_median: med(total),
+      total_p90: total[Math.floor(0.9 * (total.length - 1))],
+    });
+    t.diagnostic(`7-DOF handle drag: median ${med(total).toFixed(2)} ms main-thread per step (IK ${med(steps.map((s) => s.drag)).toFixed(2)} ms, frame ${med(steps.map((s) => s.frame)).toFixed(2)} ms); 60 fps needs ≤ 16.7 ms`);
+    assert.ok(steps.every((s) => s.drew), 'every drag step is drawn');
+    assert.ok(med(total) < 100, `median ${med(total)} ms per drag step: the handle is stuck`);
+    // Far outside the workspace: the view says so and the arm stays at the closest pose.
+    await page.mouse.move(tx + 600, ty - 400, { steps: 4 });
+    const status = page.getByTestId('handle-status');
+    await status.waitFor({ state: 'visible', timeout: 5_000 });
+    assert.match(await status.textContent(), /left the arm's workspace: the arm stays at the closest pose/);
+    const ee = await readEe(page);
+    assert.ok(ee.every(Number.isFinite), `the arm has a finite pose: ${ee}`);
+    await page.mouse.up();
+    await button('Undo').click();
   });
 
   test('link properties: a mass edit applies, a negative mass is refused with its place', async () => {

@@ -11,7 +11,7 @@ import { mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { WAIT_MS, openBrowser, openApp, waitForAlert, story, metric } from './helpers.mjs';
+import { WAIT_MS, openBrowser, openApp, waitForAlert, story, metric, setSlider } from './helpers.mjs';
 
 const ROOT = join(dirname(fileURLToPath(import.meta.url)), '..', '..');
 const DEG = 180 / Math.PI;
@@ -51,9 +51,13 @@ async function statuses(page) {
   return (await readWaypoints(page)).map((r) => r.status);
 }
 
+/** Clicks Compute and waits until the plan is applied, the plots included. */
 async function compute(page) {
+  const computes = () => page.evaluate(() => Number(document.querySelector('table[aria-label="Way-points"]').dataset.computes));
+  const n0 = await computes();
   await page.getByRole('button', { name: 'Compute', exact: true }).click();
-  await page.waitForFunction(() => [...document.querySelectorAll('table[aria-label="Way-points"] td.status')].every((td) => td.textContent !== 'not computed'), null, { timeout: 20_000 });
+  await page.waitForFunction((n) => Number(document.querySelector('table[aria-label="Way-points"]').dataset.computes) > n, n0, { timeout: 20_000 });
+  assert.ok([...(await statuses(page))].every((s) => s !== 'not computed'), 'every way-point has a status');
 }
 
 for (const mode of ['webgpu', 'webgl2']) describe(`the trajectory panel (${mode})`, { timeout: 10 * WAIT_MS }, () => {
@@ -265,6 +269,74 @@ for (const mode of ['webgpu', 'webgl2']) describe(`the trajectory panel (${mode}
     await page.locator('table[aria-label="Way-points"] tbody tr').nth(2).locator('select[aria-label=Interpolation]').selectOption('joint_quintic');
     await compute(page);
     assert.equal((await statuses(page))[2], 'near a singularity');
+  });
+
+  step('playback of 7 joints × 1000 samples: main-thread time per frame (a figure; sanity bound only)', async (t) => {
+    await page.getByRole('combobox', { name: 'Preset' }).selectOption('redundant7');
+    await page.getByRole('slider', { name: 'L7', exact: true }).waitFor({ state: 'attached', timeout: 10_000 });
+    const rows = page.locator('table[aria-label="Way-points"] tbody tr');
+    while ((await rows.count()) > 0) await page.getByRole('button', { name: 'Delete way-point', exact: true }).click();
+    for (const [name, v] of [['L2', 30], ['L4', -60], ['L6', 45]]) await setSlider(page, name, v);
+    await page.getByRole('button', { name: 'Add way-point', exact: true }).click();
+    for (const [name, v] of [['L1', 60], ['L2', 10], ['L4', -90]]) await setSlider(page, name, v);
+    await page.getByRole('button', { name: 'Add way-point', exact: true }).click();
+    await setCell(page, 'Way-point 2 t (s)', 4);
+    const rate = page.getByLabel('Samples per second', { exact: true });
+    await rate.fill('250');
+    await rate.press('Enter');
+    await compute(page);
+    // Each frame's main-thread work: from the first animation-frame callback (registered before
+    // the app's) to the first task after the frame (style, layout, paint and the canvas's commit
+    // included), over 1.5 s of playback from the start; once with the plots, once without them
+    // (display: none), side by side: the difference is the plots' redraw.
+    const playback = (showPlots) => page.evaluate(async (showPlots) => {
+      const plots = document.querySelector('.tplots');
+      plots.style.display = showPlots ? '' : 'none';
+      const button = (name) => [...document.querySelectorAll('button')].find((b) => b.textContent === name);
+      button('Pause').click();
+      const scrub = document.querySelector('input[aria-label="Playback time"]');
+      scrub.value = '0';
+      scrub.dispatchEvent(new Event('input', { bubbles: true }));
+      const out = [];
+      let running = true;
+      const loop = () => {
+        if (!running) return;
+        const t0 = performance.now();
+        requestAnimationFrame(loop);
+        const ch = new MessageChannel();
+        ch.port1.onmessage = () => out.push(performance.now() - t0);
+        ch.port2.postMessage(0);
+      };
+      requestAnimationFrame(loop);
+      await new Promise((r) => requestAnimationFrame(() => r()));
+      button('Play').click();
+      await new Promise((r) => setTimeout(r, 1500));
+      running = false;
+      button('Pause').click();
+      plots.style.display = '';
+      return out.slice(2).sort((a, b) => a - b);
+    }, showPlots);
+    const stats = (xs) => ({ frames: xs.length, median: xs[Math.floor(xs.length / 2)], p90: xs[Math.floor(0.9 * (xs.length - 1))] });
+    const withPlots = stats(await playback(true));
+    const without = stats(await playback(false));
+    const samples = readFileSync(await download('Export samples CSV', 'samples-7dof.csv'), 'utf8').trim().split('\n').length - 1;
+    assert.equal(samples, 1001);
+    metric(`playback_frame_ms_redundant7_${mode}`, {
+      joints: 7,
+      samples,
+      frames_with_plots: withPlots.frames,
+      median_with_plots: withPlots.median,
+      p90_with_plots: withPlots.p90,
+      frames_without_plots: without.frames,
+      median_without_plots: without.median,
+      plots_median_share: withPlots.median - without.median,
+    });
+    t.diagnostic(
+      `${mode}: playback of 7 joints × ${samples} samples, main-thread per frame median ${withPlots.median.toFixed(2)} ms with the plots ` +
+        `(${withPlots.frames} frames in 1.5 s), ${without.median.toFixed(2)} ms without them (${without.frames} frames): the plots' share ` +
+        `${(withPlots.median - without.median).toFixed(2)} ms (target ≤ 4 ms)`,
+    );
+    assert.ok(withPlots.frames >= 5, `${withPlots.frames} frames in 1.5 s of playback: the page is stuck`);
   });
 
   test('raised no page error', () => {

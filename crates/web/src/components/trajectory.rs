@@ -179,8 +179,10 @@ pub fn Trajectory() -> impl IntoView {
     // Compute plans in slices (PlanJob), so the page stays responsive; past SHOW_PROGRESS_MS it
     // shows a progress bar and "Cancel".
     let progress = RwSignal::new(None::<f64>);
-    // Plans applied so far (on the table as data-computes, for the specs to wait on).
+    // Plans applied so far, plots included (on the table as data-computes, for the specs to
+    // wait on), and how many of the plots (in Series::ALL order) draw the latest one yet.
     let computes = RwSignal::new(0u32);
+    let plotted = RwSignal::new(0usize);
     let computing = StoredValue::new(false);
     let cancel = StoredValue::new(false);
     let apply = move |p: PlannedTrajectory, revision: u64| {
@@ -217,7 +219,6 @@ pub fn Trajectory() -> impl IntoView {
             plan: Arc::new(p),
             revision,
         }));
-        computes.update(|n| *n += 1);
     };
     let compute = move |_| {
         if computing.get_value() {
@@ -258,9 +259,20 @@ pub fn Trajectory() -> impl IntoView {
                     return;
                 }
             }
+            // The rest in tasks of their own, so that none grows long: the torques, the table
+            // and the arm, then one plot at a time.
+            browser::next_task().await;
+            let plan = job.finish();
+            browser::next_task().await;
             progress.set(None);
             computing.set_value(false);
-            apply(job.finish(), revision);
+            plotted.set(0);
+            apply(plan, revision);
+            for n in 1..=Series::ALL.len() {
+                browser::next_task().await;
+                plotted.set(n);
+            }
+            computes.update(|n| *n += 1);
         });
     };
 
@@ -457,7 +469,10 @@ pub fn Trajectory() -> impl IntoView {
                 on:change=move |ev| head.update(|h| h.looping = event_target_checked(&ev)) />" Loop"</label>
         </div>
         <div class="tplots">
-            {Series::ALL.into_iter().map(|s| series_plot(ctx, s, current, head, hover, scrub_to)).collect_view()}
+            {Series::ALL.into_iter().enumerate().map(|(i, s)| {
+                let plan = move || current().filter(|_| plotted.get() > i);
+                series_plot(ctx, s, plan, head, hover, scrub_to)
+            }).collect_view()}
         </div>
         <p class="plot-hover" data-testid="plot-hover">{move || hover.get()}</p>
     }
@@ -684,6 +699,7 @@ fn series_plot(
                 <button on:click=export_png>"Export PNG"</button>
                 <button on:click=export_svg>"Export SVG"</button>
             </figcaption>
+            <div class="tplot-area">
             <svg node_ref=svg_ref xmlns="http://www.w3.org/2000/svg" viewBox=format!("0 0 {W} {H}") width=W height=H role="img"
                 aria-label=format!("{} against time", series.title())
                 on:pointerdown=move |ev| { if let Some(t) = time_at(&ev) { scrub_to(t); } }
@@ -711,8 +727,13 @@ fn series_plot(
                         <polyline points=pts fill="none" stroke=color stroke-width="1.5" transform=format!("translate({ML},{MT})") />
                     }).collect_view()}
                 })}
+            </svg>
+            // The cursor on a layer of its own, so that playback moves it without repainting
+            // the plot's lines.
+            <svg class="tplot-cursor" viewBox=format!("0 0 {W} {H}") aria-hidden="true">
                 {move || cursor_x().map(|x| view! { <line class="cursor" x1=x x2=x y1=MT y2=H - MB stroke="#ffffff" stroke-width="1" /> })}
             </svg>
+            </div>
             <p class="legend">{move || drawing.get().map(|d| d.legend.into_iter().map(|(name, color)| view! {
                 // A drawn swatch: the page's policy allows no inline styles.
                 <span class="key"><svg class="swatch" viewBox="0 0 10 10" width="10" height="10" aria-hidden="true"><rect width="10" height="10" rx="2" fill=color /></svg>{name}</span>

@@ -349,6 +349,8 @@ pub fn Viewport() -> impl IntoView {
                     .map(|(h, size)| (h, size, st.camera))
             };
             if let Some(((start, _, press), (w, h), camera)) = dragged {
+                let performance = web_sys::window().and_then(|w| w.performance());
+                let t0 = performance.as_ref().map(|p| p.now());
                 // Position in the view plane; with Alt or Ctrl held, a turn about the view axis.
                 let turn = ev.alt_key() || ev.ctrl_key();
                 let anchor = start.translation.vector.map(|c| c as f32).into();
@@ -381,6 +383,13 @@ pub fn Viewport() -> impl IntoView {
                 } else {
                     "The target has left the arm's workspace: the arm stays at the closest pose it can reach.".into()
                 });
+                // Main-thread time of this drag step (IK and the page's update to it), for the
+                // e2e measurement beside data-frame-ms.
+                if let (Some(p), Some(t0), Some(c)) =
+                    (performance, t0, shared.borrow().canvas.as_ref())
+                {
+                    let _ = c.set_attribute("data-drag-ms", &format!("{:.3}", p.now() - t0));
+                }
                 return;
             }
             {
