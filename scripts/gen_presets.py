@@ -38,22 +38,26 @@ def design(name, links, convention="standard", tool=None, base=None):
             "gravity": [0.0, 0.0, -9.81], "base": base, "tool": tool, "links": links}
 
 
-def from_reference(rtb_name, display_name):
+def from_reference(rtb_name, display_name, home=None):
     rb = next(r for r in ref["robots"] if r["name"] == rtb_name)
     lo, hi = rb["qlim_effective"]
     links = []
     for i, l in enumerate(rb["links"]):
         joint = "revolute" if l["type"] == "R" else "prismatic"
         links.append(link(f"L{i + 1}", joint, l["a"], l["alpha"], l["d"], l["theta"], l["offset"],
-                          [lo[i], hi[i]], l["m"], l["r"], l["I"], l["Jm"], l["G"], l["B"], l["Tc"]))
+                          [lo[i], hi[i]], l["m"], l["r"], l["I"], l["Jm"], l["G"], l["B"], l["Tc"],
+                          home=None if home is None else home[i]))
     return design(display_name, links, rb["convention"], rb["tool"], rb["base"])
 
 
 presets = {
-    "puma560": from_reference("Puma560", "Puma 560"),
+    # Home: the Toolbox's nominal pose qn = (0, π/4, π, 0, π/4, 0), with q3 = -π (the same
+    # angle, inside the joint's limits of -225°..45°): a first visit greets no singularity.
+    "puma560": from_reference("Puma560", "Puma 560", home=[0.0, math.pi / 4, -math.pi, 0.0, math.pi / 4, 0.0]),
     "stanford": from_reference("Stanford", "Stanford arm"),
     "ur5": from_reference("UR5", "UR5"),
-    "panda": from_reference("Panda", "Franka Panda"),
+    # Home: the Toolbox's ready pose qr.
+    "panda": from_reference("Panda", "Franka Panda", home=[0.0, -0.3, 0.0, -2.2, 0.0, 2.0, math.pi / 4]),
     "scara": from_reference("Cobra600", "SCARA (Adept Cobra 600)"),
     "planar3": from_reference("Planar3", "Planar 3R"),
 }

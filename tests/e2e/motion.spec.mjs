@@ -1,6 +1,6 @@
 // End-to-end: inverse kinematics, a planned move and the link-properties panel.
 // IK: a pose the arm can reach is reached (and the readout agrees); one 10 m away is reported
-// as out of reach and the joints stay put. A move plays back, ends at the target and draws plots.
+// as out of reach and the joints stay put. A move plays back, ends at the target and can be replayed.
 // Properties: a dynamics edit is applied, an invalid one is refused with its place.
 
 import { describe, test, before, after } from 'node:test';
@@ -53,7 +53,7 @@ describe('IK, moves and link properties', { timeout: 4 * WAIT_MS }, () => {
     assert.deepEqual(await readEe(page), before);
   });
 
-  step('a move plays back to the target, draws its path and plots', async () => {
+  step('a move plays back to the target and can be replayed', async () => {
     // From the Puma 560 at home (reloading the preset resets the joints).
     await page.getByRole('combobox', { name: 'Preset' }).selectOption('puma560');
     await button('Use current pose').click();
@@ -65,13 +65,11 @@ describe('IK, moves and link properties', { timeout: 4 * WAIT_MS }, () => {
     await page.waitForFunction(() => document.querySelector('[data-testid=ik-status]')?.textContent.length > 0);
     const status = await page.getByTestId('ik-status').textContent();
     assert.match(status, /^Reached the target/, 'the move needs a reachable target');
-    await page.getByRole('img', { name: 'Torque τ' }).waitFor({ timeout: WAIT_MS });
     await waitFramesAbove(page, f0 + 2);
     await page.waitForTimeout(1500);
     const [x, y, z] = await readEe(page);
     assert.ok(Math.abs(x - (start[0] - 0.2)) < 1e-4 && Math.abs(y - start[1]) < 1e-4 && Math.abs(z - start[2]) < 1e-4, `after the move the tool is at ${x}, ${y}, ${z}`);
-    const lines = await page.getByRole('img', { name: 'Joint position q' }).locator('polyline').count();
-    assert.equal(lines, 6, 'one curve per joint of the Puma 560');
+    assert.equal(await button('Replay').isEnabled(), true, 'the move can be replayed');
   });
 
   test('dragging the tool handle moves the tool by IK; releasing it is one Undo step', async () => {

@@ -220,8 +220,9 @@ impl<'m> Ops<'m> {
                         Ok(r.q)
                     } else {
                         Err(format!(
-                            "IK ended {} (position error {:.3e} m)",
-                            r.status, r.pos_err_m
+                            "IK ended {} (position error {})",
+                            r.status,
+                            linklab_kin::human::quantity(r.pos_err_m, "m")
                         ))
                     }
                 })

@@ -19,7 +19,7 @@
 //! d = q + offset, gravity is the acceleration vector in the world frame, Jacobian rows are
 //! `[vx vy vz wx wy wz]`.
 //!
-//! Module layers, each using only those above it: `pose`, `spatial`, `twist`, `trig` (no robot);
+//! Module layers, each using only those above it: `pose`, `spatial`, `twist`, `trig`, `human` (no robot);
 //! `robot` (the design types) ← `validate` ← `model` ← `data` ← `rng`, `dh` ← `fk` ← `jacobian`,
 //! `dynamics` ← `ik` ← `trajectory`, `scene`; `codec`, `share` and `presets` read and write
 //! designs.
@@ -32,6 +32,7 @@ pub mod data;
 pub mod dh;
 pub mod dynamics;
 pub mod fk;
+pub mod human;
 pub mod ik;
 pub mod jacobian;
 pub mod model;

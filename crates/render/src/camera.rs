@@ -9,6 +9,38 @@ pub const ORBIT_RAD_PER_PX: f32 = 0.008;
 /// Closest and farthest the camera may get to its target (m).
 pub const MIN_DISTANCE: f32 = 1e-3;
 pub const MAX_DISTANCE: f32 = 1e4;
+/// How much room [`Camera::fit`] leaves around what it frames (1.25: what it frames spans 80 %
+/// of the view along its tighter axis, so that an orbit keeps most of it in view).
+pub const FIT_MARGIN: f32 = 1.25;
+
+/// Zoom per css px of wheel travel (e^(this · px)), and per unit of a trackpad pinch's delta (a
+/// wheel event with ctrlKey, whose deltas are much smaller).
+const WHEEL_ZOOM_PER_PX: f64 = 0.0015;
+const PINCH_ZOOM_PER_UNIT: f64 = 0.01;
+
+/// The zoom factor (> 1: closer) of a wheel event: `delta_y` in units of `delta_mode` (0 px,
+/// 1 lines, 2 pages of `page_px`), `pinch` when ctrlKey is set (a trackpad pinch). Wheel up
+/// (negative delta) and pinch-out zoom in, as in three.js, Blender, MeshLab and map apps.
+pub fn wheel_zoom_factor(delta_y: f64, delta_mode: u32, pinch: bool, page_px: f32) -> f32 {
+    let px = match delta_mode {
+        1 => delta_y * 16.0,
+        2 => delta_y * f64::from(page_px),
+        _ => delta_y,
+    };
+    if !px.is_finite() {
+        return 1.0;
+    }
+    let rate = if pinch {
+        PINCH_ZOOM_PER_UNIT
+    } else {
+        WHEEL_ZOOM_PER_PX
+    };
+    // One event zooms at most 4× either way.
+    (-px * rate).clamp(-MAX_LN_ZOOM, MAX_LN_ZOOM).exp() as f32
+}
+
+/// ln 4: the most one wheel event zooms, either way.
+const MAX_LN_ZOOM: f64 = 1.386_294_361_119_890_6;
 
 /// The named views of the toolbar.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -95,32 +127,75 @@ impl Camera {
         self.pitch = pitch;
     }
 
-    /// Aims at the centre of `bounds` (world AABB min, max) and backs off until the bounding
-    /// sphere fits the narrower of the two fields of view (`aspect` = width / height), with a
-    /// small margin, so the box fits from any direction.
+    /// Frames `bounds` (world AABB min, max): [`Camera::fit_points`] over its eight corners.
     pub fn fit(&mut self, bounds: ([f32; 3], [f32; 3]), aspect: f32) {
         let (lo, hi) = bounds;
         let ok = lo.iter().chain(hi.iter()).all(|v| v.is_finite());
         let (lo, hi) = if ok { (lo, hi) } else { ([-0.5; 3], [0.5; 3]) };
-        let center = [0, 1, 2].map(|k| 0.5 * (lo[k] + hi[k]));
-        let radius = 0.5 * (0..3).map(|k| (hi[k] - lo[k]).powi(2)).sum::<f32>().sqrt();
-        let radius = radius.max(1e-3);
+        let corners: Vec<([f32; 3], f32)> = (0..8)
+            .map(|i| {
+                (
+                    [0, 1, 2].map(|k| if i >> k & 1 == 1 { hi[k] } else { lo[k] }),
+                    0.0,
+                )
+            })
+            .collect();
+        self.fit_points(&corners, aspect);
+    }
+
+    /// Frames balls (world centre (m), radius (m)) as seen from the current direction: aims at
+    /// the middle of their extent across the view and comes as close as they allow inside the
+    /// field of view (`aspect` = width / height) with a margin of [`FIT_MARGIN`], so they fill
+    /// the view along its tighter axis. Non-finite balls are skipped; none keeps the camera.
+    pub fn fit_points(&mut self, balls: &[([f32; 3], f32)], aspect: f32) {
         let aspect = if aspect.is_finite() && aspect > 0.0 {
             aspect
         } else {
             1.0
         };
-        let half_v = 0.5 * self.fov_y;
-        let half_h = (half_v.tan() * aspect).atan();
-        let half = half_v.min(half_h).max(1e-3);
-        self.target = center;
-        self.distance = (1.08 * radius / half.sin()).clamp(MIN_DISTANCE, MAX_DISTANCE);
+        let balls: Vec<(Vector3<f32>, f32)> = balls
+            .iter()
+            .filter(|(c, r)| c.iter().all(|v| v.is_finite()) && r.is_finite())
+            .map(|&(c, r)| (Vector3::from(c), r.abs()))
+            .collect();
+        if balls.is_empty() {
+            return;
+        }
+        let (right, up, forward) = self.basis();
+        let mut x = [f32::INFINITY, f32::NEG_INFINITY];
+        let mut y = [f32::INFINITY, f32::NEG_INFINITY];
+        for (c, r) in &balls {
+            let (cx, cy) = (c.dot(&right), c.dot(&up));
+            x = [x[0].min(cx - r), x[1].max(cx + r)];
+            y = [y[0].min(cy - r), y[1].max(cy + r)];
+        }
+        let depth = balls.iter().map(|(c, _)| c.dot(&forward)).sum::<f32>() / balls.len() as f32;
+        let target = right * (0.5 * (x[0] + x[1])) + up * (0.5 * (y[0] + y[1])) + forward * depth;
+        let tan_v = (0.5 * self.fov_y).tan().max(1e-3) / FIT_MARGIN;
+        let tan_h = tan_v * aspect;
+        // A ball at (x, y) across the view and z along it (from the target) is inside when
+        // |x| + r ≤ (d + z)·tan_h and |y| + r ≤ (d + z)·tan_v, and in front of the near plane.
+        let mut distance = MIN_DISTANCE;
+        for (c, r) in &balls {
+            let rel = c - target;
+            let (cx, cy, cz) = (rel.dot(&right), rel.dot(&up), rel.dot(&forward));
+            distance = distance
+                .max(((cx.abs() + r) / tan_h).max((cy.abs() + r) / tan_v) - cz)
+                .max((r - cz) / 0.9);
+        }
+        self.target = target.into();
+        self.distance = distance.clamp(MIN_DISTANCE, MAX_DISTANCE);
     }
 
-    /// Like [`Camera::fit`] for everything the scene draws ([`scene_bounds`]: solids with their
-    /// radii, triad tips, path and way-points), not only the arm's frame origins.
+    /// Frames everything the scene draws ([`scene_balls`]: solids with their radii, triad tips,
+    /// path and way-points) with [`Camera::fit_points`]; the arm's bounds when it draws nothing.
     pub fn fit_scene(&mut self, scene: &Scene, aspect: f32) {
-        self.fit(scene_bounds(scene), aspect);
+        let balls = scene_balls(scene);
+        if balls.is_empty() {
+            self.fit(scene.bounds, aspect);
+        } else {
+            self.fit_points(&balls, aspect);
+        }
     }
 
     /// Unit vector from the target towards the eye.
@@ -215,6 +290,33 @@ impl Camera {
         }
     }
 
+    /// Zooms by `factor` (> 1: closer) towards the pixel (`x`, `y`) of a `width` × `height`
+    /// view: the point under it on the plane through the target facing the camera stays under
+    /// it, as map apps and 3D editors zoom.
+    pub fn zoom_at(&mut self, factor: f32, x: f32, y: f32, width: f32, height: f32) {
+        if !(factor.is_finite() && factor > 0.0) {
+            return;
+        }
+        let before = self.distance;
+        self.zoom(factor);
+        let ray = self.ray_at_distance(before, x, y, width, height);
+        let normal = self.back();
+        let denom = ray.dir.dot(&normal);
+        if denom.abs() < 1e-6 {
+            return;
+        }
+        let target = Vector3::from(self.target);
+        let s = (target - ray.origin).dot(&normal) / denom;
+        let offset = ray.origin + ray.dir * s - target;
+        let kept = self.distance / before;
+        self.target = (target + offset * (1.0 - kept)).into();
+    }
+
+    /// [`Camera::ray`] as it was with the eye at `distance` from the target.
+    fn ray_at_distance(&self, distance: f32, x: f32, y: f32, width: f32, height: f32) -> Ray {
+        Camera { distance, ..*self }.ray(x, y, width, height)
+    }
+
     /// Where world point `p_world` (m) appears in a `width` × `height` viewport: (x, y) from
     /// the top-left, in the units of width and height (the inverse of [`Camera::ray`]); None
     /// when the point is behind the camera.
@@ -244,48 +346,32 @@ impl Camera {
     }
 }
 
-/// World AABB (min, max) of everything `scene` draws except the grid: cylinders (ends ±
-/// radius), cuboids (corners), triad tips, path points and way-points, merged with
-/// `scene.bounds`. Non-finite values are ignored; an empty scene gives `scene.bounds`.
-pub fn scene_bounds(scene: &Scene) -> ([f32; 3], [f32; 3]) {
-    let mut lo = [f32::INFINITY; 3];
-    let mut hi = [f32::NEG_INFINITY; 3];
-    let mut add = |p: [f32; 3], pad: f32| {
-        for k in 0..3 {
-            if p[k].is_finite() && pad.is_finite() {
-                lo[k] = lo[k].min(p[k] - pad);
-                hi[k] = hi[k].max(p[k] + pad);
-            }
-        }
-    };
-    add(scene.bounds.0, 0.0);
-    add(scene.bounds.1, 0.0);
+/// Everything `scene` draws except the grid, as balls (world centre (m), radius (m)) for
+/// [`Camera::fit_points`]: cylinder ends (their radius), cuboids (their half diagonal), triad
+/// origins and tips, path points and way-points.
+pub fn scene_balls(scene: &Scene) -> Vec<([f32; 3], f32)> {
+    let mut balls = Vec::new();
     for c in &scene.cylinders {
-        add(c.from, c.radius.abs());
-        add(c.to, c.radius.abs());
+        balls.push((c.from, c.radius.abs()));
+        balls.push((c.to, c.radius.abs()));
     }
     for b in &scene.cuboids {
-        let pad = b
+        let half_diagonal = b
             .half_axes
             .iter()
-            .map(|a| a.iter().map(|v| v.abs()).fold(0.0, f32::max))
-            .sum::<f32>();
-        add(b.center, pad);
+            .map(|a| a.iter().map(|v| v * v).sum::<f32>())
+            .sum::<f32>()
+            .sqrt();
+        balls.push((b.center, half_diagonal));
     }
     for t in &scene.triads {
-        add(t.origin, 0.0);
+        balls.push((t.origin, 0.0));
         for axis in &t.axes {
-            add([0, 1, 2].map(|k| t.origin[k] + axis[k] * t.scale), 0.0);
+            balls.push(([0, 1, 2].map(|k| t.origin[k] + axis[k] * t.scale), 0.0));
         }
     }
-    for p in scene.path.iter().chain(&scene.waypoints) {
-        add(*p, 0.0);
-    }
-    if lo.iter().zip(&hi).all(|(l, h)| l <= h) {
-        (lo, hi)
-    } else {
-        scene.bounds
-    }
+    balls.extend(scene.path.iter().chain(&scene.waypoints).map(|p| (*p, 0.0)));
+    balls
 }
 
 #[cfg(test)]
@@ -352,6 +438,7 @@ mod tests {
             ] {
                 let cam = Camera::fitted(view, bounds, aspect);
                 let m = cam.view_proj(aspect);
+                let mut widest = 0.0f32;
                 for i in 0..8 {
                     let p = [0, 1, 2].map(|k| {
                         if i >> k & 1 == 1 {
@@ -366,7 +453,13 @@ mod tests {
                         "{view:?} {aspect}: {q:?}"
                     );
                     assert!(q.z > 0.0 && q.z < 1.0);
+                    widest = widest.max(q.x.abs().max(q.y.abs()));
                 }
+                // Tight: the box reaches near the edge of the view along one axis.
+                assert!(
+                    widest > 0.7,
+                    "{view:?} {aspect}: the box spans only {widest} of the half-view"
+                );
             }
         }
     }
@@ -386,6 +479,52 @@ mod tests {
         let half_h = cam.distance * (0.5 * cam.fov_y).tan();
         cam.pan(100.0, 0.0, 200.0);
         assert!((cam.target[0] + half_h).abs() < 1e-5, "{:?}", cam.target);
+    }
+
+    #[test]
+    fn wheel_up_and_pinch_out_zoom_in() {
+        // Wheel up (negative deltaY) and a pinch-out (ctrlKey, negative deltaY) come closer.
+        assert!(wheel_zoom_factor(-100.0, 0, false, 600.0) > 1.0);
+        assert!(wheel_zoom_factor(100.0, 0, false, 600.0) < 1.0);
+        assert!(wheel_zoom_factor(-3.0, 0, true, 600.0) > 1.0);
+        assert!(wheel_zoom_factor(3.0, 0, true, 600.0) < 1.0);
+        // A pinch's small deltas zoom about as much as a wheel notch.
+        let notch = wheel_zoom_factor(-100.0, 0, false, 600.0);
+        let pinch = wheel_zoom_factor(-15.0, 0, true, 600.0);
+        assert!((notch.ln() - pinch.ln()).abs() < 0.05, "{notch} {pinch}");
+        // Lines and pages count as pixels; no event zooms more than 4×.
+        assert_eq!(
+            wheel_zoom_factor(-1.0, 1, false, 600.0),
+            wheel_zoom_factor(-16.0, 0, false, 600.0)
+        );
+        assert!((wheel_zoom_factor(-10.0, 2, false, 600.0) - 4.0).abs() < 1e-5);
+        assert_eq!(wheel_zoom_factor(f64::NAN, 0, false, 600.0), 1.0);
+    }
+
+    #[test]
+    fn zoom_at_keeps_the_point_under_the_pointer() {
+        let (w, h) = (640.0, 360.0);
+        let mut cam = Camera::standard(StandardView::Iso);
+        cam.target = [0.2, 0.1, 0.4];
+        let (x, y) = (500.0, 80.0);
+        let ray = cam.ray(x, y, w, h);
+        let normal = cam.back();
+        let s = (Vector3::from(cam.target) - ray.origin).dot(&normal) / ray.dir.dot(&normal);
+        let p = ray.origin + ray.dir * s;
+        for factor in [1.5, 0.5] {
+            let mut c = cam;
+            c.zoom_at(factor, x, y, w, h);
+            assert!((c.distance - cam.distance / factor).abs() < 1e-5);
+            let (px, py) = c.project(p.into(), w, h).unwrap();
+            assert!(
+                (px - x).abs() < 1e-2 && (py - y).abs() < 1e-2,
+                "{factor}: {px} {py}"
+            );
+        }
+        // At the centre it is a plain zoom.
+        let mut c = cam;
+        c.zoom_at(2.0, w / 2.0, h / 2.0, w, h);
+        assert!((Vector3::from(c.target) - Vector3::from(cam.target)).norm() < 1e-5);
     }
 
     #[test]

@@ -4,7 +4,8 @@
 //!
 //! - [`Renderer`]: instanced unit cylinders and cubes (Lambert + ambient), frame triads as
 //!   thin cylinders, a ground grid and the trajectory path as lines, way-point cubes, depth
-//!   buffer and 4× MSAA where the format allows ([`supported_sample_count`]).
+//!   buffer and 4× MSAA where the format allows ([`supported_sample_count`]) and the adapter is
+//!   not a software renderer ([`preferred_sample_count`]).
 //! - [`camera`]: the z-up orbit camera, standard views, fit-to-bounds, pointer gestures.
 //! - [`pick`]: which link is under a pixel (CPU ray casts, no GPU read-back).
 //!
@@ -26,8 +27,8 @@ mod shader;
 #[cfg(target_family = "wasm")]
 pub mod web;
 
-pub use camera::{scene_bounds, Camera, Ray, StandardView};
+pub use camera::{scene_balls, Camera, Ray, StandardView};
 pub use geometry::{AXIS_COLORS, PATH_COLOR, WAYPOINT_COLOR};
 pub use grid::Grid;
 pub use pick::{nearest_hit, pick, Hit};
-pub use renderer::{supported_sample_count, Renderer, DEPTH_FORMAT};
+pub use renderer::{preferred_sample_count, supported_sample_count, Renderer, DEPTH_FORMAT};

@@ -31,6 +31,18 @@ pub fn supported_sample_count(adapter: &wgpu::Adapter, format: wgpu::TextureForm
     }
 }
 
+/// The sample count to draw with on `adapter`: [`supported_sample_count`], except 1 on a
+/// software renderer (SwiftShader, llvmpipe: what a browser falls back to on a blocklisted GPU),
+/// where 4× MSAA multiplies the per-pixel cost (measured in headless Chromium's SwiftShader
+/// WebGL2 at 1280 × 900: about 97 ms of main thread per frame with it, 14 ms without).
+pub fn preferred_sample_count(adapter: &wgpu::Adapter, format: wgpu::TextureFormat) -> u32 {
+    if adapter.get_info().device_type == wgpu::DeviceType::Cpu {
+        1
+    } else {
+        supported_sample_count(adapter, format)
+    }
+}
+
 struct Mesh {
     vertices: wgpu::Buffer,
     indices: wgpu::Buffer,

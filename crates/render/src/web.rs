@@ -7,7 +7,7 @@ use linklab_kin::scene::Scene;
 use web_sys::HtmlCanvasElement;
 
 use crate::camera::Camera;
-use crate::renderer::{supported_sample_count, Renderer};
+use crate::renderer::{preferred_sample_count, Renderer};
 
 /// A canvas with its device and renderer.
 pub struct CanvasView {
@@ -143,11 +143,14 @@ impl CanvasView {
         backend: &'static str,
     ) -> Result<CanvasView, String> {
         let caps = surface.get_capabilities(&adapter);
+        // WebGPU: an sRGB format where offered. WebGL2: a plain one (the shaders encode sRGB),
+        // since wgpu presents an sRGB surface through one more program and full-screen pass.
+        let want_srgb = backend == "webgpu";
         let format = caps
             .formats
             .iter()
             .copied()
-            .find(|f| f.is_srgb())
+            .find(|f| f.is_srgb() == want_srgb)
             .or_else(|| caps.formats.first().copied())
             .ok_or_else(|| format!("the canvas offers no {backend} format"))?;
         let alpha_mode = if caps.alpha_modes.contains(&wgpu::CompositeAlphaMode::Opaque) {
@@ -178,7 +181,7 @@ impl CanvasView {
             view_formats: vec![],
         };
         surface.configure(&device, &config);
-        let renderer = Renderer::new(&device, format, supported_sample_count(&adapter, format));
+        let renderer = Renderer::new(&device, format, preferred_sample_count(&adapter, format));
         Ok(CanvasView {
             canvas,
             instance,

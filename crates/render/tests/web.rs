@@ -85,7 +85,18 @@ fn share_differing_from_golden(data: &[u8]) -> f64 {
     compare(data, &golden, 24).fraction()
 }
 
-async fn draw_puma(force_webgl2: bool) -> (&'static str, Vec<u8>) {
+/// The share of pixels [`share_differing_from_golden`] allows: 2 % when the canvas draws with
+/// 4× MSAA like the golden, 4 % without it (a software renderer's aliased edges).
+fn golden_tolerance(sample_count: u32) -> f64 {
+    if sample_count == 4 {
+        0.02
+    } else {
+        0.04
+    }
+}
+
+/// The backend, its sample count and the canvas pixels of the Puma drawn on a fresh canvas.
+async fn draw_puma(force_webgl2: bool) -> (&'static str, u32, Vec<u8>) {
     let canvas = new_canvas();
     let mut view = CanvasView::new(canvas.clone(), force_webgl2)
         .await
@@ -100,23 +111,23 @@ async fn draw_puma(force_webgl2: bool) -> (&'static str, Vec<u8>) {
     view.resize(W / 2, H / 2);
     view.resize(W, H);
     view.draw(&scene, &cam).expect("draw after resize");
-    (view.backend(), pixels(&canvas))
+    (view.backend(), view.sample_count(), pixels(&canvas))
 }
 
 // Needs wgpu's GL backend: `cargo test --target wasm32-unknown-unknown -p linklab-render --no-default-features --features webgl`.
 #[cfg(feature = "webgl")]
 #[wasm_bindgen_test]
 async fn webgl2_draws_the_arm() {
-    let (backend, data) = draw_puma(true).await;
+    let (backend, samples, data) = draw_puma(true).await;
     let (n, off) = (foreground_pixels(&data), share_differing_from_golden(&data));
     console_log!(
-        "forced: backend {backend}, {n} foreground pixels, {:.2} % off the golden",
+        "forced: backend {backend} ({samples}× MSAA), {n} foreground pixels, {:.2} % off the golden",
         off * 100.0
     );
     assert_eq!(backend, "webgl2");
     assert!(n > 2000, "only {n} foreground pixels");
     assert!(
-        off < 0.02,
+        off < golden_tolerance(samples),
         "{:.2} % of pixels differ from the native golden",
         off * 100.0
     );
@@ -124,16 +135,16 @@ async fn webgl2_draws_the_arm() {
 
 #[wasm_bindgen_test]
 async fn detected_backend_draws_the_arm() {
-    let (backend, data) = draw_puma(false).await;
+    let (backend, samples, data) = draw_puma(false).await;
     let (n, off) = (foreground_pixels(&data), share_differing_from_golden(&data));
     console_log!(
-        "detected: backend {backend}, {n} foreground pixels, {:.2} % off the golden",
+        "detected: backend {backend} ({samples}× MSAA), {n} foreground pixels, {:.2} % off the golden",
         off * 100.0
     );
     assert!(backend == "webgpu" || backend == "webgl2");
     assert!(n > 2000, "only {n} foreground pixels on {backend}");
     assert!(
-        off < 0.02,
+        off < golden_tolerance(samples),
         "{backend}: {:.2} % of pixels differ from the native golden",
         off * 100.0
     );

@@ -19,13 +19,17 @@ use crate::state::Store;
 use crate::storage::{self, Stored};
 use crate::units::Units;
 
+/// The latest (ms after start) the panels are built when the 3D view has not drawn yet.
+const PANELS_LATEST_MS: u64 = 2_000;
 /// Milliseconds of quiet before the working copy is autosaved.
 const AUTOSAVE_DELAY_MS: u64 = 300;
 
 /// Mounts the app into the page body: the entry point of both builds.
 pub fn start() {
     console_error_panic_hook::set_once();
+    browser::mark("linklab-start");
     leptos::mount::mount_to_body(App);
+    browser::mark("linklab-mounted");
 }
 
 #[component]
@@ -50,7 +54,17 @@ pub fn App() -> impl IntoView {
         overlay: RwSignal::new(Overlay::default()),
         revision,
         kin,
+        first_frame_shown: RwSignal::new(false),
     };
+    // The panels wait for the view's first frame, but never longer than this.
+    set_timeout(
+        move || {
+            if !ctx.first_frame_shown.get_untracked() {
+                ctx.first_frame_shown.set(true)
+            }
+        },
+        std::time::Duration::from_millis(PANELS_LATEST_MS),
+    );
     if let Some(e) = error {
         ctx.fail(e);
     }
@@ -83,6 +97,33 @@ pub fn App() -> impl IntoView {
         )
         .ok();
         pending.set_value(handle);
+    });
+
+    // The panels around the view, once its first frame is on the screen: mounted into the layout
+    // once (so that no code is built to rebuild them), owned by the app, not by the effect that
+    // notices the frame (whose next run would dispose of them).
+    let layout = NodeRef::<leptos::html::Main>::new();
+    let app_owner = Owner::current();
+    let mounted = StoredValue::new(false);
+    Effect::new(move |_| {
+        if !ctx.first_frame_shown.get() || mounted.get_value() {
+            return;
+        }
+        let Some(main) = layout.get_untracked() else {
+            return;
+        };
+        mounted.set_value(true);
+        let mount = move || {
+            leptos::mount::mount_to(main.into(), move || {
+                provide_context(ctx);
+                view! { <Panels /> }
+            })
+            .forget()
+        };
+        match &app_owner {
+            Some(owner) => owner.with(mount),
+            None => mount(),
+        }
     });
 
     // Ctrl+Z / Ctrl+Shift+Z (and Ctrl+Y) anywhere but in a text field.
@@ -159,23 +200,30 @@ pub fn App() -> impl IntoView {
         <p class="notice" role="status" hidden=move || ctx.notice.with(Option::is_none)>
             {move || ctx.notice.get().unwrap_or_default()}
         </p>
-        <main class="layout">
-            <section class="panel table-panel">
-                <LinkTable />
-                <LinkProperties />
-            </section>
+        <main class="layout" node_ref=layout>
             <section class="panel view-panel">
                 <Viewport />
             </section>
-            <section class="panel side-panel">
-                <JointSliders />
-                <Matrices />
-                <Motion />
-                <Library />
-            </section>
-            <section class="panel trajectory-panel" aria-labelledby="trajectory-heading">
-                <Trajectory />
-            </section>
         </main>
+    }
+}
+
+/// The link table and properties, the side panel and the trajectory panel.
+#[component]
+fn Panels() -> impl IntoView {
+    view! {
+        <section class="panel table-panel">
+            <LinkTable />
+            <LinkProperties />
+        </section>
+        <section class="panel side-panel">
+            <JointSliders />
+            <Matrices />
+            <Motion />
+            <Library />
+        </section>
+        <section class="panel trajectory-panel" aria-labelledby="trajectory-heading">
+            <Trajectory />
+        </section>
     }
 }

@@ -204,3 +204,11 @@ pub fn page_url() -> String {
         })
         .unwrap_or_default()
 }
+
+/// A User Timing mark (`performance.mark`) for start-up traces: `linklab-start`, `linklab-mounted`,
+/// `linklab-gpu-start`, `linklab-gpu-ready`, `linklab-first-frame`.
+pub fn mark(name: &str) {
+    if let Some(p) = web_sys::window().and_then(|w| w.performance()) {
+        let _ = p.mark(name);
+    }
+}

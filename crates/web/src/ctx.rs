@@ -34,6 +34,9 @@ pub struct Ctx {
     pub overlay: RwSignal<Overlay>,
     /// Frames, tool pose and matrices for the current joint values.
     pub kin: Memo<(Readout, Vec<Pose>, Pose)>,
+    /// The 3D view's first frame is on the screen (or the view could not start): the panels
+    /// around it are built after it, so that it shows sooner.
+    pub first_frame_shown: RwSignal<bool>,
 }
 
 impl Ctx {

@@ -3,14 +3,14 @@
 
 use linklab_kin::ik::{self, IkOptions, IkResult, IkStatus, IkTarget};
 use linklab_kin::trajectory::{self, JointTrajectory};
-use linklab_kin::{fk, Model, Pose};
+use linklab_kin::{fk, human, Model, Pose};
 
 /// Plain words for an IK outcome.
 pub fn describe(r: &IkResult, length_unit: &str, length_factor: f64) -> String {
     let err = format!(
-        "position error {:.3e} {length_unit}, rotation error {:.3e}°",
-        r.pos_err_m * length_factor,
-        r.rot_err_rad.to_degrees()
+        "position error {}, rotation error {}",
+        human::quantity(r.pos_err_m * length_factor, length_unit),
+        human::quantity(r.rot_err_rad.to_degrees(), "°")
     );
     match r.status {
         IkStatus::Converged => format!("Reached the target in {} iterations ({err}).", r.iterations),

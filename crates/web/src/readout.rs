@@ -58,14 +58,13 @@ pub fn compute(store: &Store) -> (Readout, Vec<Pose>, Pose) {
     (readout, data.t_world_frames, t_tool)
 }
 
-/// A condition number for people: "∞ (singular)" past 1e12, scientific past 1e4.
+/// A condition number for people: "∞ (singular)" past 1e12, else three significant digits
+/// (scientific past 1e4).
 pub fn condition_text(condition_number: f64) -> String {
     if !condition_number.is_finite() || condition_number > 1e12 {
         "∞ (singular)".to_string()
-    } else if condition_number > 1e4 {
-        format!("{condition_number:.3e}")
     } else {
-        format_number(condition_number)
+        linklab_kin::human::number(condition_number)
     }
 }
 
@@ -110,7 +109,8 @@ mod tests {
     #[test]
     fn condition_numbers_read_plainly_and_singular_ones_say_so() {
         assert_eq!(condition_text(12.5), "12.5");
-        assert_eq!(condition_text(123456.0), "1.235e5");
+        assert_eq!(condition_text(123456.0), "1.23e5");
+        assert_eq!(condition_text(1234.5678), "1235");
         assert_eq!(condition_text(f64::INFINITY), "∞ (singular)");
         assert_eq!(condition_text(1e13), "∞ (singular)");
     }

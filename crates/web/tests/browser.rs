@@ -20,12 +20,24 @@ async fn settle() {
     wasm_bindgen_futures::JsFuture::from(promise).await.unwrap();
 }
 
-fn mount() -> Element {
+/// Mounts the app and waits for its panels, which it builds after the 3D view's first frame
+/// (at most 2 s after start without one).
+async fn mount() -> Element {
     let document = web_sys::window().unwrap().document().unwrap();
     let root = document.create_element("div").unwrap();
     document.body().unwrap().append_child(&root).unwrap();
     let handle = leptos::mount::mount_to(root.clone().unchecked_into(), App);
     handle.forget();
+    for _ in 0..200 {
+        if root
+            .query_selector("table[aria-label=Links]")
+            .unwrap()
+            .is_some()
+        {
+            break;
+        }
+        settle().await;
+    }
     root
 }
 
@@ -47,7 +59,7 @@ fn set_input(el: &Element, value: &str, event: &str) {
 
 #[wasm_bindgen_test]
 async fn mounts_with_the_links_table_and_edits_change_the_matrices() {
-    let root = mount();
+    let root = mount().await;
     settle().await;
     let table = q(&root, "table[aria-label=Links]");
     assert_eq!(
@@ -92,7 +104,7 @@ async fn mounts_with_the_links_table_and_edits_change_the_matrices() {
 
 #[wasm_bindgen_test]
 async fn a_joint_slider_moves_the_tool_and_names_stay_text() {
-    let root = mount();
+    let root = mount().await;
     settle().await;
     let x_before = text(&root, "[data-testid=ee-x]");
     set_input(&q(&root, "input[type=range][aria-label=L1]"), "90", "input");

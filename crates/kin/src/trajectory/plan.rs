@@ -12,6 +12,7 @@ use super::cartesian::{central_difference, ctraj_poses};
 use super::joint::{jtraj, lspb, JointTrajectory};
 use crate::data::Data;
 use crate::fk;
+use crate::human;
 use crate::ik::{IkOptions, IkSolver, IkStatus, IkTarget, LevenbergMarquardt};
 use crate::jacobian::{self, NEAR_SINGULAR_INVERSE_CONDITION};
 use crate::model::Model;
@@ -242,8 +243,9 @@ impl<'m> PlanJob<'m> {
                         .fold(0.0, f64::max);
                     if off > SAME_JOINTS {
                         problems.push(format!(
-                            "the line ends on other joint values than way-point {}'s (by up to {off:.3}): another solution of the same pose",
-                            i + 1
+                            "the line ends on other joint values than way-point {}'s (by up to {}): another solution of the same pose",
+                            i + 1,
+                            human::number(off)
                         ));
                     }
                 }
@@ -449,10 +451,10 @@ impl Planner<'_> {
             line.q.push(self.nearest_turn(r.q, &seed));
         } else {
             line.failed = Some(format!(
-                "the straight line cannot be followed at t = {:.3} s: the pose there is {} (position error {:.3e} m)",
+                "the straight line cannot be followed at t = {:.3} s: the pose there is {} (position error {})",
                 line.times[k],
                 if r.status == IkStatus::Unreachable { "out of reach" } else { "not solved" },
-                r.pos_err_m
+                human::quantity(r.pos_err_m, "m")
             ));
         }
     }
@@ -512,9 +514,9 @@ fn jump_problems(s: &JointTrajectory) -> Vec<String> {
             let bound = (JUMP_FACTOR * median).max(JUMP_MIN);
             let k = steps.iter().position(|&d| d > bound)?;
             Some(format!(
-                "joint {} jumps by {:.3} between t = {:.3} s and {:.3} s (a change of solution branch)",
+                "joint {} jumps by {} between t = {:.3} s and {:.3} s (a change of solution branch)",
                 j + 1,
-                steps[k],
+                human::number(steps[k]),
                 s.t[k],
                 s.t[k + 1]
             ))

@@ -106,7 +106,7 @@ fn link_row(ctx: Ctx, i: usize, l: &Link, units: crate::units::Units) -> impl In
         .collect_view();
     let name = l.name.clone();
     view! {
-        <tr class:selected=selected on:click=move |_| ctx.store.update(|s| s.select(i))>
+        <tr class:selected=selected aria-selected=move || selected().to_string() on:click=move |_| ctx.store.update(|s| s.select(i))>
             <th scope="row">{i + 1}</th>
             <td>
                 <input type="text" aria-label=format!("Link {} name", i + 1) prop:value=name

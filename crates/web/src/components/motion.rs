@@ -1,5 +1,6 @@
-//! Inverse kinematics and moves: a target pose, IK that says how it ended, a timed quintic move
-//! to the solution with playback, and plots of q, q̇, q̈ and τ along it.
+//! Inverse kinematics and moves: a target pose, IK that says how it ended (the solution shown as
+//! the ghost arm), and a timed quintic move to it with playback and its path in the view. Its
+//! joint and torque plots are the trajectory panel's: "Add to way-points", then "Compute".
 
 use std::cell::Cell;
 use std::rc::Rc;
@@ -9,39 +10,11 @@ use linklab_kin::trajectory::JointTrajectory;
 
 use crate::ctx::{Ctx, Overlay};
 use crate::plan;
-use crate::plot::PlotScale;
-use crate::units::{format_number, Quantity};
+use crate::units::Quantity;
 use linklab_kin::pose::pose_from_xyz_rpy;
 
 /// Samples in a planned move.
 const MOVE_SAMPLES: usize = 121;
-
-/// A planned move: the trajectory and the torques along it.
-#[derive(Clone, PartialEq)]
-struct Planned {
-    traj: JointTrajectory,
-    tau: Vec<Vec<f64>>,
-}
-
-fn plot(title: &'static str, t: &[f64], series: &[Vec<f64>], unit: &str) -> impl IntoView + use<> {
-    const W: f64 = 300.0;
-    const H: f64 = 90.0;
-    let n = series.first().map(Vec::len).unwrap_or(0);
-    let scale = PlotScale::of(t, series);
-    let lines = (0..n)
-        .map(|j| {
-            let pts = scale.polyline(t, series, j, W, H);
-            let color = linklab_kin::scene::PALETTE[j % linklab_kin::scene::PALETTE.len()];
-            view! { <polyline points=pts fill="none" stroke=color stroke-width="1.5" /> }
-        })
-        .collect_view();
-    view! {
-        <figure class="plot">
-            <figcaption>{title} <span class="unit">{format!(" {} … {} {unit}", format_number(scale.lo), format_number(scale.hi))}</span></figcaption>
-            <svg viewBox=format!("0 0 {W} {H}") role="img" aria-label=title preserveAspectRatio="none">{lines}</svg>
-        </figure>
-    }
-}
 
 #[component]
 pub fn Motion() -> impl IntoView {
@@ -50,7 +23,7 @@ pub fn Motion() -> impl IntoView {
     let position_only = RwSignal::new(false);
     let duration = RwSignal::new("2".to_string());
     let status = RwSignal::new(String::new());
-    let planned = RwSignal::new(None::<Planned>);
+    let planned = RwSignal::new(None::<JointTrajectory>);
     let playing = Rc::new(Cell::new(0u32));
 
     let fill_from_current = move || {
@@ -174,29 +147,24 @@ pub fn Motion() -> impl IntoView {
                     return;
                 }
             };
-            let (traj, path, tau) = ctx.store.with_untracked(|s| {
-                let (traj, path) = plan::joint_move(s.model(), s.q(), &qf, secs, MOVE_SAMPLES);
-                let tau = traj.torques(s.model());
-                (traj, path, tau)
-            });
+            let (traj, path) = ctx
+                .store
+                .with_untracked(|s| plan::joint_move(s.model(), s.q(), &qf, secs, MOVE_SAMPLES));
             let waypoints = vec![path[0], path[path.len() - 1]];
             ctx.overlay.update(|o| {
                 o.path = path;
                 o.waypoints = waypoints;
                 o.ghost_q = None;
             });
-            planned.set(Some(Planned {
-                traj: traj.clone(),
-                tau,
-            }));
+            planned.set(Some(traj.clone()));
             play(traj);
         }
     };
     let replay = {
         let play = play.clone();
         move |_| {
-            if let Some(p) = planned.get_untracked() {
-                play(p.traj);
+            if let Some(traj) = planned.get_untracked() {
+                play(traj);
             }
         }
     };
@@ -245,16 +213,5 @@ pub fn Motion() -> impl IntoView {
             <button on:click=clear>"Clear"</button>
         </div>
         <p aria-live="polite" data-testid="ik-status" class="ik-status">{move || status.get()}</p>
-        {move || planned.get().map(|p| {
-            let t = p.traj.t.clone();
-            view! {
-                <div class="plots">
-                    {plot("Joint position q", &t, &p.traj.q, "rad | m")}
-                    {plot("Velocity q̇", &t, &p.traj.qd, "/s")}
-                    {plot("Acceleration q̈", &t, &p.traj.qdd, "/s²")}
-                    {plot("Torque τ", &t, &p.tau, "N·m | N")}
-                </div>
-            }
-        })}
     }
 }

@@ -11,7 +11,7 @@ use leptos::task::spawn_local;
 use linklab_kin::robot::{Goal, Interp, JointType, Link, DEFAULT_RATE_HZ};
 use linklab_kin::trajectory::plan::{samples_csv, PlanJob, PlannedTrajectory, WaypointStatus};
 use linklab_kin::trajectory::waypoints_csv;
-use linklab_kin::{fk, ValidationError};
+use linklab_kin::{fk, human, ValidationError};
 use wasm_bindgen::JsCast;
 
 use crate::browser;
@@ -129,12 +129,16 @@ fn status_text(w: &linklab_kin::trajectory::plan::WaypointReport, units: Units) 
     match w.status {
         WaypointStatus::Converged | WaypointStatus::NearSingular => w.status.words().to_string(),
         _ => format!(
-            "{} (position error {} {}, rotation error {} {})",
+            "{} (position error {}, rotation error {})",
             w.status.words(),
-            format_number(w.err_pos_m * units.factor(Quantity::Length)),
-            units.symbol(Quantity::Length),
-            format_number(w.err_rot_rad * units.factor(Quantity::Angle)),
-            units.symbol(Quantity::Angle)
+            human::quantity(
+                w.err_pos_m * units.factor(Quantity::Length),
+                units.symbol(Quantity::Length)
+            ),
+            human::quantity(
+                w.err_rot_rad * units.factor(Quantity::Angle),
+                units.symbol(Quantity::Angle)
+            ),
         ),
     }
 }

@@ -7,7 +7,7 @@ use std::rc::Rc;
 use leptos::prelude::*;
 use leptos::task::spawn_local;
 use linklab_kin::scene::{self, Scene, SceneOptions};
-use linklab_render::camera::{Camera, StandardView};
+use linklab_render::camera::{wheel_zoom_factor, Camera, StandardView};
 use linklab_render::pick;
 use linklab_render::web::{CanvasView, HAS_WEBGL2};
 use linklab_render::Grid;
@@ -42,6 +42,8 @@ struct ViewState {
     /// The tool's origin (world, m): where the handle is.
     tool: [f32; 3],
     overlay: Option<Overlay>,
+    /// Run once, after the first drawn frame (see `Ctx::first_frame_shown`).
+    on_first_frame: Option<Box<dyn FnOnce()>>,
 }
 
 /// Labels over the canvas: the ends of the grid's x and y axes, and the grid's cell size.
@@ -120,6 +122,7 @@ fn draw_now(shared: &Shared) {
         frames_drawn,
         overlay,
         tool,
+        on_first_frame,
         ..
     } = &mut *st;
     let (Some(view), Some(canvas)) = (view.as_mut(), canvas.as_ref()) else {
@@ -147,7 +150,13 @@ fn draw_now(shared: &Shared) {
                     let _ = p.mark("linklab-first-frame");
                 }
             }
+            if let Some(f) = on_first_frame.take() {
+                f();
+            }
             let _ = canvas.set_attribute("data-frames", &frames_drawn.to_string());
+            // The eye's distance from the target (m), for the specs of zooming.
+            let _ =
+                canvas.set_attribute("data-camera-distance", &format!("{:.5}", camera.distance));
         }
         Err(e) => {
             let _ = canvas.set_attribute("data-error", &e);
@@ -165,7 +174,12 @@ fn schedule(shared: &Shared) {
         st.frame_pending = true;
     }
     let s = shared.clone();
-    request_animation_frame(move || draw_now(&s));
+    request_animation_frame(move || {
+        // Unless a frame was drawn since (the first one is drawn at once).
+        if s.borrow().frame_pending {
+            draw_now(&s)
+        }
+    });
 }
 
 #[component]
@@ -176,6 +190,14 @@ pub fn Viewport() -> impl IntoView {
     let y_axis_ref = NodeRef::<leptos::html::Span>::new();
     let grid_scale_ref = NodeRef::<leptos::html::P>::new();
     let shared: Shared = Rc::new(RefCell::new(ViewState::default()));
+    // After the first frame, the rest of the page is built: from a task after the next animation
+    // frame, so that the drawn frame reaches the screen first.
+    let shown = ctx.first_frame_shown;
+    shared.borrow_mut().on_first_frame = Some(Box::new(move || {
+        request_animation_frame(move || {
+            set_timeout(move || shown.set(true), std::time::Duration::ZERO)
+        })
+    }));
     let show_frames = RwSignal::new(true);
     let status = RwSignal::new(String::from("Starting the 3D view…"));
     // What a drag of the tool handle says (empty while the target is reachable).
@@ -266,21 +288,19 @@ pub fn Viewport() -> impl IntoView {
                     let mut st = shared.borrow_mut();
                     sync_size(&mut st);
                 }
-                let mark = |name: &str| {
-                    if let Some(p) = web_sys::window().and_then(|w| w.performance()) {
-                        let _ = p.mark(name);
-                    }
-                };
-                mark("linklab-gpu-start");
+                browser::mark("linklab-gpu-start");
                 match CanvasView::new(canvas.clone(), force_gl).await {
                     Ok(mut view) => {
-                        mark("linklab-gpu-ready");
+                        browser::mark("linklab-gpu-ready");
                         let _ = canvas.set_attribute("data-backend", view.backend());
                         view.resize(canvas.width().max(1), canvas.height().max(1));
                         status.set(String::new());
                         shared.borrow_mut().view = Some(view);
                         shared.borrow_mut().fitted = None;
                         rebuild();
+                        // The first frame at once, not at the next animation frame: it then
+                        // shows with the next one.
+                        draw_now(&shared);
                     }
                     // The WebGPU-only build hands over to the WebGL2 build (nothing is lost:
                     // this happens as the page opens, and the design is in the link or the
@@ -289,6 +309,7 @@ pub fn Viewport() -> impl IntoView {
                         status.set(format!("WebGPU is unavailable ({e}); loading WebGL2…"));
                     }
                     Err(e) => {
+                        shown.set(true);
                         let _ = canvas.set_attribute("data-backend", "none");
                         status.set(format!(
                             "The 3D view is unavailable: {e}. Everything else keeps working."
@@ -405,7 +426,15 @@ pub fn Viewport() -> impl IntoView {
                     }
                     let after = spread(&st.touches);
                     if before > 1.0 && after > 1.0 {
-                        st.camera.zoom((before / after) as f32);
+                        // Fingers apart: closer, towards the point between them.
+                        let (mx, my) = (
+                            0.5 * (st.touches[0].1 + st.touches[1].1) as f32,
+                            0.5 * (st.touches[0].2 + st.touches[1].2) as f32,
+                        );
+                        let (w, h) = st.canvas.as_ref().map_or((1.0, 1.0), |c| {
+                            (c.client_width() as f32, c.client_height() as f32)
+                        });
+                        st.camera.zoom_at((after / before) as f32, mx, my, w, h);
                     }
                     st.drag = None;
                 } else if let Some((start, last, pan)) = st.drag {
@@ -460,8 +489,19 @@ pub fn Viewport() -> impl IntoView {
         let shared = shared.clone();
         move |ev: web_sys::WheelEvent| {
             ev.prevent_default();
-            let factor = (ev.delta_y() * 0.0015).exp() as f32;
-            shared.borrow_mut().camera.zoom(factor);
+            {
+                let mut st = shared.borrow_mut();
+                let Some((w, h)) = st
+                    .canvas
+                    .as_ref()
+                    .map(|c| (c.client_width() as f32, c.client_height() as f32))
+                else {
+                    return;
+                };
+                let factor = wheel_zoom_factor(ev.delta_y(), ev.delta_mode(), ev.ctrl_key(), h);
+                let (x, y) = (ev.offset_x() as f32, ev.offset_y() as f32);
+                st.camera.zoom_at(factor, x, y, w, h);
+            }
             schedule(&shared);
         }
     };
