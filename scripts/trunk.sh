@@ -8,7 +8,9 @@
 #     wasm tests and native builds keep their panic messages);
 #   - `-Z fmt-debug=shallow`: derived `Debug` prints only the type's name (about 28 KB gzip on the
 #     WebGL2 build, mostly wgpu's and naga's). The app shows no derived `Debug` output to users:
-#     its messages quote strings with `{:?}`, whose `Debug` is written by hand and unchanged.
+#     its messages quote strings with `{:?}`, whose `Debug` is written by hand and unchanged;
+#   - `-Z location-detail=none`: no file/line data for panic locations (which immediate-abort
+#     never prints; about 10 KB gzip on the WebGPU build).
 # Both are unstable options; RUSTC_BOOTSTRAP=1 lets the stable toolchain (Rust 1.95, README)
 # take them, for these builds only. Together with the WebGL2 build's pre-translated shaders they
 # keep that build under the 800 KB budget (README.md, "Size").
