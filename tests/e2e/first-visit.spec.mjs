@@ -7,29 +7,11 @@
 import { describe, test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import pngjs from 'pngjs';
+import { colouredBox } from './image.mjs';
 import { launch, appUrl, watchErrors } from './browser.mjs';
 import { WAIT_MS, waitFramesAbove, frames } from './helpers.mjs';
 
 const { PNG } = pngjs;
-
-/** The bounding box (fractions of width and height) of the strongly coloured pixels: the arm's
- * links and frames (the background and grid are grey). */
-function colouredBox(png) {
-  let [x0, y0, x1, y1] = [png.width, png.height, -1, -1];
-  for (let y = 0; y < png.height; y++) {
-    for (let x = 0; x < png.width; x++) {
-      const i = 4 * (y * png.width + x);
-      const [r, g, b] = [png.data[i], png.data[i + 1], png.data[i + 2]];
-      if (Math.max(r, g, b) - Math.min(r, g, b) > 60) {
-        x0 = Math.min(x0, x);
-        x1 = Math.max(x1, x);
-        y0 = Math.min(y0, y);
-        y1 = Math.max(y1, y);
-      }
-    }
-  }
-  return x1 < 0 ? { w: 0, h: 0 } : { w: (x1 - x0 + 1) / png.width, h: (y1 - y0 + 1) / png.height };
-}
 
 describe('the first visit', { timeout: 4 * WAIT_MS }, () => {
   let browser;

@@ -127,7 +127,7 @@ impl Camera {
         self.pitch = pitch;
     }
 
-    /// Frames `bounds` (world AABB min, max): [`Camera::fit_points`] over its eight corners.
+    /// Frames `bounds` (world AABB min, max): [`Camera::fit_balls`] over its eight corners.
     pub fn fit(&mut self, bounds: ([f32; 3], [f32; 3]), aspect: f32) {
         let (lo, hi) = bounds;
         let ok = lo.iter().chain(hi.iter()).all(|v| v.is_finite());
@@ -140,14 +140,14 @@ impl Camera {
                 )
             })
             .collect();
-        self.fit_points(&corners, aspect);
+        self.fit_balls(&corners, aspect);
     }
 
     /// Frames balls (world centre (m), radius (m)) as seen from the current direction: aims at
     /// the middle of their extent across the view and comes as close as they allow inside the
     /// field of view (`aspect` = width / height) with a margin of [`FIT_MARGIN`], so they fill
     /// the view along its tighter axis. Non-finite balls are skipped; none keeps the camera.
-    pub fn fit_points(&mut self, balls: &[([f32; 3], f32)], aspect: f32) {
+    pub fn fit_balls(&mut self, balls: &[([f32; 3], f32)], aspect: f32) {
         let aspect = if aspect.is_finite() && aspect > 0.0 {
             aspect
         } else {
@@ -188,13 +188,13 @@ impl Camera {
     }
 
     /// Frames everything the scene draws ([`scene_balls`]: solids with their radii, triad tips,
-    /// path and way-points) with [`Camera::fit_points`]; the arm's bounds when it draws nothing.
+    /// path and way-points) with [`Camera::fit_balls`]; the arm's bounds when it draws nothing.
     pub fn fit_scene(&mut self, scene: &Scene, aspect: f32) {
         let balls = scene_balls(scene);
         if balls.is_empty() {
             self.fit(scene.bounds, aspect);
         } else {
-            self.fit_points(&balls, aspect);
+            self.fit_balls(&balls, aspect);
         }
     }
 
@@ -297,9 +297,9 @@ impl Camera {
         if !(factor.is_finite() && factor > 0.0) {
             return;
         }
+        let ray = self.ray(x, y, width, height);
         let before = self.distance;
         self.zoom(factor);
-        let ray = self.ray_at_distance(before, x, y, width, height);
         let normal = self.back();
         let denom = ray.dir.dot(&normal);
         if denom.abs() < 1e-6 {
@@ -310,11 +310,6 @@ impl Camera {
         let offset = ray.origin + ray.dir * s - target;
         let kept = self.distance / before;
         self.target = (target + offset * (1.0 - kept)).into();
-    }
-
-    /// [`Camera::ray`] as it was with the eye at `distance` from the target.
-    fn ray_at_distance(&self, distance: f32, x: f32, y: f32, width: f32, height: f32) -> Ray {
-        Camera { distance, ..*self }.ray(x, y, width, height)
     }
 
     /// Where world point `p_world` (m) appears in a `width` × `height` viewport: (x, y) from
@@ -347,7 +342,7 @@ impl Camera {
 }
 
 /// Everything `scene` draws except the grid, as balls (world centre (m), radius (m)) for
-/// [`Camera::fit_points`]: cylinder ends (their radius), cuboids (their half diagonal), triad
+/// [`Camera::fit_balls`]: cylinder ends (their radius), cuboids (their half diagonal), triad
 /// origins and tips, path points and way-points.
 pub fn scene_balls(scene: &Scene) -> Vec<([f32; 3], f32)> {
     let mut balls = Vec::new();

@@ -671,27 +671,24 @@ fn series_plot(
             values.join(", ")
         )
     };
+    // The plot's SVG markup, as exported.
+    let markup = move || {
+        svg_ref
+            .get()
+            .map(|svg| svg.unchecked_ref::<web_sys::Element>().outer_html())
+    };
     let export_svg = move |_| {
-        if let Some(svg) = svg_ref.get() {
-            let el: &web_sys::Element = svg.unchecked_ref();
-            if let Err(e) = browser::download(
-                &format!("{}.svg", series.file()),
-                &el.outer_html(),
-                "image/svg+xml",
-            ) {
+        if let Some(svg) = markup() {
+            let file = format!("{}.svg", series.file());
+            if let Err(e) = browser::download(&file, &svg, "image/svg+xml") {
                 ctx.fail(e);
             }
         }
     };
     let export_png = move |_| {
-        if let Some(svg) = svg_ref.get() {
-            let el: &web_sys::Element = svg.unchecked_ref();
-            if let Err(e) = browser::download_svg_as_png(
-                &format!("{}.png", series.file()),
-                &el.outer_html(),
-                W as u32,
-                H as u32,
-            ) {
+        if let Some(svg) = markup() {
+            let file = format!("{}.png", series.file());
+            if let Err(e) = browser::download_svg_as_png(&file, &svg, W as u32, H as u32) {
                 ctx.fail(e);
             }
         }

@@ -59,7 +59,7 @@ impl Overlay {
     fn update(&self, camera: &Camera, scene: &Scene, canvas: &HtmlCanvasElement) {
         let grid = Grid::of(scene);
         let half = grid.half_m();
-        let (w, h) = (canvas.client_width() as f32, canvas.client_height() as f32);
+        let (w, h) = css_size(canvas);
         let origin = [0.0, 0.0, grid.z_m];
         for (label, end) in [
             (&self.x_axis, [half, 0.0, grid.z_m]),
@@ -85,6 +85,11 @@ impl Overlay {
 type Shared = Rc<RefCell<ViewState>>;
 /// A pointer position on the canvas (css px).
 type CssPoint = (f64, f64);
+
+/// The canvas's CSS size (px), the space pointer positions are in.
+fn css_size(canvas: &HtmlCanvasElement) -> (f32, f32) {
+    (canvas.client_width() as f32, canvas.client_height() as f32)
+}
 
 fn aspect(canvas: &HtmlCanvasElement) -> f32 {
     let (w, h) = (canvas.width().max(1), canvas.height().max(1));
@@ -136,7 +141,7 @@ fn draw_now(shared: &Shared) {
                 overlay.update(camera, scene, canvas);
             }
             // Where the tool handle shows (css px), for assistive tools and the e2e specs.
-            let (w, h) = (canvas.client_width() as f32, canvas.client_height() as f32);
+            let (w, h) = css_size(canvas);
             if let Some((x, y)) = camera.project(*tool, w, h) {
                 let _ = canvas.set_attribute("data-tool-x", &format!("{x:.1}"));
                 let _ = canvas.set_attribute("data-tool-y", &format!("{y:.1}"));
@@ -338,7 +343,7 @@ pub fn Viewport() -> impl IntoView {
             let tool = ctx.kin.with_untracked(|(_, _, t)| *t);
             let origin = tool.translation.vector.map(|c| c as f32);
             let grabbed = st.canvas.as_ref().is_some_and(|c| {
-                let (w, h) = (c.client_width() as f32, c.client_height() as f32);
+                let (w, h) = css_size(c);
                 handle::grabs(&st.camera, origin.into(), p.0 as f32, p.1 as f32, w, h)
             });
             if grabbed && ev.button() == 0 {
@@ -362,11 +367,7 @@ pub fn Viewport() -> impl IntoView {
                 let st = shared.borrow();
                 st.handle
                     .clone()
-                    .zip(
-                        st.canvas
-                            .as_ref()
-                            .map(|c| (c.client_width() as f32, c.client_height() as f32)),
-                    )
+                    .zip(st.canvas.as_ref().map(css_size))
                     .map(|(h, size)| (h, size, st.camera))
             };
             if let Some(((start, _, press), (w, h), camera)) = dragged {
@@ -431,9 +432,7 @@ pub fn Viewport() -> impl IntoView {
                             0.5 * (st.touches[0].1 + st.touches[1].1) as f32,
                             0.5 * (st.touches[0].2 + st.touches[1].2) as f32,
                         );
-                        let (w, h) = st.canvas.as_ref().map_or((1.0, 1.0), |c| {
-                            (c.client_width() as f32, c.client_height() as f32)
-                        });
+                        let (w, h) = st.canvas.as_ref().map_or((1.0, 1.0), css_size);
                         st.camera.zoom_at((after / before) as f32, mx, my, w, h);
                     }
                     st.drag = None;
@@ -474,7 +473,7 @@ pub fn Viewport() -> impl IntoView {
             let p = (ev.offset_x() as f64, ev.offset_y() as f64);
             if ((p.0 - start.0).powi(2) + (p.1 - start.1).powi(2)).sqrt() < CLICK_SLOP_PX {
                 if let Some(c) = st.canvas.as_ref() {
-                    let (w, h) = (c.client_width() as f32, c.client_height() as f32);
+                    let (w, h) = css_size(c);
                     if let Some(link) =
                         pick::pick(&st.scene, &st.camera, p.0 as f32, p.1 as f32, w, h)
                     {
@@ -491,11 +490,7 @@ pub fn Viewport() -> impl IntoView {
             ev.prevent_default();
             {
                 let mut st = shared.borrow_mut();
-                let Some((w, h)) = st
-                    .canvas
-                    .as_ref()
-                    .map(|c| (c.client_width() as f32, c.client_height() as f32))
-                else {
+                let Some((w, h)) = st.canvas.as_ref().map(css_size) else {
                     return;
                 };
                 let factor = wheel_zoom_factor(ev.delta_y(), ev.delta_mode(), ev.ctrl_key(), h);
