@@ -7,6 +7,7 @@ use std::time::Instant;
 use linklab_kin::dynamics::{inertia_matrix, rne, RneTerms};
 use linklab_kin::rng::SplitMix64;
 use linklab_kin::robot::TrajectorySpec;
+use linklab_kin::sim::{benchmark_case, simulate};
 use linklab_kin::trajectory::plan::{benchmark_line, plan};
 use linklab_kin::{fk, ik, jacobian, Data, Model};
 use nalgebra::DMatrix;
@@ -150,6 +151,24 @@ pub fn run(model: &Model, json: bool) {
         format!("   {PLAN_SAMPLES} samples, computed: {computed}")
     };
     report("plan_cartesian", timing, extra);
+    let (spec, reference) = benchmark_case(model);
+    let mut samples = 0;
+    let timing = time_op(|_| {
+        let run = simulate(model, &spec, reference.clone()).expect("the benchmark case is valid");
+        samples = if run.stop.is_none() {
+            run.samples.len()
+        } else {
+            0
+        };
+        black_box(&run);
+    });
+    let realtime = spec.duration_s * 1e9 / timing.0;
+    let extra = if json {
+        format!(",\"samples\":{samples},\"x_realtime\":{realtime:.0}")
+    } else {
+        format!("   1 s at 1 ms RK4, computed torque: {samples} samples, {realtime:.0}× real time")
+    };
+    report("simulate", timing, extra);
     let stats = ik::trac_ik_protocol(model, IK_SAMPLES, 7);
     let extra = if json {
         format!(

@@ -4,6 +4,7 @@
 mod bench;
 mod ops;
 mod plan;
+mod simulate;
 
 use std::io::{self, BufRead, Read, Write};
 use std::process::ExitCode;
@@ -19,6 +20,14 @@ usage:
   linklab plan --robot FILE [--csv]        the design's trajectory: a JSON line per sample
                                           {t,q,qd,qdd,tau}, then per way-point
                                           {waypoint,status,err_pos,err_rot}; --csv: the samples CSV
+  linklab simulate --robot FILE|preset:NAME < request.json
+                                          one JSON object {q0,qd0,duration,dt,integrator:
+                                          \"rk4\"|\"adaptive\",rtol,atol,controller:{kind:\"none\"|
+                                          \"pd\"|\"computed_torque\",kp,kd,gravity_compensation},
+                                          payload:{mass,com,inertia,model_error},
+                                          coulomb_smoothing}, all optional; tracks the design's
+                                          trajectory (or holds q0); a JSON line per sample
+                                          {t,q,qd,tau,saturated}
   linklab bench --robot FILE|preset:NAME [--json]
   linklab presets                         list the built-in robots";
 
@@ -53,6 +62,7 @@ fn run(args: &[String]) -> Result<(), String> {
             let model = load_model(&robot_arg(&args[1..])?)?;
             plan::run(&model, args.iter().any(|a| a == "--csv"))
         }
+        "simulate" => simulate::run(&load_model(&robot_arg(&args[1..])?)?.robot().clone()),
         "bench" => {
             let model = load_model(&robot_arg(&args[1..])?)?;
             bench::run(&model, args.iter().any(|a| a == "--json"));

@@ -167,6 +167,7 @@ fn bench_json_has_every_operation() {
             "rne",
             "inertia",
             "plan_cartesian",
+            "simulate",
             "ik"
         ]
     );
@@ -176,7 +177,9 @@ fn bench_json_has_every_operation() {
     // The planar arm cannot follow a line that turns the tool out of its plane: it says so.
     assert_eq!(l[4]["samples"], 1000);
     assert_eq!(l[4]["computed"], false);
-    let ik = &l[5];
+    assert_eq!(l[5]["samples"], 1001);
+    assert!(l[5]["x_realtime"].as_f64().unwrap() > 1.0);
+    let ik = &l[6];
     assert!(ik["success_rate"].as_f64().unwrap() >= 0.0 && ik["ns_mean"].as_f64().unwrap() > 0.0);
 }
 
@@ -264,4 +267,57 @@ fn plan_writes_samples_then_way_points_and_the_csv_holds_the_same_numbers() {
     assert!(!none.status.success());
     assert!(String::from_utf8_lossy(&none.stderr).contains("no \"trajectory\""));
     std::fs::remove_dir_all(&dir).ok();
+}
+
+#[test]
+fn simulate_tracks_the_designs_trajectory_and_reports_a_divergence() {
+    let dir = std::env::temp_dir().join(format!("linklab-cli-sim-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let file = puma_with_trajectory(&dir);
+    let file = file.to_str().unwrap();
+    let request = r#"{"duration":2,"dt":0.002,"controller":{"kind":"computed_torque"}}"#;
+    let out = linklab(&["simulate", "--robot", file], request);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let l = lines(&out);
+    assert_eq!(l.len(), 1001);
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(text.starts_with(r#"{"t":0.0,"q":["#), "{}", &text[..80]);
+    let plan = lines(&linklab(&["plan", "--robot", file], ""));
+    // Computed torque follows the planned motion: at 1 s (a way-point) within a milliradian.
+    let (sim_1s, plan_1s) = (&l[500], &plan[50]);
+    assert_eq!(
+        (sim_1s["t"].as_f64(), plan_1s["t"].as_f64()),
+        (Some(1.0), Some(1.0))
+    );
+    for j in 0..6 {
+        let d = sim_1s["q"][j].as_f64().unwrap() - plan_1s["q"][j].as_f64().unwrap();
+        assert!(d.abs() < 1e-3, "joint {j}: {d}");
+        assert_eq!(sim_1s["saturated"][j], false);
+    }
+    // Gains far too high for the step: it stops, names the time and the joint, exits non-zero.
+    let wild = r#"{"dt":0.02,"q0":[0.1,0.9,-3,0.1,0.9,0.1],"controller":{"kind":"pd","kp":[1e6,1e6,1e6,1e6,1e6,1e6],"kd":[1e4,1e4,1e4,1e4,1e4,1e4]}}"#;
+    let out = linklab(&["simulate", "--robot", "preset:puma560"], wild);
+    assert!(!out.status.success());
+    let l = lines(&out);
+    let stop = &l.last().unwrap()["stopped"];
+    assert!(
+        stop["t"].as_f64().unwrap() > 0.0 && stop["joint"].as_u64().is_some(),
+        "{stop}"
+    );
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains("stopped at t =") && err.contains("diverged"),
+        "{err}"
+    );
+    // A bad field is named.
+    let out = linklab(
+        &["simulate", "--robot", "preset:puma560"],
+        r#"{"controller":{"kind":"pid"}}"#,
+    );
+    assert!(!out.status.success());
+    assert!(String::from_utf8_lossy(&out.stderr).contains("pid"));
 }

@@ -7,8 +7,8 @@
 use serde_json::{Map, Value};
 
 use crate::robot::{
-    default_qlim, Convention, Goal, Interp, JointType, Link, LinkField, Robot, TrajectorySpec,
-    ViewSettings, Waypoint, DEFAULT_GRAVITY, DEFAULT_RATE_HZ,
+    default_qlim, Convention, Goal, Interp, JointType, Link, LinkField, Payload, Robot,
+    TrajectorySpec, ViewSettings, Waypoint, DEFAULT_GRAVITY, DEFAULT_RATE_HZ,
 };
 use crate::validate::{self, Issues, ValidationError};
 
@@ -30,6 +30,7 @@ const ROBOT_FIELDS: &[&str] = &[
     "links",
     "view",
     "trajectory",
+    "payload",
 ];
 
 /// Parses and validates a design file. On failure, every problem found, each with its path.
@@ -155,6 +156,10 @@ fn read_v1(obj: &Map<String, Value>) -> Result<Robot, ValidationError> {
         None | Some(Value::Null) => None,
         Some(v) => r.trajectory(v),
     };
+    let payload = match obj.get("payload") {
+        None | Some(Value::Null) => None,
+        Some(v) => r.payload(v),
+    };
     let issues = r.0;
     let robot = Robot {
         name,
@@ -165,6 +170,7 @@ fn read_v1(obj: &Map<String, Value>) -> Result<Robot, ValidationError> {
         links,
         view,
         trajectory,
+        payload,
     };
     // Value checks run even when some fields had the wrong type, so every problem shows at
     // once; a field that failed to read was defaulted and is reported once, by its type error.
@@ -290,6 +296,26 @@ impl Reader {
                 None
             }
         }
+    }
+
+    fn payload(&mut self, v: &Value) -> Option<Payload> {
+        let Some(obj) = v.as_object() else {
+            self.0
+                .push("payload", format!("expected an object, found {}", kind(v)));
+            return None;
+        };
+        self.unknown_fields(obj, "payload.", &["mass", "com", "inertia"]);
+        let mut payload = Payload::point(
+            self.opt_number(obj, "payload.", "mass").unwrap_or(0.0),
+            self.array::<3>(obj, "payload.", "com").unwrap_or([0.0; 3]),
+        );
+        if let Some(m) = obj
+            .get("inertia")
+            .and_then(|m| self.rows::<3>(m, "payload.inertia"))
+        {
+            payload.inertia = m;
+        }
+        Some(payload)
     }
 
     fn matrix4(&mut self, obj: &Map<String, Value>, key: &str) -> Option<[[f64; 4]; 4]> {
@@ -502,6 +528,10 @@ impl Reader {
         link.radius = match obj.get(LinkField::Radius.key()) {
             None | Some(Value::Null) => None,
             Some(_) => self.opt_number(obj, &prefix, LinkField::Radius.key()),
+        };
+        link.tau_max = match obj.get(LinkField::TauMax.key()) {
+            None | Some(Value::Null) => None,
+            Some(_) => self.opt_number(obj, &prefix, LinkField::TauMax.key()),
         };
         Some(link)
     }

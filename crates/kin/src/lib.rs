@@ -42,6 +42,7 @@ pub mod rng;
 pub mod robot;
 pub mod scene;
 pub mod share;
+pub mod sim;
 pub mod spatial;
 pub mod trajectory;
 pub mod trig;

@@ -5,7 +5,7 @@
 use nalgebra::{Matrix3, Vector3};
 
 use crate::pose::{matrix3_from_rows, pose_from_rows, Pose};
-use crate::robot::{Convention, Robot};
+use crate::robot::{Convention, Payload, Robot};
 use crate::spatial::SpatialInertia;
 use crate::twist::Twist;
 use crate::validate::{self, ValidationError};
@@ -67,7 +67,12 @@ impl Model {
     /// ```
     pub fn new(robot: Robot) -> Result<Model, ValidationError> {
         validate::check(&robot)?;
-        let links = robot
+        let t_flange_tool = robot
+            .tool
+            .as_ref()
+            .map(pose_from_rows)
+            .unwrap_or_else(Pose::identity);
+        let mut links: Vec<LinkConst> = robot
             .links
             .iter()
             .map(|l| {
@@ -91,13 +96,11 @@ impl Model {
                 }
             })
             .collect();
+        if let (Some(load), Some(last)) = (&robot.payload, links.last_mut()) {
+            carry(last, load, &t_flange_tool);
+        }
         let t_world_base = robot
             .base
-            .as_ref()
-            .map(pose_from_rows)
-            .unwrap_or_else(Pose::identity);
-        let t_flange_tool = robot
-            .tool
             .as_ref()
             .map(pose_from_rows)
             .unwrap_or_else(Pose::identity);
@@ -158,4 +161,28 @@ impl Model {
             .map(|l| 0.5 * (l.qlim[0] + l.qlim[1]))
             .collect()
     }
+}
+
+/// Adds a load held at the tool to the last link's mass, centre of mass and inertia (the tool
+/// is rigid on the last link frame, so the two are one body).
+fn carry(last: &mut LinkConst, load: &Payload, t_flange_tool: &Pose) {
+    let m_load = load.mass;
+    let mass = last.mass + m_load;
+    if !(mass > 0.0) {
+        return;
+    }
+    let r_flange_tool = t_flange_tool.rotation.matrix();
+    let com_load = t_flange_tool * nalgebra::Point3::from(load.com);
+    let com = (last.com * last.mass + com_load.coords * m_load) / mass;
+    // Each body's inertia about its own COM, moved to the common COM (parallel axes).
+    let shift = |m: f64, d: Vector3<f64>| m * (Matrix3::identity() * d.dot(&d) - d * d.transpose());
+    let inertia_load = r_flange_tool * matrix3_from_rows(&load.inertia) * r_flange_tool.transpose();
+    let inertia = last.inertia
+        + shift(last.mass, last.com - com)
+        + inertia_load
+        + shift(m_load, com_load.coords - com);
+    last.mass = mass;
+    last.com = com;
+    last.inertia = inertia;
+    last.body = SpatialInertia::of_body(mass, &[com.x, com.y, com.z], &inertia);
 }

@@ -66,6 +66,9 @@ pub struct Link {
     /// Display radius (m); `None` sizes it from the arm.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub radius: Option<f64>,
+    /// Largest torque (N·m) or force (N) the joint's drive gives, either way; `None` is no limit.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub tau_max: Option<f64>,
 }
 
 impl Link {
@@ -97,6 +100,7 @@ impl Link {
             coulomb: [0.0, 0.0],
             color: None,
             radius: None,
+            tau_max: None,
         }
     }
 
@@ -149,6 +153,41 @@ pub struct Robot {
     /// Timed way-points to plan a motion through; `None` when the design has none.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub trajectory: Option<TrajectorySpec>,
+    /// A load held rigidly at the tool; `None` when the tool carries nothing.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub payload: Option<Payload>,
+}
+
+/// A rigid load at the tool: its mass, where its centre of mass is and its inertia, in the tool
+/// frame. [`crate::model::Model::new`] adds it to the last link's dynamics.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Payload {
+    /// Mass (kg).
+    pub mass: f64,
+    /// Centre of mass in the tool frame (m).
+    pub com: [f64; 3],
+    /// Inertia about the centre of mass, tool-frame axes (kg·m²), row-major.
+    pub inertia: [[f64; 3]; 3],
+}
+
+impl Payload {
+    /// A point mass of `mass_kg` at the tool-frame point `com_m`.
+    pub fn point(mass_kg: f64, com_m: [f64; 3]) -> Payload {
+        Payload {
+            mass: mass_kg,
+            com: com_m,
+            inertia: [[0.0; 3]; 3],
+        }
+    }
+
+    /// The same load with its mass and inertia scaled by `factor` (a model's payload error).
+    pub fn scaled(&self, factor: f64) -> Payload {
+        Payload {
+            mass: self.mass * factor,
+            com: self.com,
+            inertia: self.inertia.map(|row| row.map(|v| v * factor)),
+        }
+    }
 }
 
 /// Gravity used when a design gives none (m/s²).
@@ -165,6 +204,7 @@ impl Robot {
             links,
             view: None,
             trajectory: None,
+            payload: None,
         }
     }
 
@@ -201,11 +241,12 @@ pub enum LinkField {
     Coulomb,
     Color,
     Radius,
+    TauMax,
 }
 
 impl LinkField {
     /// Every field, in file order.
-    pub const ALL: [LinkField; 18] = [
+    pub const ALL: [LinkField; 19] = [
         LinkField::Name,
         LinkField::Joint,
         LinkField::A,
@@ -224,6 +265,7 @@ impl LinkField {
         LinkField::Coulomb,
         LinkField::Color,
         LinkField::Radius,
+        LinkField::TauMax,
     ];
 
     /// The field's name in the design file.
@@ -247,6 +289,7 @@ impl LinkField {
             LinkField::Coulomb => "coulomb",
             LinkField::Color => "color",
             LinkField::Radius => "radius",
+            LinkField::TauMax => "tau_max",
         }
     }
 

@@ -9,16 +9,18 @@
 //!
 //! Payload (before deflate): `name;convention;gravity;base;tool;view;q;link;link;…`, where each
 //! link is `name,joint,a,alpha,d,theta,offset,lo,hi,home,mass,cx,cy,cz,Ixx,Ixy,Ixz,Iyy,Iyz,Izz,
-//! Jm,G,B,Tc+,Tc−,color,radius[,Iyx,Izx,Izy]` with trailing empty fields dropped. Text fields are
-//! percent-escaped; `~` is the empty string.
+//! Jm,G,B,Tc+,Tc−,color,radius,Iyx,Izx,Izy,tau_max` with trailing empty fields dropped (Iyx, Izx,
+//! Izy are written only for an unsymmetric inertia). Text fields are percent-escaped; `~` is the
+//! empty string. Encoding 2 puts a trajectory part before the links; encoding 3 a trajectory part
+//! (`-` when there is none) and a tool-load part `mass,cx,cy,cz,Ixx,Ixy,Ixz,Iyy,Iyz,Izz,Iyx,Izx,Izy`.
 
 use base64::engine::general_purpose::URL_SAFE_NO_PAD;
 use base64::Engine;
 use std::f64::consts::PI;
 
 use crate::robot::{
-    default_qlim, Convention, Goal, Interp, JointType, Link, Robot, TrajectorySpec, ViewSettings,
-    Waypoint, DEFAULT_GRAVITY, DEFAULT_RATE_HZ,
+    default_qlim, Convention, Goal, Interp, JointType, Link, Payload, Robot, TrajectorySpec,
+    ViewSettings, Waypoint, DEFAULT_GRAVITY, DEFAULT_RATE_HZ,
 };
 use crate::validate::{self, ValidationError};
 
@@ -27,6 +29,10 @@ use crate::validate::{self, ValidationError};
 pub const TAG: &str = "1.";
 /// Tag of the encoding with a trajectory part: [`part::TRAJECTORY`] before the links.
 pub const TAG_TRAJECTORY: &str = "2.";
+/// Tag of the encoding with a trajectory part and a tool-load part ([`part::TOOL_LOAD`]).
+pub const TAG_TOOL_LOAD: &str = "3.";
+/// The trajectory part of encoding 3 when the design has no trajectory.
+const NO_TRAJECTORY: &str = "-";
 /// Longest fragment accepted (characters): far above any real arm, small enough to be safe.
 pub const MAX_FRAGMENT_CHARS: usize = 256 * 1024;
 /// Largest decompressed payload accepted (bytes): bounds a deflate bomb.
@@ -43,8 +49,10 @@ mod part {
     pub const Q: usize = 6;
     /// Encoding 1: the links start here.
     pub const LINKS: usize = 7;
-    /// Encoding 2: the trajectory sits here and the links start after it.
+    /// Encodings 2 and 3: the trajectory sits here; in encoding 2 the links start after it.
     pub const TRAJECTORY: usize = 7;
+    /// Encoding 3: the load at the tool sits here and the links start after it.
+    pub const TOOL_LOAD: usize = 8;
 }
 
 /// The trajectory part (encoding 2): `rate|way-point|way-point|…`, each way-point
@@ -79,8 +87,9 @@ mod slot {
     pub const RADIUS: usize = 26;
     /// The lower triangle `[yx, zx, zy]`, written only when the inertia is not symmetric.
     pub const INERTIA_LOWER: [usize; 3] = [27, 28, 29];
+    pub const TAU_MAX: usize = 30;
     /// Fields in a full record.
-    pub const COUNT: usize = 30;
+    pub const COUNT: usize = 31;
 }
 
 /// A shared design and the joint values it was shared at.
@@ -124,12 +133,18 @@ pub fn encode(robot: &Robot, q: Option<&[f64]>) -> String {
     if let Some(q) = q.filter(|q| q.len() == home.len() && !bits_equal(q, &home)) {
         fields[part::Q] = numbers(q);
     }
-    let tag = match &robot.trajectory {
-        Some(spec) => {
-            fields.push(trajectory_record(spec));
+    let trajectory = robot.trajectory.as_ref().map(trajectory_record);
+    let tag = match (trajectory, &robot.payload) {
+        (trajectory, Some(load)) => {
+            fields.push(trajectory.unwrap_or_else(|| NO_TRAJECTORY.into()));
+            fields.push(tool_load_record(load));
+            TAG_TOOL_LOAD
+        }
+        (Some(trajectory), None) => {
+            fields.push(trajectory);
             TAG_TRAJECTORY
         }
-        None => TAG,
+        (None, None) => TAG,
     };
     for (i, l) in robot.links.iter().enumerate() {
         fields.push(link_record(i, l));
@@ -187,20 +202,59 @@ fn link_record(i: usize, l: &Link) -> String {
     }
     f[slot::COLOR] = l.color.as_deref().map(text).unwrap_or_default();
     f[slot::RADIUS] = l.radius.map(number).unwrap_or_default();
-    let lower = [m[1][0], m[2][0], m[2][1]];
-    let symmetric = lower
-        .iter()
-        .zip([m[0][1], m[0][2], m[1][2]])
-        .all(|(a, b)| a.to_bits() == b.to_bits());
-    if !symmetric {
-        for (k, v) in slot::INERTIA_LOWER.into_iter().zip(lower) {
+    if !is_symmetric(m) {
+        for (k, v) in slot::INERTIA_LOWER.into_iter().zip(lower_triangle(m)) {
             f[k] = number(v);
         }
     }
+    f[slot::TAU_MAX] = l.tau_max.map(number).unwrap_or_default();
     while f.last().is_some_and(String::is_empty) {
         f.pop();
     }
     f.join(",")
+}
+
+/// `[yx, zx, zy]` of a 3×3 matrix.
+fn lower_triangle(m: &[[f64; 3]; 3]) -> [f64; 3] {
+    [m[1][0], m[2][0], m[2][1]]
+}
+
+/// Whether the lower triangle has the upper's very bits.
+fn is_symmetric(m: &[[f64; 3]; 3]) -> bool {
+    lower_triangle(m)
+        .iter()
+        .zip([m[0][1], m[0][2], m[1][2]])
+        .all(|(a, b)| a.to_bits() == b.to_bits())
+}
+
+fn tool_load_record(load: &Payload) -> String {
+    let m = &load.inertia;
+    let mut values = vec![load.mass];
+    values.extend(load.com);
+    values.extend([m[0][0], m[0][1], m[0][2], m[1][1], m[1][2], m[2][2]]);
+    if !is_symmetric(m) {
+        values.extend(lower_triangle(m));
+    }
+    numbers(&values)
+}
+
+fn read_tool_load(field: &str) -> Result<Payload, Bad> {
+    let n = field.split(',').count();
+    let v = number_list(field, if n == 13 { 13 } else { 10 }, "payload")?;
+    let lower = if n == 13 {
+        [v[10], v[11], v[12]]
+    } else {
+        [v[5], v[6], v[8]]
+    };
+    Ok(Payload {
+        mass: v[0],
+        com: [v[1], v[2], v[3]],
+        inertia: [
+            [v[4], v[5], v[6]],
+            [lower[0], v[7], v[8]],
+            [lower[1], lower[2], v[9]],
+        ],
+    })
 }
 
 fn trajectory_record(spec: &TrajectorySpec) -> String {
@@ -472,12 +526,9 @@ fn read_link(i: usize, record: &str) -> Result<Link, Bad> {
         *v = num(k, 0.0)?;
     }
     let [ixx, ixy, ixz, iyy, iyz, izz] = upper;
-    let [iyx, izx, izy] = if f.len() > slot::INERTIA_LOWER[0] {
-        let [yx, zx, zy] = slot::INERTIA_LOWER;
-        [num(yx, 0.0)?, num(zx, 0.0)?, num(zy, 0.0)?]
-    } else {
-        [ixy, ixz, iyz]
-    };
+    // The lower triangle, where written (an unsymmetric inertia), else the upper's mirror.
+    let [yx, zx, zy] = slot::INERTIA_LOWER;
+    let [iyx, izx, izy] = [num(yx, ixy)?, num(zx, ixz)?, num(zy, iyz)?];
     l.inertia = [[ixx, ixy, ixz], [iyx, iyy, iyz], [izx, izy, izz]];
     l.motor_inertia = num(slot::MOTOR_INERTIA, 0.0)?;
     l.gear_ratio = num(slot::GEAR_RATIO, 1.0)?;
@@ -493,15 +544,30 @@ fn read_link(i: usize, record: &str) -> Result<Link, Bad> {
         "" => None,
         t => Some(parse_number(t, &place)?),
     };
+    l.tau_max = match get(slot::TAU_MAX) {
+        "" => None,
+        t => Some(parse_number(t, &place)?),
+    };
     Ok(l)
 }
 
-fn read_payload(payload: &str, with_trajectory: bool) -> Result<Shared, Bad> {
+/// Which parts sit between the joint values and the links.
+#[derive(Clone, Copy, PartialEq)]
+enum Layout {
+    /// Encoding 1: none.
+    Links,
+    /// Encoding 2: the trajectory.
+    Trajectory,
+    /// Encoding 3: the trajectory (or `-`) and the load at the tool.
+    ToolLoad,
+}
+
+fn read_payload(payload: &str, layout: Layout) -> Result<Shared, Bad> {
     let fields: Vec<&str> = payload.split(';').collect();
-    let first_link = if with_trajectory {
-        part::TRAJECTORY + 1
-    } else {
-        part::LINKS
+    let first_link = match layout {
+        Layout::Links => part::LINKS,
+        Layout::Trajectory => part::TRAJECTORY + 1,
+        Layout::ToolLoad => part::TOOL_LOAD + 1,
     };
     if fields.len() <= first_link {
         return Err(Bad("the link holds no arm (too few fields)".into()));
@@ -538,10 +604,13 @@ fn read_payload(payload: &str, with_trajectory: bool) -> Result<Shared, Bad> {
             })
         }
     };
-    let trajectory = if with_trajectory {
-        Some(read_trajectory(fields[part::TRAJECTORY])?)
-    } else {
-        None
+    let trajectory = match (layout, fields[part::TRAJECTORY]) {
+        (Layout::Links, _) | (Layout::ToolLoad, NO_TRAJECTORY) => None,
+        (_, field) => Some(read_trajectory(field)?),
+    };
+    let payload = match layout {
+        Layout::ToolLoad => Some(read_tool_load(fields[part::TOOL_LOAD])?),
+        _ => None,
     };
     let links = fields[first_link..]
         .iter()
@@ -561,6 +630,7 @@ fn read_payload(payload: &str, with_trajectory: bool) -> Result<Shared, Bad> {
         links,
         view,
         trajectory,
+        payload,
     };
     Ok(Shared { robot, q })
 }
@@ -584,20 +654,23 @@ pub fn decode(fragment: &str) -> Result<Shared, ValidationError> {
             fragment.len()
         )));
     }
-    let (body, with_trajectory) = match (
-        fragment.strip_prefix(TAG),
-        fragment.strip_prefix(TAG_TRAJECTORY),
-    ) {
-        (Some(body), _) => (body, false),
-        (None, Some(body)) => (body, true),
-        (None, None) => {
+    let tagged = [
+        (TAG, Layout::Links),
+        (TAG_TRAJECTORY, Layout::Trajectory),
+        (TAG_TOOL_LOAD, Layout::ToolLoad),
+    ]
+    .into_iter()
+    .find_map(|(tag, layout)| Some((fragment.strip_prefix(tag)?, layout)));
+    let (body, layout) = match tagged {
+        Some(found) => found,
+        None => {
             let tag = fragment.split('.').next().unwrap_or("");
             return Err(bad(
                 if fragment.contains('.')
                     && !tag.is_empty()
                     && tag.chars().all(|c| c.is_ascii_digit())
                 {
-                    format!("this link was made by a newer LinkLab (encoding {tag}); this one reads encodings 1 and 2")
+                    format!("this link was made by a newer LinkLab (encoding {tag}); this one reads encodings 1 to 3")
                 } else {
                     "this is not a LinkLab design link (it has no format tag)".into()
                 },
@@ -615,8 +688,8 @@ pub fn decode(fragment: &str) -> Result<Shared, ValidationError> {
         })?;
     let payload = std::str::from_utf8(&bytes)
         .map_err(|_| bad("the link is damaged (its contents are not text)".into()))?;
-    let shared = read_payload(payload, with_trajectory)
-        .map_err(|Bad(m)| bad(format!("the link is damaged: {m}")))?;
+    let shared =
+        read_payload(payload, layout).map_err(|Bad(m)| bad(format!("the link is damaged: {m}")))?;
     validate::check(&shared.robot)?;
     if let Some(q) = &shared.q {
         if let Some(i) = q.iter().position(|v| !v.is_finite()) {

@@ -3,7 +3,7 @@
 use std::fmt;
 
 use crate::pose::{has_affine_last_row, has_rotation_block, matrix3_from_rows};
-use crate::robot::{Goal, Link, LinkField, Robot, TrajectorySpec};
+use crate::robot::{Goal, Link, LinkField, Payload, Robot, TrajectorySpec};
 
 /// The most links a design may have; far past any real arm, small enough to stay responsive.
 pub const MAX_LINKS: usize = 10_000;
@@ -68,6 +68,16 @@ impl ValidationError {
 #[derive(Default)]
 pub(crate) struct Issues(pub Vec<Issue>);
 
+impl From<Issues> for Result<(), ValidationError> {
+    fn from(issues: Issues) -> Self {
+        if issues.0.is_empty() {
+            Ok(())
+        } else {
+            Err(ValidationError { issues: issues.0 })
+        }
+    }
+}
+
 impl Issues {
     pub fn push(&mut self, path: impl Into<String>, message: impl Into<String>) {
         self.0.push(Issue {
@@ -77,7 +87,7 @@ impl Issues {
     }
 
     /// Checks that `x` is finite and `|x| <= max`; returns whether it passed.
-    fn number(&mut self, path: impl Fn() -> String, x: f64, max: f64, unit: &str) -> bool {
+    pub fn number(&mut self, path: impl Fn() -> String, x: f64, max: f64, unit: &str) -> bool {
         if !x.is_finite() {
             self.push(path(), "not a finite number");
             false
@@ -92,7 +102,7 @@ impl Issues {
         }
     }
 
-    fn non_negative(&mut self, path: impl Fn() -> String, x: f64, max: f64, unit: &str) {
+    pub fn non_negative(&mut self, path: impl Fn() -> String, x: f64, max: f64, unit: &str) {
         if self.number(&path, x, max, unit) && x < 0.0 {
             self.push(path(), format!("must not be negative (got {x})"));
         }
@@ -131,6 +141,9 @@ pub fn check(robot: &Robot) -> Result<(), ValidationError> {
     }
     if let Some(spec) = &robot.trajectory {
         check_trajectory(&mut issues, robot, spec);
+    }
+    if let Some(payload) = &robot.payload {
+        check_payload(&mut issues, payload);
     }
     if let Some(view) = &robot.view {
         check_color(&mut issues, "view.background", &view.background);
@@ -216,6 +229,19 @@ fn check_link(issues: &mut Issues, i: usize, l: &Link) {
             issues.push(p(LinkField::Radius), format!("must be positive (got {r})"));
         }
     }
+    if let Some(t) = l.tau_max {
+        let unit = if l.is_revolute() { "N·m" } else { "N" };
+        issues.non_negative(|| p(LinkField::TauMax), t, 1.0e7, unit);
+    }
+}
+
+/// Checks the load at the tool (`payload.*`).
+fn check_payload(issues: &mut Issues, payload: &Payload) {
+    issues.non_negative(|| "payload.mass".into(), payload.mass, MAX_MASS_KG, "kg");
+    for (k, c) in payload.com.iter().enumerate() {
+        issues.number(|| format!("payload.com[{k}]"), *c, MAX_LENGTH_M, "m");
+    }
+    check_inertia(issues, "payload.inertia", &payload.inertia);
 }
 
 /// The most way-points a trajectory may have.

@@ -1,6 +1,6 @@
 //! Forward dynamics: the joint accelerations a torque produces.
 
-use nalgebra::{DMatrix, DVector};
+use nalgebra::{Cholesky, DMatrix, DVector};
 
 use super::inertia::inertia_matrix;
 use super::rne::rne;
@@ -28,8 +28,60 @@ impl std::fmt::Display for FdynError {
 
 impl std::error::Error for FdynError {}
 
-/// Forward dynamics `q̈ = M⁻¹(τ − C q̇ − g + friction)` (rad/s² or m/s²). Allocates the
-/// Cholesky factor; use it per simulation step, not in an inner loop.
+/// The equation of motion at one state, `M(q) q̈ + bias = τ`, in buffers allocated once: fill it
+/// with [`EquationOfMotion::eval`], read [`EquationOfMotion::m`] and
+/// [`EquationOfMotion::bias`], solve for q̈ with [`EquationOfMotion::solve`].
+#[derive(Clone, Debug)]
+pub struct EquationOfMotion {
+    /// M(q), joint space (kg·m² or kg), with the reflected armature.
+    pub m: DMatrix<f64>,
+    /// τ at q̈ = 0: `C(q, q̇) q̇ + g(q)`, minus friction when the terms include it (N·m or N).
+    pub bias: Vec<f64>,
+    /// The Cholesky factor's storage.
+    factor: DMatrix<f64>,
+    rhs: DVector<f64>,
+}
+
+impl EquationOfMotion {
+    /// Buffers for an `n`-joint arm.
+    pub fn new(n: usize) -> Self {
+        EquationOfMotion {
+            m: DMatrix::zeros(n, n),
+            bias: vec![0.0; n],
+            factor: DMatrix::zeros(n, n),
+            rhs: DVector::zeros(n),
+        }
+    }
+
+    /// Fills M(q) and the bias at `q`, `qd` (rad, rad/s or m, m/s) with the RNE `terms`.
+    pub fn eval(&mut self, model: &Model, data: &mut Data, q: &[f64], qd: &[f64], terms: RneTerms) {
+        let z = std::mem::take(&mut data.zeros);
+        rne(model, data, q, qd, &z, terms, &mut self.bias);
+        data.zeros = z;
+        inertia_matrix(model, data, q, &mut self.m);
+    }
+
+    /// `q̈ = M⁻¹(τ − bias)` for the state of the last [`EquationOfMotion::eval`] (rad/s² or m/s²).
+    pub fn solve(&mut self, tau: &[f64], qdd_out: &mut [f64]) -> Result<(), FdynError> {
+        let n = self.bias.len();
+        for (r, (t, b)) in self.rhs.iter_mut().zip(tau.iter().zip(&self.bias)) {
+            *r = t - b;
+        }
+        self.factor.copy_from(&self.m);
+        let storage = std::mem::replace(&mut self.factor, DMatrix::zeros(0, 0));
+        let Some(chol) = Cholesky::new(storage) else {
+            self.factor = DMatrix::zeros(n, n);
+            return Err(FdynError::SingularInertia);
+        };
+        chol.solve_mut(&mut self.rhs);
+        self.factor = chol.unpack();
+        qdd_out.copy_from_slice(self.rhs.as_slice());
+        Ok(())
+    }
+}
+
+/// Forward dynamics `q̈ = M⁻¹(τ − C q̇ − g + friction)` (rad/s² or m/s²). Allocates its
+/// buffers; a loop keeps one [`EquationOfMotion`] instead.
 pub fn forward_dynamics(
     model: &Model,
     data: &mut Data,
@@ -38,17 +90,7 @@ pub fn forward_dynamics(
     tau: &[f64],
     qdd_out: &mut [f64],
 ) -> Result<(), FdynError> {
-    let n = model.dof();
-    // τ evaluated with q̈ = 0 is C q̇ + g − friction: the bias to subtract.
-    let mut bias = vec![0.0; n];
-    let z = std::mem::take(&mut data.zeros);
-    rne(model, data, q, qd, &z, RneTerms::full(model), &mut bias);
-    data.zeros = z;
-    let mut m = DMatrix::zeros(n, n);
-    inertia_matrix(model, data, q, &mut m);
-    let rhs = DVector::from_iterator(n, tau.iter().zip(&bias).map(|(t, b)| t - b));
-    let chol = m.cholesky().ok_or(FdynError::SingularInertia)?;
-    let qdd = chol.solve(&rhs);
-    qdd_out.copy_from_slice(qdd.as_slice());
-    Ok(())
+    let mut eom = EquationOfMotion::new(model.dof());
+    eom.eval(model, data, q, qd, RneTerms::full(model));
+    eom.solve(tau, qdd_out)
 }

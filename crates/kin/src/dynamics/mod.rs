@@ -13,7 +13,7 @@ pub mod rne;
 pub mod terms;
 
 pub use bias::{coriolis, gravload};
-pub use forward::{forward_dynamics, FdynError};
+pub use forward::{forward_dynamics, EquationOfMotion, FdynError};
 pub use friction::friction;
 pub use inertia::inertia_matrix;
 pub use rne::rne;
