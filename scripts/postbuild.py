@@ -1,11 +1,13 @@
 #!/usr/bin/env python3
 """Trunk post-build hook for the staged site (TRUNK_STAGING_DIR, else argv[1], else dist/).
 
-1. Content-hashes the WebGL2 build's file names. Trunk names a "worker"-type build after its
-   binary (linklab-web-gl.js, linklab-web-gl_bg.wasm); the hash keeps a browser from pairing a
-   cached old file with a new one, as Trunk's own hashed names do for the WebGPU build. The
-   loader in index.html is rewritten to the new names.
-2. Adds a Content-Security-Policy. The inline loader script changes with every build (it names
+1. Content-hashes the file names of the WebGL2 build and of the compute worker. Trunk names a
+   "worker"-type build after its binary (linklab-web-gl.js, linklab-web-gl_bg.wasm); the hash
+   keeps a browser from pairing a cached old file with a new one, as Trunk's own hashed names do
+   for the WebGPU build. The loader in index.html is rewritten to the new names.
+2. Minifies the JS glue wasm-bindgen wrote for each build (terser, from tests/e2e's npm packages;
+   Trunk minifies only the page and the CSS): about 3 KB gzip per build.
+3. Adds a Content-Security-Policy. The inline loader script changes with every build (it names
    the hashed files), so the policy allows exactly that script by its SHA-256 and nothing else
    inline. It allows what the app needs and no more: its own scripts and wasm
    ('wasm-unsafe-eval' for WebAssembly compilation), its own styles, fetching its own files,
@@ -15,6 +17,8 @@ import base64
 import hashlib
 import os
 import re
+import shutil
+import subprocess
 import sys
 
 staging = os.environ.get("TRUNK_STAGING_DIR") or (sys.argv[1] if len(sys.argv) > 1 else "dist")
@@ -26,22 +30,31 @@ def fail(message):
     sys.exit(f"postbuild.py: {message}")
 
 
-# 1. The WebGL2 build's names.
-GL = "linklab-web-gl"
-gl_js, gl_wasm = f"{GL}.js", f"{GL}_bg.wasm"
-if os.path.exists(os.path.join(staging, gl_wasm)):
-    digest = hashlib.sha256(open(os.path.join(staging, gl_wasm), "rb").read()).hexdigest()[:16]
-    for old, new in ((gl_js, f"{GL}-{digest}.js"), (gl_wasm, f"{GL}-{digest}_bg.wasm")):
-        if f"{old}'" not in html:
-            fail(f"index.html does not load {old}")
-        os.replace(os.path.join(staging, old), os.path.join(staging, new))
-        html = html.replace(f"{old}'", f"{new}'")
-elif f"{gl_wasm}'" in html:
-    fail(f"index.html loads {gl_wasm} but the build produced none")
+# 1. The WebGL2 build's names, and the compute worker's.
+for name in ("linklab-web-gl", "linklab-worker"):
+    js, wasm = f"{name}.js", f"{name}_bg.wasm"
+    if os.path.exists(os.path.join(staging, wasm)):
+        digest = hashlib.sha256(open(os.path.join(staging, wasm), "rb").read()).hexdigest()[:16]
+        for old, new in ((js, f"{name}-{digest}.js"), (wasm, f"{name}-{digest}_bg.wasm")):
+            if f"{old}'" not in html:
+                fail(f"index.html does not load {old}")
+            os.replace(os.path.join(staging, old), os.path.join(staging, new))
+            html = html.replace(f"{old}'", f"{new}'")
+    elif f"{wasm}'" in html:
+        fail(f"index.html loads {wasm} but the build produced none")
 if "{loader}" in html:
     fail("Trunk did not inline www/loader.js (pattern_params in Trunk.toml)")
 
-# 2. The Content-Security-Policy.
+# 2. The JS glue, minified (names it exports and imports are kept: the wasm and the loader use them).
+terser = shutil.which("terser")
+if terser is None:
+    fail("terser is not on PATH (scripts/setup.sh installs it with tests/e2e's npm packages)")
+for name in sorted(os.listdir(staging)):
+    if name.startswith("linklab-") and name.endswith(".js"):
+        js = os.path.join(staging, name)
+        subprocess.run([terser, js, "--module", "--compress", "--mangle", "-o", js], check=True)
+
+# 3. The Content-Security-Policy.
 scripts = re.findall(r"<script(?: [^>]*)?>(.*?)</script>", html, flags=re.S)
 hashes = " ".join(
     "'sha256-%s'" % base64.b64encode(hashlib.sha256(s.encode("utf-8")).digest()).decode("ascii")
@@ -59,4 +72,4 @@ html = html.replace("<meta charset=\"utf-8\" />", "<meta charset=\"utf-8\" />\n 
 if meta not in html:
     fail("could not place the Content-Security-Policy meta tag in index.html")
 open(path, "w", encoding="utf-8").write(html)
-print(f"postbuild.py: {GL} names hashed; policy added ({len(scripts)} inline script(s) allowed by hash)")
+print(f"postbuild.py: build names hashed; policy added ({len(scripts)} inline script(s) allowed by hash)")

@@ -8,7 +8,7 @@
 #     wasm-bindgen version in Cargo.lock
 #   - trunk at TRUNK_VERSION below (the one place it is pinned)
 #   - Debian's chromium + chromium-driver and Mesa's lavapipe Vulkan driver (apt)
-#   - tests/e2e npm packages: binaryen (wasm-opt 132), playwright-core, pngjs
+#   - tests/e2e npm packages: binaryen (wasm-opt 132), terser (the JS glue), playwright-core, pngjs
 #
 # Nothing is downloaded from outside crates.io, Debian's apt mirrors and the npm
 # registry. Needs root (or sudo) only when the apt packages are missing.
@@ -123,6 +123,7 @@ else
   printf '%s\n' "$want_stamp" >"$STAMP"
 fi
 WASM_OPT="$E2E_DIR/node_modules/.bin/wasm-opt"
+[ -x "$E2E_DIR/node_modules/.bin/terser" ] || die "terser missing after npm install"
 [ -x "$WASM_OPT" ] || die "$WASM_OPT missing after npm install"
 say "wasm-opt: $("$WASM_OPT" --version 2>/dev/null | head -n1)"
 say "done (scripts that build put $E2E_DIR/node_modules/.bin first on PATH for trunk's wasm-opt)"

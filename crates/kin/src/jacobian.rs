@@ -1,7 +1,7 @@
 //! Geometric Jacobian in the world (base) and end-effector frames, and the measures built on it:
 //! Yoshikawa manipulability, condition number and an inverse-condition singularity measure.
 
-use nalgebra::{Matrix6xX, Vector3};
+use nalgebra::{Matrix3, Matrix6xX, Vector3};
 
 use crate::data::Data;
 use crate::fk::link_frames;
@@ -93,6 +93,35 @@ pub fn manipulability(jac: &Matrix6xX<f64>, axes: Axes) -> f64 {
         }
     };
     det.max(0.0).sqrt()
+}
+
+/// The translational velocity ellipsoid at the tool, `{J_v q̇ : |q̇| ≤ 1}` (J_v the rows vx vy
+/// vz): its three semi-axes (world axes; m/s per unit joint speed), longest first — the
+/// eigenvectors of `J_v J_vᵀ`, each scaled by the square root of its eigenvalue. Their lengths
+/// multiply to [`manipulability`] with [`Axes::Trans`]; near a singularity one shrinks to 0.
+///
+/// ```
+/// use linklab_kin::{jacobian, presets, Data, Model};
+/// let model = Model::new(presets::robot("puma560").unwrap()).unwrap();
+/// let mut data = Data::new(&model);
+/// jacobian::jacob0(&model, &mut data, &[0.0, 0.8, -2.5, 0.0, 0.6, 0.0]);
+/// let [a, b, c] = jacobian::velocity_ellipsoid(&data.jacob0);
+/// let w = jacobian::manipulability(&data.jacob0, jacobian::Axes::Trans);
+/// assert!((a.norm() * b.norm() * c.norm() - w).abs() < 1e-9 * w.max(1.0));
+/// assert!(a.norm() >= b.norm() && b.norm() >= c.norm());
+/// ```
+pub fn velocity_ellipsoid(jac: &Matrix6xX<f64>) -> [Vector3<f64>; 3] {
+    let j = jac.fixed_rows::<3>(0);
+    let a: Matrix3<f64> = j * j.transpose();
+    let eig = a.symmetric_eigen();
+    let mut axes: [(f64, Vector3<f64>); 3] = std::array::from_fn(|k| {
+        (
+            eig.eigenvalues[k].max(0.0),
+            eig.eigenvectors.column(k).into_owned(),
+        )
+    });
+    axes.sort_by(|x, y| y.0.total_cmp(&x.0));
+    axes.map(|(lambda, v)| v * lambda.sqrt())
 }
 
 /// Singular-value measures of a Jacobian.

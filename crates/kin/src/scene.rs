@@ -54,6 +54,8 @@ pub struct Scene {
     pub path: Vec<[f32; 3]>,
     /// Trajectory way-point markers (world, m).
     pub waypoints: Vec<[f32; 3]>,
+    /// Closed loops of the manipulability ellipsoid (world, m): its three principal ellipses.
+    pub ellipsoid: Vec<Vec<[f32; 3]>>,
     /// Axis-aligned bounds of the arm (world, m): min, max.
     pub bounds: ([f32; 3], [f32; 3]),
     /// A length that suits the arm's size (m): used for triads, grid spacing and the camera.
@@ -81,7 +83,16 @@ pub struct SceneOptions {
     /// Link frames (n+1, world) of a second configuration drawn as a faded ghost arm: an IK
     /// solution previewed before the arm moves there.
     pub ghost: Option<Vec<Pose>>,
+    /// Semi-axes of the velocity ellipsoid at the tool ([`crate::jacobian::velocity_ellipsoid`],
+    /// m/s per unit joint speed), drawn as the motion of [`ELLIPSOID_SECONDS`].
+    pub ellipsoid: Option<[Vector3<f64>; 3]>,
 }
+
+/// The manipulability ellipsoid is drawn as where the tool gets in this long (s) at unit joint
+/// speed: its semi-axes (m/s) times this.
+pub const ELLIPSOID_SECONDS: f64 = 0.2;
+/// Segments per ellipse of the drawn ellipsoid.
+const ELLIPSE_SEGMENTS: usize = 48;
 
 /// Default link colours, cycled.
 pub const PALETTE: [&str; 7] = [
@@ -293,6 +304,19 @@ pub fn build(
             ghost: true,
         });
     }
+    if let Some(axes) = &opts.ellipsoid {
+        let axes = axes.map(|a| a * ELLIPSOID_SECONDS);
+        for (u, v) in [(0, 1), (1, 2), (2, 0)] {
+            scene.ellipsoid.push(
+                (0..=ELLIPSE_SEGMENTS)
+                    .map(|k| {
+                        let phi = std::f64::consts::TAU * k as f64 / ELLIPSE_SEGMENTS as f64;
+                        v32(&(tool_origin + axes[u] * phi.cos() + axes[v] * phi.sin()))
+                    })
+                    .collect(),
+            );
+        }
+    }
     scene.path = opts.path.iter().map(|p| p.map(|c| c as f32)).collect();
     scene.waypoints = opts.waypoints.iter().map(|p| p.map(|c| c as f32)).collect();
     // Bounds over every frame origin and the tool (padded by the base radius).
@@ -359,5 +383,47 @@ mod tests {
             build(&model, &frames, &tool, &wrong).cylinders.len(),
             plain.cylinders.len()
         );
+    }
+
+    #[test]
+    fn the_ellipsoid_is_drawn_at_the_tool_and_flattens_at_a_singularity() {
+        use crate::{jacobian, Data};
+        let model = Model::new(presets::robot("puma560").unwrap()).unwrap();
+        let mut data = Data::new(&model);
+        let ellipses = |q: &[f64], data: &mut Data| {
+            jacobian::jacob0(&model, data, q);
+            let axes = jacobian::velocity_ellipsoid(&data.jacob0);
+            let (frames, tool) = fk::all_frames(&model, q);
+            let opts = SceneOptions {
+                ellipsoid: Some(axes),
+                ..SceneOptions::default()
+            };
+            (build(&model, &frames, &tool, &opts), tool, axes)
+        };
+        let q = [0.0, 0.8, -2.5, 0.0, 0.6, 0.0];
+        let (scene, tool, axes) = ellipses(&q, &mut data);
+        assert_eq!(scene.ellipsoid.len(), 3);
+        let c = tool.translation.vector;
+        for (k, ring) in scene.ellipsoid.iter().enumerate() {
+            assert_eq!(ring.len(), ELLIPSE_SEGMENTS + 1, "a closed loop");
+            // The first point of ring k is the tip of semi-axis k, drawn at ELLIPSOID_SECONDS.
+            let tip = c + axes[k] * ELLIPSOID_SECONDS;
+            assert!((0..3).all(|i| (ring[0][i] - tip[i] as f32).abs() < 1e-5));
+        }
+        // Forearm in line with the upper arm (the elbow singularity, q3 = −π/2 + atan2(a3, d4)):
+        // the tool cannot move along the arm.
+        let (a3, d4) = (model.robot().links[2].a, model.robot().links[3].d);
+        let q3 = -std::f64::consts::FRAC_PI_2 + a3.atan2(d4);
+        let stretched = [0.0, 0.0, q3, 0.0, 0.0, 0.0];
+        let (_, _, flat) = ellipses(&stretched, &mut data);
+        assert!(flat[2].norm() < 1e-3 * flat[0].norm(), "{flat:?}");
+        assert!(axes[2].norm() > 1e-2 * axes[0].norm());
+        let none = build(
+            &model,
+            &fk::all_frames(&model, &q).0,
+            &tool,
+            &SceneOptions::default(),
+        );
+        assert!(none.ellipsoid.is_empty());
     }
 }

@@ -127,3 +127,24 @@ fn wasm_hot_path_medians() {
         }
     }
 }
+
+/// `linklab bench`'s `simulate` case in the browser: 1 s of the Puma 560 at 1 ms RK4 under
+/// computed torque. Ignored like the one above; the same command runs it.
+#[wasm_bindgen_test]
+#[ignore]
+fn wasm_simulate_median() {
+    let model = Model::new(presets::robot("puma560").unwrap()).unwrap();
+    let (spec, reference) = linklab_kin::sim::benchmark_case(&model);
+    let mut samples = 0;
+    let ns = median_ns(1, |_| {
+        let run = linklab_kin::sim::simulate(&model, &spec, reference.clone()).unwrap();
+        samples = run.samples.len();
+    });
+    let line = format!(
+        "wasm bench puma560: simulate 1 s at 1 ms RK4, computed torque {:.2} ms ({samples} samples, {:.0}× real time; median)",
+        ns / 1e6,
+        spec.duration_s * 1e9 / ns
+    );
+    log(&line);
+    assert!(ns.is_finite() && ns > 0.0 && samples == 1001, "{line}");
+}

@@ -10,6 +10,8 @@ use crate::grid::{scene_scale, Grid};
 
 /// Colour of the trajectory path (sRGB).
 pub const PATH_COLOR: Rgba = [1.0, 0.8, 0.25, 1.0];
+/// Colour of the manipulability ellipsoid (sRGB).
+pub const ELLIPSOID_COLOR: Rgba = [0.45, 0.9, 1.0, 1.0];
 /// Colour of the way-point markers (sRGB).
 pub const WAYPOINT_COLOR: Rgba = [1.0, 0.55, 0.2, 1.0];
 /// Triad axis colours x, y, z (sRGB).
@@ -92,16 +94,15 @@ impl Geometry {
                 .push(instance((*p).into(), cols, WAYPOINT_COLOR));
         }
         Grid::of(scene).lines(scene.grid, &mut self.lines);
-        let path_color = linear(PATH_COLOR);
-        for seg in scene.path.windows(2) {
-            self.lines.push(LineVertex {
-                position: seg[0],
-                color: path_color,
-            });
-            self.lines.push(LineVertex {
-                position: seg[1],
-                color: path_color,
-            });
+        let strips = std::iter::once((&scene.path, PATH_COLOR))
+            .chain(scene.ellipsoid.iter().map(|l| (l, ELLIPSOID_COLOR)));
+        for (strip, color) in strips {
+            let color = linear(color);
+            for seg in strip.windows(2) {
+                for &position in seg {
+                    self.lines.push(LineVertex { position, color });
+                }
+            }
         }
         n_cyl
     }

@@ -266,6 +266,7 @@ fn snake_scene() -> Scene {
         waypoints,
         target: Some(target),
         ghost: None,
+        ellipsoid: None,
     };
     scene_for(snake12(), Some(q), &opts)
 }

@@ -8,6 +8,7 @@ use crate::browser::{self, LocalStorage};
 use crate::components::library::{install_drop_target, Library};
 use crate::components::motion::Motion;
 use crate::components::properties::LinkProperties;
+use crate::components::simulation::Simulation;
 use crate::components::trajectory::Trajectory;
 use crate::components::{
     joints::JointSliders, link_table::LinkTable, matrices::Matrices, viewport::Viewport,
@@ -55,6 +56,7 @@ pub fn App() -> impl IntoView {
         revision,
         kin,
         first_frame_shown: RwSignal::new(false),
+        plan: RwSignal::new(None),
     };
     // The panels wait for the view's first frame, but never longer than this.
     set_timeout(
@@ -114,7 +116,7 @@ pub fn App() -> impl IntoView {
         };
         mounted.set_value(true);
         let mount = move || {
-            leptos::mount::mount_to(main.into(), move || {
+            leptos::mount::mount_to(main, move || {
                 provide_context(ctx);
                 view! { <Panels /> }
             })
@@ -208,7 +210,7 @@ pub fn App() -> impl IntoView {
     }
 }
 
-/// The link table and properties, the side panel and the trajectory panel.
+/// The link table and properties, the side panel, the trajectory and simulation panels.
 #[component]
 fn Panels() -> impl IntoView {
     view! {
@@ -224,6 +226,9 @@ fn Panels() -> impl IntoView {
         </section>
         <section class="panel trajectory-panel" aria-labelledby="trajectory-heading">
             <Trajectory />
+        </section>
+        <section class="panel simulation-panel" aria-labelledby="simulation-heading">
+            <Simulation />
         </section>
     }
 }

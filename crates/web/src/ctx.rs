@@ -1,7 +1,10 @@
 //! What the components share, provided through Leptos context: the store and the signals
 //! derived from it. `app` provides it; every component reads it; it depends on no component.
 
+use std::sync::Arc;
+
 use leptos::prelude::*;
+use linklab_kin::trajectory::plan::PlannedTrajectory;
 use linklab_kin::{Pose, Robot, ValidationError};
 
 use crate::readout::Readout;
@@ -18,6 +21,13 @@ pub struct Overlay {
     pub waypoints: Vec<[f64; 3]>,
     /// Joint values previewed as the ghost arm (an IK solution the arm has not moved to).
     pub ghost_q: Option<Vec<f64>>,
+}
+
+/// A planned trajectory and the design revision it was computed for.
+#[derive(Clone)]
+pub struct Computed {
+    pub plan: Arc<PlannedTrajectory>,
+    pub revision: u64,
 }
 
 /// Everything the components share.
@@ -37,6 +47,8 @@ pub struct Ctx {
     /// The 3D view's first frame is on the screen (or the view could not start): the panels
     /// around it are built after it, so that it shows sooner.
     pub first_frame_shown: RwSignal<bool>,
+    /// The trajectory panel's last plan (the simulation tracks it while it is current).
+    pub plan: RwSignal<Option<Computed>>,
 }
 
 impl Ctx {
@@ -58,6 +70,16 @@ impl Ctx {
         // Read, not only track: a memo that was never read has not subscribed to the store.
         let _ = self.revision.get();
         self.store.with_untracked(|s| f(s.robot()))
+    }
+
+    /// The last plan, if it was computed for the design as it is now.
+    pub fn current_plan(&self) -> Option<Arc<PlannedTrajectory>> {
+        let revision = self.revision.get();
+        self.plan.with(|c| {
+            c.as_ref()
+                .filter(|c| c.revision == revision)
+                .map(|c| c.plan.clone())
+        })
     }
 
     /// Whether the current error names the field at `path` (`links[2].alpha`), for marking it.

@@ -9,6 +9,7 @@ pub mod plan;
 pub mod playback;
 pub mod plot;
 pub mod readout;
+pub mod simulation;
 pub mod startup;
 pub mod state;
 pub mod storage;
@@ -22,3 +23,5 @@ pub mod browser;
 pub mod components;
 #[cfg(target_family = "wasm")]
 pub mod ctx;
+#[cfg(target_family = "wasm")]
+pub mod worker;

@@ -1,5 +1,6 @@
 //! Plot geometry for the time plots: the value range of a set of joint series and each joint's
-//! polyline in a `width` × `height` box (SVG user units, y down). Plain Rust.
+//! polyline in a `width` × `height` box (SVG user units, y down), and the escaping of text put
+//! into markup. Plain Rust.
 
 /// The ranges a plot shows: values `lo..hi` (never empty) over times `0..t_max` (s).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -58,6 +59,22 @@ impl PlotScale {
             .collect::<Vec<_>>()
             .join(" ")
     }
+}
+
+/// `text` with `& < > " '` escaped, for markup.
+pub fn escape(text: &str) -> String {
+    let mut out = String::with_capacity(text.len());
+    for c in text.chars() {
+        match c {
+            '&' => out.push_str("&amp;"),
+            '<' => out.push_str("&lt;"),
+            '>' => out.push_str("&gt;"),
+            '"' => out.push_str("&quot;"),
+            '\'' => out.push_str("&#39;"),
+            c => out.push(c),
+        }
+    }
+    out
 }
 
 /// Tick values for an axis over `lo..=hi`: a 1-2-5 step giving about `count` ticks, every tick

@@ -25,6 +25,9 @@ pub struct Readout {
     /// Yoshikawa manipulability (all six rows).
     pub manipulability: f64,
     pub condition_number: f64,
+    /// Semi-axes of the translational velocity ellipsoid at the tool (world; m/s per unit joint
+    /// speed), longest first.
+    pub ellipsoid: [[f64; 3]; 3],
     /// Plain-words singularity warning.
     pub singularity: &'static str,
     /// Whether the configuration is near-singular (for styling the warning).
@@ -52,6 +55,7 @@ pub fn compute(store: &Store) -> (Readout, Vec<Pose>, Pose) {
         jacob0: matrix_rows(j0),
         manipulability: jacobian::manipulability(j0, Axes::All),
         condition_number: cond.condition_number,
+        ellipsoid: jacobian::velocity_ellipsoid(j0).map(|a| [a.x, a.y, a.z]),
         singularity: jacobian::singularity_words(&cond, n),
         near_singular: n >= 6 && cond.inverse_condition < 0.05,
     };
@@ -66,6 +70,14 @@ pub fn condition_text(condition_number: f64) -> String {
     } else {
         linklab_kin::human::number(condition_number)
     }
+}
+
+/// The velocity ellipsoid's semi-axis lengths, longest first, for people: "0.912, 0.41, 0.000153".
+pub fn ellipsoid_text(axes: &[[f64; 3]; 3]) -> String {
+    axes.iter()
+        .map(|a| linklab_kin::human::number((a[0] * a[0] + a[1] * a[1] + a[2] * a[2]).sqrt()))
+        .collect::<Vec<_>>()
+        .join(", ")
 }
 
 /// A matrix as tab-separated text rows (for "Copy").

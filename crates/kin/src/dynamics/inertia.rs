@@ -171,6 +171,8 @@ impl ToParent for SpatialInertia {
 /// assert!(m.clone().cholesky().is_some()); // symmetric positive definite
 /// assert_eq!(m, m.transpose());
 /// ```
+// One copy, however many callers: it is large, and a call costs nothing beside it.
+#[inline(never)]
 pub fn inertia_matrix(model: &Model, s: &mut Data, q: &[f64], m: &mut DMatrix<f64>) {
     assert_eq!(
         m.shape(),

@@ -3,7 +3,7 @@
 //! last evaluation each makes is at the point it returns, so the caller reads each sample's
 //! torques from that evaluation.
 
-use super::SimStop;
+use super::spec::SimStop;
 
 /// The right-hand side of the simulated system.
 pub(crate) trait Rhs {

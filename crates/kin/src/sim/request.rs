@@ -7,7 +7,7 @@ use serde::Deserialize;
 
 use super::control::{default_gains, Controller, ControllerKind};
 use super::reference::Reference;
-use super::{Integrator, SimSpec};
+use super::spec::{Integrator, SimSpec};
 use crate::model::Model;
 use crate::robot::{Payload, Robot};
 use crate::trajectory::plan::plan;

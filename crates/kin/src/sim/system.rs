@@ -5,7 +5,7 @@ use super::control::{Controller, ControllerKind};
 use super::energy;
 use super::integrate::Rhs;
 use super::reference::Reference;
-use super::{SimSample, SimSpec, SimStop, MAX_SPEED};
+use super::spec::{SimSample, SimSpec, SimStop, MAX_SPEED};
 use crate::data::Data;
 use crate::dynamics::{gravload, rne, EquationOfMotion, RneTerms};
 use crate::model::Model;

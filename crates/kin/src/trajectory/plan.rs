@@ -43,6 +43,14 @@ pub enum WaypointStatus {
 }
 
 impl WaypointStatus {
+    pub const ALL: [WaypointStatus; 5] = [
+        WaypointStatus::Converged,
+        WaypointStatus::NearSingular,
+        WaypointStatus::Unreachable,
+        WaypointStatus::NoSolution,
+        WaypointStatus::OutsideLimits,
+    ];
+
     /// The status in words, as the app and `linklab plan` say it.
     pub fn words(self) -> &'static str {
         match self {
@@ -96,6 +104,90 @@ pub struct PlannedTrajectory {
     pub waypoints: Vec<WaypointReport>,
     /// One per segment (way-points 1…).
     pub segments: Vec<SegmentReport>,
+}
+
+impl PlannedTrajectory {
+    /// The plan's numbers as one flat array and the segments' problems, for handing across a
+    /// thread (a Web Worker's message): `[n, samples, way-points, segments]`, then per sample
+    /// `t, q[n], qd[n], qdd[n], tau[n]`, per way-point `status (index in WaypointStatus::ALL),
+    /// err_pos, err_rot, q[n]`, per segment `end, computed (0/1)`.
+    pub fn pack(&self) -> (Vec<f64>, Vec<Vec<String>>) {
+        let s = &self.samples;
+        let n =
+            s.q.first()
+                .or(self.waypoints.first().map(|w| &w.q))
+                .map_or(0, Vec::len);
+        let mut out = vec![
+            n as f64,
+            s.t.len() as f64,
+            self.waypoints.len() as f64,
+            self.segments.len() as f64,
+        ];
+        for k in 0..s.t.len() {
+            out.push(s.t[k]);
+            for v in [&s.q[k], &s.qd[k], &s.qdd[k], &self.tau[k]] {
+                out.extend_from_slice(v);
+            }
+        }
+        for w in &self.waypoints {
+            let code = WaypointStatus::ALL
+                .iter()
+                .position(|&x| x == w.status)
+                .unwrap_or(0);
+            out.extend([code as f64, w.err_pos_m, w.err_rot_rad]);
+            out.extend_from_slice(&w.q);
+        }
+        for g in &self.segments {
+            out.extend([g.end as f64, f64::from(u8::from(g.computed))]);
+        }
+        (
+            out,
+            self.segments.iter().map(|g| g.problems.clone()).collect(),
+        )
+    }
+
+    /// The plan from [`PlannedTrajectory::pack`]'s output; `None` when it does not fit together.
+    pub fn unpack(packed: &[f64], problems: Vec<Vec<String>>) -> Option<PlannedTrajectory> {
+        let head = packed.get(..4)?;
+        let [n, samples, waypoints, segments] =
+            [head[0], head[1], head[2], head[3]].map(|v| v as usize);
+        let mut rest = packed.get(4..)?.iter().copied();
+        let mut take = |count: usize| -> Option<Vec<f64>> {
+            let v: Vec<f64> = rest.by_ref().take(count).collect();
+            (v.len() == count).then_some(v)
+        };
+        let mut p = PlannedTrajectory::default();
+        for _ in 0..samples {
+            let row = take(1 + 4 * n)?;
+            let part = |i: usize| row[1 + i * n..1 + (i + 1) * n].to_vec();
+            p.samples.t.push(row[0]);
+            p.samples.q.push(part(0));
+            p.samples.qd.push(part(1));
+            p.samples.qdd.push(part(2));
+            p.tau.push(part(3));
+        }
+        for _ in 0..waypoints {
+            let row = take(3 + n)?;
+            p.waypoints.push(WaypointReport {
+                status: *WaypointStatus::ALL.get(row[0] as usize)?,
+                err_pos_m: row[1],
+                err_rot_rad: row[2],
+                q: row[3..].to_vec(),
+            });
+        }
+        if problems.len() != segments {
+            return None;
+        }
+        for problems in problems {
+            let row = take(2)?;
+            p.segments.push(SegmentReport {
+                end: row[0] as usize,
+                computed: row[1] != 0.0,
+                problems,
+            });
+        }
+        take(1).is_none().then_some(p)
+    }
 }
 
 /// Plans `spec` for `model` in one go; the first pose way-point's IK is seeded with `q_seed`
@@ -594,6 +686,48 @@ mod tests {
             qdd: q.clone(),
             q,
         }
+    }
+
+    #[test]
+    fn a_plan_packs_and_unpacks_to_itself() {
+        let robot = crate::presets::robot("puma560").unwrap();
+        let model = Model::new(robot).unwrap();
+        let q0 = model.robot().q_home();
+        let spec = TrajectorySpec {
+            rate_hz: 20.0,
+            waypoints: vec![
+                Waypoint {
+                    t: 0.0,
+                    goal: Goal::Joints { q: q0.clone() },
+                    interp: Interp::JointQuintic,
+                },
+                Waypoint {
+                    t: 1.0,
+                    goal: Goal::Pose {
+                        xyz: [5.0, 0.0, 0.0],
+                        rpy: [0.0; 3],
+                    },
+                    interp: Interp::JointQuintic,
+                },
+                Waypoint {
+                    t: 2.0,
+                    goal: Goal::Joints { q: vec![0.1; 6] },
+                    interp: Interp::JointTrapezoidal,
+                },
+            ],
+        };
+        let p = plan(&model, &spec, &q0);
+        assert!(p.segments.iter().any(|g| !g.problems.is_empty()));
+        let (packed, problems) = p.pack();
+        assert_eq!(
+            PlannedTrajectory::unpack(&packed, problems.clone()),
+            Some(p)
+        );
+        assert_eq!(
+            PlannedTrajectory::unpack(&packed[..packed.len() - 1], problems.clone()),
+            None
+        );
+        assert_eq!(PlannedTrajectory::unpack(&packed, Vec::new()), None);
     }
 
     #[test]

@@ -3,11 +3,12 @@
 
 use leptos::prelude::*;
 use leptos::task::spawn_local;
-use linklab_kin::{codec, share};
+use linklab_kin::codec;
 
 use crate::browser::{self, LocalStorage};
 use crate::ctx::Ctx;
 use crate::storage::{self, Stored};
+use crate::worker;
 
 /// Reads a picked or dropped file and replaces the design with it, or shows every message.
 pub fn import_file(ctx: Ctx, file: web_sys::File) {
@@ -88,17 +89,22 @@ pub fn Library() -> impl IntoView {
     };
     let copy_link = move |_| {
         let s = stored();
-        let url = format!(
-            "{}#d={}",
-            browser::page_url(),
-            share::encode(&s.robot, Some(&s.q))
+        let args = js_sys::Array::of2(
+            &codec::robot_to_json(&s.robot).into(),
+            &serde_json::Value::from(s.q).to_string().into(),
         );
-        let Some(window) = web_sys::window() else {
-            return;
-        };
-        let promise = window.navigator().clipboard().write_text(&url);
         spawn_local(async move {
-            match wasm_bindgen_futures::JsFuture::from(promise).await {
+            // The encoder (deflate) runs in the compute worker: the page's wasm does without it.
+            let fragment = match worker::run("share", args, |_| {}).await {
+                Ok(r) => worker::string(&r, "fragment"),
+                Err(e) => return ctx.fail(format!("The link could not be made: {e}")),
+            };
+            let url = format!("{}#d={fragment}", browser::page_url());
+            let Some(window) = web_sys::window() else {
+                return;
+            };
+            let written = window.navigator().clipboard().write_text(&url);
+            match wasm_bindgen_futures::JsFuture::from(written).await {
                 Ok(_) => {
                     ctx.notice
                         .set(Some(format!("Link copied ({} characters).", url.len())));

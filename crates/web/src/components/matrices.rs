@@ -1,9 +1,10 @@
-//! The matrix viewer: selected link transforms, end-effector pose, Jacobian, manipulability.
+//! The matrix viewer: selected link transforms, end-effector pose, Jacobian, manipulability and
+//! the velocity ellipsoid's semi-axes.
 
 use leptos::prelude::*;
 
 use crate::ctx::Ctx;
-use crate::readout::{condition_text, matrix_text};
+use crate::readout::{condition_text, ellipsoid_text, matrix_text};
 use crate::units::{format_number, Quantity};
 
 fn matrix_view<R: AsRef<[f64]>>(title: &'static str, rows: &[R]) -> impl IntoView + use<R> {
@@ -48,6 +49,8 @@ pub fn Matrices() -> impl IntoView {
                         {r.singularity} " Manipulability " {format_number(r.manipulability)}
                         ", condition number " {condition_text(r.condition_number)}
                     </p>
+                    <p class="pose" data-testid="ellipsoid">"Velocity ellipsoid semi-axes: "
+                        {ellipsoid_text(&r.ellipsoid)} " m/s per unit joint speed"</p>
                     {matrix_view("Selected link, relative to previous frame", &r.t_prev_sel)}
                     {matrix_view("Selected link, relative to base", &r.t_world_sel)}
                     {matrix_view("End-effector pose", &r.t_world_tool)}

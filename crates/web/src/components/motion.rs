@@ -2,14 +2,13 @@
 //! the ghost arm), and a timed quintic move to it with playback and its path in the view. Its
 //! joint and torque plots are the trajectory panel's: "Add to way-points", then "Compute".
 
-use std::cell::Cell;
-use std::rc::Rc;
-
 use leptos::prelude::*;
 use linklab_kin::trajectory::JointTrajectory;
 
+use crate::components::player;
 use crate::ctx::{Ctx, Overlay};
 use crate::plan;
+use crate::playback::{sample_index, Playhead};
 use crate::units::Quantity;
 use linklab_kin::pose::pose_from_xyz_rpy;
 
@@ -24,7 +23,8 @@ pub fn Motion() -> impl IntoView {
     let duration = RwSignal::new("2".to_string());
     let status = RwSignal::new(String::new());
     let planned = RwSignal::new(None::<JointTrajectory>);
-    let playing = Rc::new(Cell::new(0u32));
+    let head = RwSignal::new(Playhead::new(0.0));
+    let token = StoredValue::new(0u32);
 
     let fill_from_current = move || {
         let units = ctx.units.get_untracked();
@@ -78,48 +78,16 @@ pub fn Motion() -> impl IntoView {
         r.status.reached().then_some(r.q)
     };
 
-    let stop = {
-        let playing = playing.clone();
-        move || playing.set(playing.get() + 1)
-    };
-    let play = {
-        let playing = playing.clone();
-        move |traj: JointTrajectory| {
-            let token = playing.get() + 1;
-            playing.set(token);
-            let start = web_sys::window()
-                .and_then(|w| w.performance())
-                .map(|p| p.now())
-                .unwrap_or(0.0);
-            let playing = playing.clone();
-            fn frame(
-                ctx: Ctx,
-                traj: Rc<JointTrajectory>,
-                start: f64,
-                token: u32,
-                playing: Rc<Cell<u32>>,
-            ) {
-                if playing.get() != token {
-                    return;
-                }
-                let now = web_sys::window()
-                    .and_then(|w| w.performance())
-                    .map(|p| p.now())
-                    .unwrap_or(start);
-                let t = (now - start) / 1000.0;
-                let t_end = traj.t.last().copied().unwrap_or(0.0);
-                let k = traj
-                    .t
-                    .iter()
-                    .position(|&tk| tk >= t)
-                    .unwrap_or(traj.t.len() - 1);
-                ctx.store.update(|s| s.set_joints(&traj.q[k]));
-                if t < t_end {
-                    request_animation_frame(move || frame(ctx, traj, start, token, playing));
-                }
+    let stop = move || head.update(|h| h.playing = false);
+    let play = move |traj: JointTrajectory| {
+        let t_end = traj.t.last().copied().unwrap_or(0.0);
+        head.set(Playhead::new(0.0));
+        player::play(head, token, (0.0, t_end), move |t| {
+            if let Some(q) = traj.q.get(sample_index(&traj.t, t)) {
+                let q = q.clone();
+                ctx.store.update(|s| s.set_joints(&q));
             }
-            frame(ctx, Rc::new(traj), start, token, playing);
-        }
+        });
     };
 
     // Solving previews the solution as the ghost arm; "Move there" moves the arm.
@@ -137,7 +105,6 @@ pub fn Motion() -> impl IntoView {
         Err(e) => ctx.fail(e),
     };
     let move_click = {
-        let play = play.clone();
         move |_| {
             let Some(qf) = solve() else { return };
             let secs = match plan::parse_duration(&duration.get_untracked()) {
@@ -161,7 +128,6 @@ pub fn Motion() -> impl IntoView {
         }
     };
     let replay = {
-        let play = play.clone();
         move |_| {
             if let Some(traj) = planned.get_untracked() {
                 play(traj);
@@ -169,7 +135,6 @@ pub fn Motion() -> impl IntoView {
         }
     };
     let clear = {
-        let stop = stop.clone();
         move |_| {
             stop();
             planned.set(None);

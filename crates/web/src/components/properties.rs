@@ -23,7 +23,8 @@ pub fn LinkProperties() -> impl IntoView {
                 .into_iter()
                 .map(|p| {
                     let unit = if p.quantity() == Quantity::Plain { p.si_unit().to_string() } else { units.symbol(p.quantity()).to_string() };
-                    let value = if p == Prop::Radius && l.radius.is_none() { String::new() } else { units.show(p.quantity(), p.get(l)) };
+                    let unset = p.unset(l);
+                    let value = if unset.is_some() { String::new() } else { units.show(p.quantity(), p.get(l)) };
                     let label = format!("{} {}", name, p.label());
                     let path = p.path(i);
                     let bad = move || ctx.marks(&path);
@@ -32,7 +33,7 @@ pub fn LinkProperties() -> impl IntoView {
                             <span>{format!("{} ", p.label())} <span class="unit">{unit}</span></span>
                             <input type="text" inputmode="decimal" aria-label=label prop:value=value
                                 class:invalid=bad.clone() aria-invalid=move || bad().to_string()
-                                placeholder=if p == Prop::Radius { "auto" } else { "" }
+                                placeholder=unset.unwrap_or("")
                                 on:change=move |ev| {
                                     let text = event_target_value(&ev);
                                     ctx.act(|s| s.set_property(i, p, &text, units));

@@ -204,6 +204,7 @@ pub fn Viewport() -> impl IntoView {
         })
     }));
     let show_frames = RwSignal::new(true);
+    let show_ellipsoid = RwSignal::new(false);
     let status = RwSignal::new(String::from("Starting the 3D view…"));
     // What a drag of the tool handle says (empty while the target is reachable).
     let handle_status = RwSignal::new(String::new());
@@ -223,6 +224,10 @@ pub fn Viewport() -> impl IntoView {
                         (q.len() == s.model().dof())
                             .then(|| linklab_kin::fk::all_frames(s.model(), q).0)
                     })
+                }),
+                ellipsoid: show_ellipsoid.get().then(|| {
+                    ctx.kin
+                        .with(|(r, ..)| r.ellipsoid.map(nalgebra::Vector3::from))
                 }),
             });
             let revision = ctx.store.with(|s| s.revision());
@@ -543,6 +548,11 @@ pub fn Viewport() -> impl IntoView {
                 <input type="checkbox" prop:checked=move || show_frames.get()
                     on:change=move |ev| show_frames.set(event_target_checked(&ev)) />
                 " Show frames"
+            </label>
+            <label>
+                <input type="checkbox" prop:checked=move || show_ellipsoid.get()
+                    on:change=move |ev| show_ellipsoid.set(event_target_checked(&ev)) />
+                " Manipulability ellipsoid"
             </label>
         </div>
         <div class="canvas-wrap">

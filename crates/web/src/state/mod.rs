@@ -7,6 +7,7 @@
 mod actions;
 mod errors;
 mod paste;
+mod payload;
 mod props;
 mod store;
 mod trajectory;
@@ -14,6 +15,7 @@ mod trajectory;
 pub use actions::Field;
 pub use errors::names_field;
 pub use paste::parse_dh_table;
+pub use payload::PayloadField;
 pub use props::Prop;
 pub use store::{Store, HISTORY_LIMIT};
 pub use trajectory::{parse_matrix, xyz_rpy, WaypointCell, POSE_CELLS};

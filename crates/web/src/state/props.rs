@@ -21,11 +21,13 @@ pub enum Prop {
     CoulombPlus,
     CoulombMinus,
     Radius,
+    /// The drive's torque (force) limit; empty is no limit.
+    TauMax,
 }
 
 impl Prop {
     /// Every property, in panel order.
-    pub const ALL: [Prop; 16] = [
+    pub const ALL: [Prop; 17] = [
         Prop::Mass,
         Prop::Com(0),
         Prop::Com(1),
@@ -41,6 +43,7 @@ impl Prop {
         Prop::Viscous,
         Prop::CoulombPlus,
         Prop::CoulombMinus,
+        Prop::TauMax,
         Prop::Radius,
     ];
 
@@ -56,6 +59,7 @@ impl Prop {
             Prop::CoulombPlus => "Coulomb Tc+".into(),
             Prop::CoulombMinus => "Coulomb Tc−".into(),
             Prop::Radius => "display radius".into(),
+            Prop::TauMax => "torque limit tau_max".into(),
         }
     }
 
@@ -74,6 +78,7 @@ impl Prop {
             Prop::GearRatio => "",
             Prop::Viscous => "N·m·s/rad",
             Prop::CoulombPlus | Prop::CoulombMinus => "N·m",
+            Prop::TauMax => "N·m | N",
             Prop::Com(_) | Prop::Radius => "m",
         }
     }
@@ -91,6 +96,7 @@ impl Prop {
             Prop::CoulombPlus => (LinkField::Coulomb, &[0]),
             Prop::CoulombMinus => (LinkField::Coulomb, &[1]),
             Prop::Radius => (LinkField::Radius, &[]),
+            Prop::TauMax => (LinkField::TauMax, &[]),
         };
         field.path(link, index)
     }
@@ -107,6 +113,16 @@ impl Prop {
             Prop::CoulombPlus => l.coulomb[0],
             Prop::CoulombMinus => l.coulomb[1],
             Prop::Radius => l.radius.unwrap_or(0.0),
+            Prop::TauMax => l.tau_max.unwrap_or(f64::INFINITY),
+        }
+    }
+
+    /// Whether the field is empty (automatic radius, no torque limit), and what it then says.
+    pub fn unset(self, l: &Link) -> Option<&'static str> {
+        match self {
+            Prop::Radius => l.radius.is_none().then_some("auto"),
+            Prop::TauMax => l.tau_max.is_none().then_some("none"),
+            _ => None,
         }
     }
 
@@ -125,6 +141,8 @@ impl Prop {
             Prop::CoulombMinus => l.coulomb[1] = v,
             // 0 (or empty) means "size it from the arm".
             Prop::Radius => l.radius = (v > 0.0).then_some(v),
+            // ∞ (or empty) means no limit.
+            Prop::TauMax => l.tau_max = v.is_finite().then_some(v),
         }
     }
 }
@@ -141,8 +159,12 @@ impl Store {
         if link >= self.robot().links.len() {
             return Err(no_link(link));
         }
-        let v = if prop == Prop::Radius && text.trim().is_empty() {
-            0.0
+        let v = if text.trim().is_empty() && matches!(prop, Prop::Radius | Prop::TauMax) {
+            if prop == Prop::Radius {
+                0.0
+            } else {
+                f64::INFINITY
+            }
         } else {
             units
                 .parse(prop.quantity(), text)
@@ -197,6 +219,16 @@ mod tests {
         assert_eq!(s.robot().links[2].com[0], 0.1);
         s.set_property(2, Prop::Radius, "", u).unwrap();
         assert_eq!(s.robot().links[2].radius, None);
+        s.set_property(2, Prop::TauMax, "40", u).unwrap();
+        assert_eq!(s.robot().links[2].tau_max, Some(40.0));
+        let e = s
+            .set_property(2, Prop::TauMax, "-4", u)
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("links[2].tau_max"), "{e}");
+        s.set_property(2, Prop::TauMax, " ", u).unwrap();
+        assert_eq!(s.robot().links[2].tau_max, None);
+        assert_eq!(Prop::TauMax.unset(&s.robot().links[2]), Some("none"));
         s.set_color(0, "#123456").unwrap();
         assert!(s
             .set_color(0, "blue")

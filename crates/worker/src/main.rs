@@ -1,0 +1,166 @@
+//! LinkLab's compute worker. The page's app posts a job to `www/worker.js`, which runs it here,
+//! off the main thread, so that a long computation never blocks the page: the trajectory plan of
+//! `linklab plan` and the simulation of `linklab simulate` (the same inputs, the same code),
+//! each reporting its progress as it goes; and the share-link encoder (deflate), which only
+//! "Copy link" needs, so that the page's own wasm does without it.
+
+#[cfg(target_family = "wasm")]
+mod exports {
+    use js_sys::{Array, Float64Array, Function, Object, Reflect};
+    use linklab_kin::sim::{pack, samples_csv, SimJob, SimRequest};
+    use linklab_kin::trajectory::plan::PlanJob;
+    use linklab_kin::{codec, Model, ValidationError};
+    use wasm_bindgen::prelude::*;
+
+    /// Samples (simulated, or Cartesian samples planned) between clock reads.
+    const CHUNK: usize = 100;
+    /// Least time between progress reports (ms).
+    const PROGRESS_MS: f64 = 50.0;
+
+    fn set(obj: &Object, key: &str, value: &JsValue) {
+        // Setting a property of a plain object cannot fail.
+        let _ = Reflect::set(obj, &JsValue::from_str(key), value);
+    }
+
+    /// Every issue as `{path, message}`, for the app to show and mark.
+    fn issues(e: ValidationError) -> JsValue {
+        let list = Array::new();
+        for i in e.issues {
+            let o = Object::new();
+            set(&o, "path", &i.path.into());
+            set(&o, "message", &i.message.into());
+            list.push(&o);
+        }
+        let out = Object::new();
+        set(&out, "issues", &list);
+        out.into()
+    }
+
+    /// Calls `progress(fraction)` when it is time to report.
+    struct Reporter<'a> {
+        progress: &'a Function,
+        last_ms: f64,
+    }
+
+    impl Reporter<'_> {
+        fn report(&mut self, fraction: f64) {
+            let now = js_sys::Date::now();
+            if now - self.last_ms > PROGRESS_MS {
+                self.last_ms = now;
+                let _ = self.progress.call1(&JsValue::NULL, &fraction.into());
+            }
+        }
+    }
+
+    /// Plans the design's trajectory (as `linklab plan` does) from the joint values `seed_json`
+    /// (a JSON array), calling `progress(fraction)` now and then. Returns `{packed:
+    /// Float64Array (PlannedTrajectory::pack), problems: [[string]]}`, or `{issues}`.
+    #[wasm_bindgen]
+    pub fn plan(design_json: &str, seed_json: &str, progress: &Function) -> JsValue {
+        let model = match codec::parse_robot(design_json).and_then(Model::new) {
+            Ok(m) => m,
+            Err(e) => return issues(e),
+        };
+        let seed: Vec<f64> =
+            serde_json::from_str(seed_json).unwrap_or_else(|_| model.robot().q_home());
+        let spec = model.robot().trajectory.clone().unwrap_or_else(|| {
+            linklab_kin::robot::TrajectorySpec {
+                rate_hz: linklab_kin::robot::DEFAULT_RATE_HZ,
+                waypoints: Vec::new(),
+            }
+        });
+        let mut job = PlanJob::new(&model, spec, &seed);
+        let mut reporter = Reporter {
+            progress,
+            last_ms: js_sys::Date::now(),
+        };
+        while !job.step(CHUNK) {
+            reporter.report(job.progress());
+        }
+        let (packed, problems) = job.finish().pack();
+        let list = Array::new();
+        for segment in problems {
+            list.push(&segment.into_iter().map(JsValue::from).collect::<Array>());
+        }
+        let out = Object::new();
+        set(
+            &out,
+            "packed",
+            &Float64Array::from(packed.as_slice()).into(),
+        );
+        set(&out, "problems", &list);
+        out.into()
+    }
+
+    /// The share-link fragment (`linklab share encode`) of a design file (JSON) at the joint
+    /// values `q_json` (a JSON array): `{fragment}`, or `{issues}`.
+    #[wasm_bindgen]
+    pub fn share(design_json: &str, q_json: &str, _progress: &Function) -> JsValue {
+        let robot = match codec::parse_robot(design_json) {
+            Ok(r) => r,
+            Err(e) => return issues(e),
+        };
+        let q: Option<Vec<f64>> = serde_json::from_str(q_json).ok();
+        let out = Object::new();
+        set(
+            &out,
+            "fragment",
+            &linklab_kin::share::encode(&robot, q.as_deref()).into(),
+        );
+        out.into()
+    }
+
+    /// Runs a `linklab simulate` request (JSON) on a design file (JSON), calling
+    /// `progress(fraction)` now and then. Returns `{packed: Float64Array (sim::pack), csv,
+    /// stop: {t, joint, message} | null}`, or `{issues: [{path, message}]}` when the design or the
+    /// request is refused.
+    #[wasm_bindgen]
+    pub fn simulate(design_json: &str, request_json: &str, progress: &Function) -> JsValue {
+        let resolved = codec::parse_robot(design_json)
+            .and_then(|design| SimRequest::parse(request_json)?.resolve(&design));
+        let (model, spec, reference) = match resolved {
+            Ok(r) => r,
+            Err(e) => return issues(e),
+        };
+        let mut job = match SimJob::new(&model, &spec, reference) {
+            Ok(job) => job,
+            Err(e) => return issues(e),
+        };
+        let mut reporter = Reporter {
+            progress,
+            last_ms: js_sys::Date::now(),
+        };
+        while !job.step(CHUNK) {
+            reporter.report(job.progress());
+        }
+        let run = job.finish();
+        let out = Object::new();
+        set(
+            &out,
+            "packed",
+            &Float64Array::from(pack(&run).as_slice()).into(),
+        );
+        set(&out, "csv", &samples_csv(&run).into());
+        let stop = match &run.stop {
+            Some(s) => {
+                let o = Object::new();
+                set(&o, "t", &s.t_s.into());
+                set(
+                    &o,
+                    "joint",
+                    &s.joint.map_or(JsValue::NULL, |j| (j as f64).into()),
+                );
+                set(&o, "message", &s.to_string().into());
+                o.into()
+            }
+            None => JsValue::NULL,
+        };
+        set(&out, "stop", &stop);
+        out.into()
+    }
+}
+
+fn main() {
+    #[cfg(not(target_family = "wasm"))]
+    eprintln!("linklab-worker runs in the browser, in a Web Worker: build it with `trunk build` (see README.md).");
+}
