@@ -21,7 +21,7 @@
 //!
 //! Module layers, each using only those above it: `pose`, `spatial`, `twist`, `trig`, `human` (no robot);
 //! `robot` (the design types) ← `validate` ← `model` ← `data` ← `rng`, `dh` ← `fk` ← `jacobian`,
-//! `dynamics` ← `ik` ← `trajectory`, `scene`; `codec`, `share` and `presets` read and write
+//! `dynamics` ← `ik` ← `trajectory`, `scene`, `workspace` (after `jacobian`), `sim` (after `dynamics`, `trajectory`); `codec`, `share` and `presets` read and write
 //! designs.
 
 // `!(x < limit)` is written on purpose throughout: it is true for NaN, which must fail checks.
@@ -48,6 +48,7 @@ pub mod trajectory;
 pub mod trig;
 pub mod twist;
 pub mod validate;
+pub mod workspace;
 
 pub use data::Data;
 pub use model::Model;

@@ -304,3 +304,14 @@ fn a_request_resolves_to_the_designs_trajectory_and_defaults() {
     let err = SimRequest::parse(r#"{"controler":{}}"#).unwrap_err();
     assert!(err.to_string().contains("controler"), "{err}");
 }
+
+#[test]
+fn an_arm_with_a_joint_that_moves_no_inertia_stops_at_once_naming_it() {
+    // The Toolbox's UR5 has no inertia about its last joint's axis and no motor inertia.
+    let model = Model::new(presets::robot("ur5").unwrap()).unwrap();
+    let q0 = model.robot().q_home();
+    let run = simulate(&model, &SimSpec::new(&model, &q0), Reference::hold(&q0)).unwrap();
+    let stop = run.stop.expect("a stop");
+    assert_eq!((stop.t_s, stop.joint), (0.0, Some(5)));
+    assert!(stop.to_string().contains("joint 6"), "{stop}");
+}

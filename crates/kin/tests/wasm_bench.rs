@@ -148,3 +148,21 @@ fn wasm_simulate_median() {
     log(&line);
     assert!(ns.is_finite() && ns > 0.0 && samples == 1001, "{line}");
 }
+
+/// 100,000 workspace samples of the Puma 560 (what the app's "Workspace" takes, in its worker).
+/// Ignored like the ones above; the same command runs it.
+#[wasm_bindgen_test]
+#[ignore]
+fn wasm_workspace_100k() {
+    let model = Model::new(presets::robot("puma560").unwrap()).unwrap();
+    let mut points = 0;
+    let ns = median_ns(1, |k| {
+        points = linklab_kin::workspace::sample(&model, 100_000, k as u64).len();
+    });
+    let line = format!(
+        "wasm bench puma560: workspace 100,000 samples {:.0} ms (median)",
+        ns / 1e6
+    );
+    log(&line);
+    assert!(ns.is_finite() && points == 400_000, "{line}");
+}

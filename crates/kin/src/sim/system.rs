@@ -247,10 +247,21 @@ impl Rhs for System<'_> {
         let tau_net = std::mem::take(&mut self.scratch);
         let solved = self.eom.solve(&tau_net, &mut self.qdd);
         self.scratch = tau_net;
-        solved.map_err(|e| SimStop {
-            t_s,
-            joint: None,
-            message: e.to_string(),
+        solved.map_err(|e| {
+            // The joint with the least inertia is the one that moves nothing.
+            let j = (0..n)
+                .min_by(|&a, &b| self.eom.m[(a, a)].total_cmp(&self.eom.m[(b, b)]))
+                .unwrap_or(0);
+            SimStop {
+                t_s,
+                joint: Some(j),
+                message: format!(
+                    "{e}: joint {} ({}) has {} kg·m² of inertia; give its links a mass and inertia, or it a motor inertia",
+                    j + 1,
+                    self.plant.robot().links[j].name,
+                    crate::human::number(self.eom.m[(j, j)])
+                ),
+            }
         })?;
         if let Some(j) = self.qdd.iter().position(|a| !a.is_finite()) {
             return Err(self.diverged(
