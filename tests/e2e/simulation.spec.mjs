@@ -109,6 +109,19 @@ for (const mode of ['webgpu', 'webgl2']) describe(`the simulation panel (${mode}
     assert.ok(await page.getByTestId('sim-energy').isVisible());
   });
 
+  step('the run plays back: the arm falls on the screen, and the time slider scrubs', async () => {
+    const z0 = await page.getByTestId('ee-z').textContent();
+    await page.getByLabel('Simulation speed', { exact: true }).selectOption('4');
+    await page.getByRole('button', { name: 'Play simulation', exact: true }).click();
+    await page.waitForFunction(() => /^2 s$/.test(document.querySelector('[data-testid=simulation-time]').textContent), null, { timeout: 10_000 });
+    assert.notEqual(await page.getByTestId('ee-z').textContent(), z0, 'the arm moved');
+    await page.getByLabel('Simulation time', { exact: true }).evaluate((el) => {
+      el.value = '0';
+      el.dispatchEvent(new Event('input', { bubbles: true }));
+    });
+    await page.waitForFunction((z) => document.querySelector('[data-testid=ee-z]').textContent === z, z0, { timeout: 5_000 });
+  });
+
   step('bad gains are refused by name and change nothing', async () => {
     await page.getByLabel('Controller', { exact: true }).selectOption('pd');
     const before = await runs();
