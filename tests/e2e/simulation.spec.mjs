@@ -4,7 +4,9 @@
 // it; bad gains are refused by name and change nothing; a divergent run stops with the time and
 // the joint and plots nothing that is not finite; the simulation CSV equals `linklab simulate` on
 // the exported design to 1e-9. The "Manipulability ellipsoid" is drawn at the tool, live, and
-// flattens at the elbow singularity.
+// flattens at the elbow singularity. The workspace (WebGPU build) samples in the worker with a
+// progress bar and Cancel, 100,000 samples within 2 s and no long main-thread task, and draws a
+// cloud, whole or as a section; the WebGL2 build says it has no workspace view.
 
 import { describe, before, after } from 'node:test';
 import assert from 'node:assert/strict';
@@ -14,6 +16,7 @@ import { tmpdir } from 'node:os';
 import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import pngjs from 'pngjs';
+import { diffFraction } from './image.mjs';
 import { WAIT_MS, openBrowser, openApp, waitForAlert, story, metric, setSlider, frames, waitFramesAbove } from './helpers.mjs';
 
 const { PNG } = pngjs;
@@ -250,5 +253,61 @@ for (const mode of ['webgpu', 'webgl2']) describe(`the simulation panel (${mode}
     assert.ok(c2 < 0.02 * a2, `flattened at the singularity: ${a2}, ${c2} (sliders ${q})`);
     assert.match(await page.getByTestId('singularity').textContent(), /Singular|Close to a singularity/);
     await page.getByLabel('Manipulability ellipsoid').uncheck();
+  });
+
+  const shot = async () => PNG.sync.read(await page.getByTestId('viewport').screenshot({ timeout: WAIT_MS }));
+
+  if (mode === 'webgl2') {
+    step('the WebGL2 build says it has no workspace view', async () => {
+      assert.match(await page.getByTestId('workspace-unavailable').textContent(), /WebGPU build/);
+    });
+    return;
+  }
+
+  step('a long workspace sampling shows its progress, and Cancel stops it', async () => {
+    await type('Workspace samples', '2000000');
+    await page.getByRole('button', { name: 'Workspace', exact: true }).click();
+    const progress = page.getByRole('progressbar', { name: 'Workspace progress' });
+    await progress.waitFor({ timeout: 10_000 });
+    await page.getByRole('button', { name: 'Cancel', exact: true }).click();
+    await page.waitForFunction(() => /workspace sampling was cancelled/.test(document.querySelector('[role=status]')?.textContent ?? ''), null, { timeout: 10_000 });
+    assert.equal(await progress.count(), 0, 'the progress bar goes');
+    assert.ok(await page.getByTestId('workspace-legend').isHidden(), 'no cloud');
+  });
+
+  step('100,000 workspace samples draw a cloud within 2 s, with no main-thread task over 50 ms', async () => {
+    const before = await shot();
+    await type('Workspace samples', '100000');
+    const run = await page.evaluate(async () => {
+      const long = [];
+      const observer = new PerformanceObserver((list) => long.push(...list.getEntries().map((e) => e.duration)));
+      observer.observe({ type: 'longtask' });
+      const legend = document.querySelector('[data-testid=workspace-legend]');
+      const button = [...document.querySelectorAll('button')].find((b) => b.textContent === 'Workspace');
+      const t0 = performance.now();
+      button.click();
+      await new Promise((resolve) => {
+        const poll = () => (legend.dataset.samples === '100000' ? resolve() : setTimeout(poll, 0));
+        poll();
+      });
+      const shown = performance.now() - t0;
+      await new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(() => r())));
+      const drawn = performance.now() - t0;
+      observer.disconnect();
+      return { shown, drawn, longest: long.length ? Math.max(...long) : 0 };
+    });
+    metric(`workspace_100k_${mode}`, { shown_ms: run.shown, drawn_ms: run.drawn, longest_task_ms: run.longest });
+    assert.ok(run.drawn <= 2000, `100,000 samples drawn after ${run.drawn} ms`);
+    assert.ok(run.longest <= 50, `a main-thread task of ${run.longest} ms`);
+    assert.match(await page.getByTestId('workspace-legend').textContent(), /^manipulability 0 .* \(m³\/s³, translational\)$/);
+    const cloud = await shot();
+    const changed = diffFraction(before, cloud);
+    assert.ok(changed > 0.01, `the cloud shows (${(100 * changed).toFixed(1)} % of the view changed)`);
+    await page.getByLabel('Section view (the plane y = 0 through the base)').check();
+    await page.waitForTimeout(300);
+    const section = await shot();
+    assert.ok(diffFraction(cloud, section) > 0.005, 'the section view draws fewer points');
+    await page.getByRole('button', { name: 'Clear workspace', exact: true }).click();
+    await page.getByTestId('workspace-legend').waitFor({ state: 'hidden', timeout: 5_000 });
   });
 });

@@ -29,7 +29,7 @@ pub(crate) fn srgb_to_linear(c: f32) -> f32 {
 }
 
 /// Scene colours are sRGB; lighting works in linear RGB.
-pub(crate) fn linear(c: Rgba) -> [f32; 4] {
+pub fn linear(c: Rgba) -> [f32; 4] {
     [
         srgb_to_linear(c[0]),
         srgb_to_linear(c[1]),

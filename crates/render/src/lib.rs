@@ -28,6 +28,7 @@ mod shader;
 pub mod web;
 
 pub use camera::{scene_balls, Camera, Ray, StandardView};
+pub use color::linear;
 pub use geometry::{AXIS_COLORS, PATH_COLOR, WAYPOINT_COLOR};
 pub use grid::Grid;
 pub use pick::{nearest_hit, pick, Hit};

@@ -126,6 +126,9 @@ pub struct Renderer {
     cube: Mesh,
     instance_buffer: GrowBuffer,
     line_buffer: GrowBuffer,
+    /// The point cloud's dashes ([`Renderer::set_cloud`]): uploaded when it changes, not per frame.
+    cloud_buffer: GrowBuffer,
+    cloud_vertices: u32,
     // Per-frame scratch, kept to avoid allocating every frame.
     geometry: Geometry,
     attachments: Option<Attachments>,
@@ -241,6 +244,8 @@ impl Renderer {
             cube: Mesh::new(device, "linklab unit cube", mesh::unit_cube()),
             instance_buffer: GrowBuffer::new(device, "linklab instances", 128 * instance_stride),
             line_buffer: GrowBuffer::new(device, "linklab lines", 512 * line_stride),
+            cloud_buffer: GrowBuffer::new(device, "linklab cloud", 256),
+            cloud_vertices: 0,
             geometry: Geometry {
                 instances: Vec::with_capacity(128),
                 lines: Vec::with_capacity(512),
@@ -385,6 +390,37 @@ impl Renderer {
             pass.set_vertex_buffer(0, self.line_buffer.buffer.slice(..));
             pass.draw(0..n_lines, 0..1);
         }
+        if self.cloud_vertices > 0 {
+            pass.set_pipeline(&self.line_pipeline);
+            pass.set_vertex_buffer(0, self.cloud_buffer.buffer.slice(..));
+            pass.draw(0..self.cloud_vertices, 0..1);
+        }
+    }
+
+    /// Sets the point cloud drawn with every frame (the workspace): each point `(position (world,
+    /// m), colour (linear RGBA, see [`crate::linear`]))` a dash `half_m` either side of it along
+    /// (1, 1, 1)/√3 — lines are one pixel on every backend, where WebGPU points have no size.
+    /// Empty clears it.
+    pub fn set_cloud(
+        &mut self,
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        points: &[([f32; 3], [f32; 4])],
+        half_m: f32,
+    ) {
+        let d = half_m / 3f32.sqrt();
+        let mut vertices = Vec::with_capacity(2 * points.len());
+        for &(p, color) in points {
+            for o in [-d, d] {
+                vertices.push(LineVertex {
+                    position: [p[0] + o, p[1] + o, p[2] + o],
+                    color,
+                });
+            }
+        }
+        self.cloud_buffer
+            .upload(device, queue, bytemuck::cast_slice(&vertices));
+        self.cloud_vertices = vertices.len() as u32;
     }
 
     fn ensure_attachments(&mut self, device: &wgpu::Device, size: (u32, u32)) {

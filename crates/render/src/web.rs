@@ -228,6 +228,12 @@ impl CanvasView {
         }
     }
 
+    /// Sets the point cloud drawn with every frame ([`Renderer::set_cloud`]).
+    pub fn set_cloud(&mut self, points: &[([f32; 3], [f32; 4])], half_m: f32) {
+        self.renderer
+            .set_cloud(&self.device, &self.queue, points, half_m);
+    }
+
     /// Draws one frame. Outdated or lost surfaces are reconfigured (or recreated) and the
     /// frame retried once; a hidden or timed-out canvas skips the frame. Never panics.
     pub fn draw(&mut self, scene: &Scene, camera: &Camera) -> Result<(), String> {

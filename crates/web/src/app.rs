@@ -10,6 +10,7 @@ use crate::components::motion::Motion;
 use crate::components::properties::LinkProperties;
 use crate::components::simulation::Simulation;
 use crate::components::trajectory::Trajectory;
+use crate::components::workspace::Workspace;
 use crate::components::{
     joints::JointSliders, link_table::LinkTable, matrices::Matrices, viewport::Viewport,
 };
@@ -57,6 +58,7 @@ pub fn App() -> impl IntoView {
         kin,
         first_frame_shown: RwSignal::new(false),
         plan: RwSignal::new(None),
+        cloud: RwSignal::new(None),
     };
     // The panels wait for the view's first frame, but never longer than this.
     set_timeout(
@@ -229,6 +231,7 @@ fn Panels() -> impl IntoView {
         </section>
         <section class="panel simulation-panel" aria-labelledby="simulation-heading">
             <Simulation />
+            <Workspace />
         </section>
     }
 }

@@ -1,7 +1,7 @@
 //! Thin adapters over browser APIs: localStorage as a [`KeyValue`], the clock, file download,
 //! the URL fragment. No logic lives here.
 
-use wasm_bindgen::JsCast;
+use wasm_bindgen::{JsCast, JsValue};
 
 use crate::storage::KeyValue;
 
@@ -211,4 +211,17 @@ pub fn mark(name: &str) {
     if let Some(p) = web_sys::window().and_then(|w| w.performance()) {
         let _ = p.mark(name);
     }
+}
+
+/// The element an event was aimed at and its attribute `attr` (`data-action`, `data-field`):
+/// how a template's one delegated handler tells its controls apart.
+pub fn target_with(ev: &web_sys::Event, attr: &str) -> Option<(web_sys::Element, String)> {
+    let el: web_sys::Element = ev.target()?.dyn_into().ok()?;
+    let value = el.get_attribute(attr)?;
+    Some((el, value))
+}
+
+/// A property of a DOM object (`value`, `checked`); undefined when it has none.
+pub fn property(obj: &JsValue, key: &str) -> JsValue {
+    js_sys::Reflect::get(obj, &JsValue::from_str(key)).unwrap_or_default()
 }

@@ -49,6 +49,8 @@ pub struct Ctx {
     pub first_frame_shown: RwSignal<bool>,
     /// The trajectory panel's last plan (the simulation tracks it while it is current).
     pub plan: RwSignal<Option<Computed>>,
+    /// The sampled workspace the viewport draws (`None`: none).
+    pub cloud: RwSignal<Option<Arc<crate::workspace_view::Cloud>>>,
 }
 
 impl Ctx {

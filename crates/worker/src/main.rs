@@ -1,7 +1,7 @@
 //! LinkLab's compute worker. The page's app posts a job to `www/worker.js`, which runs it here,
 //! off the main thread, so that a long computation never blocks the page: the trajectory plan of
-//! `linklab plan` and the simulation of `linklab simulate` (the same inputs, the same code),
-//! each reporting its progress as it goes; and the share-link encoder (deflate), which only
+//! `linklab plan`, the simulation of `linklab simulate` (the same inputs, the same code) and the
+//! workspace sampling, each reporting its progress as it goes; and the share-link encoder (deflate), which only
 //! "Copy link" needs, so that the page's own wasm does without it.
 
 #[cfg(target_family = "wasm")]
@@ -89,6 +89,37 @@ mod exports {
             &Float64Array::from(packed.as_slice()).into(),
         );
         set(&out, "problems", &list);
+        out.into()
+    }
+
+    /// Samples the design's workspace (`linklab_kin::workspace`): `options_json` is
+    /// `{"samples", "seed"}`. Returns `{packed: Float32Array}` (x, y, z, manipulability per
+    /// sample), or `{issues}`.
+    #[wasm_bindgen]
+    pub fn workspace(design_json: &str, options_json: &str, progress: &Function) -> JsValue {
+        let model = match codec::parse_robot(design_json).and_then(Model::new) {
+            Ok(m) => m,
+            Err(e) => return issues(e),
+        };
+        let options: serde_json::Value = serde_json::from_str(options_json).unwrap_or_default();
+        let samples = options["samples"]
+            .as_u64()
+            .map_or(linklab_kin::workspace::DEFAULT_SAMPLES, |n| n as usize);
+        let seed = options["seed"].as_u64().unwrap_or(1);
+        let mut job = linklab_kin::workspace::WorkspaceJob::new(&model, samples, seed);
+        let mut reporter = Reporter {
+            progress,
+            last_ms: js_sys::Date::now(),
+        };
+        while !job.step(10 * CHUNK) {
+            reporter.report(job.progress());
+        }
+        let out = Object::new();
+        set(
+            &out,
+            "packed",
+            &js_sys::Float32Array::from(job.finish().as_slice()).into(),
+        );
         out.into()
     }
 

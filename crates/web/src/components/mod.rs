@@ -12,3 +12,4 @@ pub mod simulation;
 pub mod time_plot;
 pub mod trajectory;
 pub mod viewport;
+pub mod workspace;

@@ -10,7 +10,6 @@ use std::sync::Arc;
 use leptos::prelude::*;
 use leptos::task::spawn_local;
 use linklab_kin::sim::{ControllerKind, Integrator};
-use wasm_bindgen::JsCast;
 
 use crate::browser;
 use crate::components::player;
@@ -199,10 +198,7 @@ pub fn Simulation() -> impl IntoView {
     };
     // The buttons, told apart by their data-action.
     let on_click = move |ev: web_sys::MouseEvent| {
-        let action = ev
-            .target()
-            .and_then(|t| t.dyn_into::<web_sys::Element>().ok())
-            .and_then(|el| el.get_attribute("data-action"));
+        let action = browser::target_with(&ev, "data-action").map(|(_, a)| a);
         match action.as_deref() {
             Some("simulate") => simulate(),
             Some("export") => export(),
@@ -212,27 +208,24 @@ pub fn Simulation() -> impl IntoView {
     };
     // One handler for every input of the templates above, told apart by their data-field.
     let on_change = move |ev: web_sys::Event| {
-        let Some(el) = ev
-            .target()
-            .and_then(|t| t.dyn_into::<web_sys::Element>().ok())
-        else {
+        let Some((el, field)) = browser::target_with(&ev, "data-field") else {
             return;
         };
-        let prop = |key: &str| js_sys::Reflect::get(&el, &key.into()).unwrap_or_default();
+        let prop = |key: &str| browser::property(&el, key);
         let value = prop("value").as_string().unwrap_or_default();
         let index = el
             .get_attribute("data-index")
             .and_then(|i| i.parse::<usize>().ok())
             .unwrap_or(0);
-        let field = match el.get_attribute("data-field").as_deref() {
-            Some("controller") => {
+        let field = match field.as_str() {
+            "controller" => {
                 return kind.set(ControllerKind::parse(&value).unwrap_or(ControllerKind::None))
             }
-            Some("gravity") => {
+            "gravity" => {
                 let on = prop("checked").as_bool().unwrap_or(false);
                 return settings.update_value(|i| i.gravity_compensation = on);
             }
-            Some("integrator") => {
+            "integrator" => {
                 let adaptive = value == "adaptive";
                 return settings.update_value(|i| {
                     i.integrator = if adaptive {
@@ -242,18 +235,18 @@ pub fn Simulation() -> impl IntoView {
                     }
                 });
             }
-            Some("payload") => {
+            "payload" => {
                 let units = ctx.units.get_untracked();
                 if let Some(&f) = PayloadField::ALL.get(index) {
                     ctx.act(|s| s.set_payload_field(f, &value, units));
                 }
                 return;
             }
-            Some("step") => SimField::Step,
-            Some("duration") => SimField::Duration,
-            Some("model_error") => SimField::ModelError,
-            Some("kp") => SimField::Kp(index),
-            Some("kd") => SimField::Kd(index),
+            "step" => SimField::Step,
+            "duration" => SimField::Duration,
+            "model_error" => SimField::ModelError,
+            "kp" => SimField::Kp(index),
+            "kd" => SimField::Kd(index),
             _ => return,
         };
         settings.update_value(|i| i.set(field, value));

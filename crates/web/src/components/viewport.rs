@@ -20,6 +20,9 @@ use crate::ctx::Ctx;
 use crate::handle;
 use crate::labels::{axis_label_at, grid_label};
 
+/// Half length of a workspace point's dash, as a fraction of the scene's scale.
+#[cfg(feature = "webgpu")]
+const CLOUD_DASH: f32 = 0.003;
 /// Pointer travel (px) below which a press-release is a click (picking), not a drag.
 const CLICK_SLOP_PX: f64 = 4.0;
 
@@ -257,6 +260,23 @@ pub fn Viewport() -> impl IntoView {
         }
     };
     Effect::new(rebuild.clone());
+
+    // The workspace cloud goes to the GPU when it changes, not with every frame (WebGPU build:
+    // see components::workspace).
+    #[cfg(feature = "webgpu")]
+    {
+        let shared = shared.clone();
+        Effect::new(move |_| {
+            let cloud = ctx.cloud.get();
+            let mut st = shared.borrow_mut();
+            let half = st.scene.scale * CLOUD_DASH;
+            if let Some(view) = st.view.as_mut() {
+                view.set_cloud(cloud.as_ref().map_or(&[][..], |c| &c.points), half);
+            }
+            drop(st);
+            schedule(&shared);
+        });
+    }
 
     // Start the GPU once the canvas is in the page.
     {
