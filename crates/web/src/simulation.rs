@@ -327,7 +327,7 @@ impl SimCurves {
     pub fn from_packed(packed: &[f64]) -> Option<SimCurves> {
         let (&n, &count) = (packed.first()?, packed.get(1)?);
         let (n, count) = (n as usize, count as usize);
-        let stride = 5 * n + 2;
+        let stride = linklab_kin::sim::packed_stride(n);
         let body = packed.get(2..)?;
         if body.len() != count * stride || count == 0 {
             return None;

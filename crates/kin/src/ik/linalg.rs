@@ -148,23 +148,18 @@ pub(crate) fn numerical_rank(g: &Matrix6<f64>) -> usize {
 }
 
 /// Solves `A x = b` in place for the leading `m`×`m` block of a symmetric positive-definite
-/// `A` (lower triangle read; overwritten by its Cholesky factor); `b` past `m` becomes 0.
-/// `false` if not SPD.
+/// `A` (lower triangle read; overwritten by its Cholesky factor). `false` if not SPD.
 #[inline]
 pub(crate) fn cholesky_solve(a: &mut Matrix6<f64>, b: &mut Vector6<f64>, m: usize) -> bool {
-    if m == 0 {
-        return true;
+    match m {
+        0 => true,
+        1 => cholesky_fixed::<1>(a, b),
+        2 => cholesky_fixed::<2>(a, b),
+        3 => cholesky_fixed::<3>(a, b),
+        4 => cholesky_fixed::<4>(a, b),
+        5 => cholesky_fixed::<5>(a, b),
+        _ => cholesky_fixed::<6>(a, b),
     }
-    // Rows and columns past m become the identity's: the system splits into the block asked
-    // for and x = 0, so one compiled size serves every m.
-    for i in m.min(6)..6 {
-        for k in 0..i {
-            a[(i, k)] = 0.0;
-        }
-        a[(i, i)] = 1.0;
-        b[i] = 0.0;
-    }
-    cholesky_fixed::<6>(a, b)
 }
 
 /// [`cholesky_solve`] for a compile-time size, as `L D Lᵀ` (no square roots, one division per

@@ -8,7 +8,7 @@ use linklab_kin::trajectory::JointTrajectory;
 use crate::components::player;
 use crate::ctx::{Ctx, Overlay};
 use crate::plan;
-use crate::playback::{sample_index, Playhead};
+use crate::playback::Playhead;
 use crate::units::Quantity;
 use linklab_kin::pose::pose_from_xyz_rpy;
 
@@ -83,10 +83,7 @@ pub fn Motion() -> impl IntoView {
         let t_end = traj.t.last().copied().unwrap_or(0.0);
         head.set(Playhead::new(0.0));
         player::play(head, token, (0.0, t_end), move |t| {
-            if let Some(q) = traj.q.get(sample_index(&traj.t, t)) {
-                let q = q.clone();
-                ctx.store.update(|s| s.set_joints(&q));
-            }
+            player::show_joints(ctx, &traj.t, &traj.q, t)
         });
     };
 
@@ -104,43 +101,37 @@ pub fn Motion() -> impl IntoView {
         Ok(t) => ctx.act(|s| s.add_pose_waypoint(&t)),
         Err(e) => ctx.fail(e),
     };
-    let move_click = {
-        move |_| {
-            let Some(qf) = solve() else { return };
-            let secs = match plan::parse_duration(&duration.get_untracked()) {
-                Ok(d) => d,
-                Err(e) => {
-                    ctx.fail(e);
-                    return;
-                }
-            };
-            let (traj, path) = ctx
-                .store
-                .with_untracked(|s| plan::joint_move(s.model(), s.q(), &qf, secs, MOVE_SAMPLES));
-            let waypoints = vec![path[0], path[path.len() - 1]];
-            ctx.overlay.update(|o| {
-                o.path = path;
-                o.waypoints = waypoints;
-                o.ghost_q = None;
-            });
-            planned.set(Some(traj.clone()));
+    let move_click = move |_| {
+        let Some(qf) = solve() else { return };
+        let secs = match plan::parse_duration(&duration.get_untracked()) {
+            Ok(d) => d,
+            Err(e) => {
+                ctx.fail(e);
+                return;
+            }
+        };
+        let (traj, path) = ctx
+            .store
+            .with_untracked(|s| plan::joint_move(s.model(), s.q(), &qf, secs, MOVE_SAMPLES));
+        let waypoints = vec![path[0], path[path.len() - 1]];
+        ctx.overlay.update(|o| {
+            o.path = path;
+            o.waypoints = waypoints;
+            o.ghost_q = None;
+        });
+        planned.set(Some(traj.clone()));
+        play(traj);
+    };
+    let replay = move |_| {
+        if let Some(traj) = planned.get_untracked() {
             play(traj);
         }
     };
-    let replay = {
-        move |_| {
-            if let Some(traj) = planned.get_untracked() {
-                play(traj);
-            }
-        }
-    };
-    let clear = {
-        move |_| {
-            stop();
-            planned.set(None);
-            ctx.overlay.set(Overlay::default());
-            status.set(String::new());
-        }
+    let clear = move |_| {
+        stop();
+        planned.set(None);
+        ctx.overlay.set(Overlay::default());
+        status.set(String::new());
     };
 
     let field = move |k: usize, label: &'static str| {

@@ -5,13 +5,33 @@ use std::rc::Rc;
 
 use leptos::prelude::*;
 
-use crate::playback::Playhead;
+use crate::ctx::Ctx;
+use crate::playback::{sample_index, Playhead};
 
 /// Milliseconds since the page started.
 fn now_ms() -> f64 {
     web_sys::window()
         .and_then(|w| w.performance())
         .map_or(0.0, |p| p.now())
+}
+
+/// Puts the arm at the joint values `q` (one row per time in `times`, s) shown at time `t_s`:
+/// the last sample at or before it.
+pub fn show_joints(ctx: Ctx, times: &[f64], q: &[Vec<f64>], t_s: f64) {
+    if let Some(row) = q.get(sample_index(times, t_s)) {
+        let row = row.clone();
+        ctx.store.update(|s| s.set_joints(&row));
+    }
+}
+
+/// Stops playback at `t_s` (s) within `t0..=t1`; returns the time it stopped at.
+pub fn seek(head: RwSignal<Playhead>, (t0, t1): (f64, f64), t_s: f64) -> f64 {
+    let t = t_s.clamp(t0, t1);
+    head.update(|h| {
+        h.t = t;
+        h.playing = false;
+    });
+    t
 }
 
 /// Plays from the playhead (from the start if it is at the end) over `t0..=t1` (s), calling

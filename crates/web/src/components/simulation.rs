@@ -15,7 +15,7 @@ use crate::browser;
 use crate::components::player;
 use crate::components::time_plot::{span, time_plot, Sampled, Series};
 use crate::ctx::Ctx;
-use crate::playback::{sample_index, Playhead};
+use crate::playback::Playhead;
 use crate::simulation::{
     energy_text, gains_html, panel_issues, payload_html, settings_html, SimCurves, SimField,
     SimInputs,
@@ -88,12 +88,7 @@ pub fn Simulation() -> impl IntoView {
     let runs = RwSignal::new(0u32);
     let stop = RwSignal::new(String::new());
 
-    let show = move |curves: &SimCurves, t: f64| {
-        if let Some(q) = curves.q.get(sample_index(&curves.t, t)) {
-            let q = q.clone();
-            ctx.store.update(|s| s.set_joints(&q));
-        }
-    };
+    let show = move |curves: &SimCurves, t: f64| player::show_joints(ctx, &curves.t, &curves.q, t);
     let simulate = move || {
         if running.get_value() {
             return;
@@ -163,13 +158,7 @@ pub fn Simulation() -> impl IntoView {
     };
     let scrub_to = move |t: f64| {
         if let Some(f) = current() {
-            let (t0, t1) = span(&*f.curves);
-            let t = t.clamp(t0, t1);
-            head.update(|h| {
-                h.t = t;
-                h.playing = false;
-            });
-            show(&f.curves, t);
+            show(&f.curves, player::seek(head, span(&*f.curves), t));
         }
     };
     let export = move || match current() {

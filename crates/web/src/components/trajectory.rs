@@ -18,7 +18,7 @@ use crate::browser;
 use crate::components::player;
 use crate::components::time_plot::{span, time_plot, Sampled, Series, MAX_POINTS};
 use crate::ctx::{Computed, Ctx};
-use crate::playback::{sample_index, Playhead};
+use crate::playback::Playhead;
 use crate::state::{xyz_rpy, WaypointCell, POSE_CELLS};
 use crate::units::{format_number, Quantity, Units};
 use crate::worker;
@@ -52,14 +52,6 @@ fn status_text(w: &linklab_kin::trajectory::plan::WaypointReport, units: Units) 
     }
 }
 
-/// Puts the arm at the sample shown at playback time `t` (s).
-fn show_sample(ctx: Ctx, p: &PlannedTrajectory, t: f64) {
-    if let Some(q) = p.samples.q.get(sample_index(&p.samples.t, t)) {
-        let q = q.clone();
-        ctx.store.update(|s| s.set_joints(&q));
-    }
-}
-
 #[component]
 pub fn Trajectory() -> impl IntoView {
     let ctx = expect_context::<Ctx>();
@@ -72,7 +64,9 @@ pub fn Trajectory() -> impl IntoView {
     let matrix_text = RwSignal::new(String::new());
 
     let current = move || ctx.current_plan();
-    let show_at = move |p: &PlannedTrajectory, t: f64| show_sample(ctx, p, t);
+    let show_at = move |p: &PlannedTrajectory, t: f64| {
+        player::show_joints(ctx, &p.samples.t, &p.samples.q, t)
+    };
 
     // Compute plans in the compute worker, so the page stays responsive; past
     // worker::SHOW_PROGRESS_MS it shows a progress bar and "Cancel".
@@ -167,19 +161,11 @@ pub fn Trajectory() -> impl IntoView {
             ctx.fail("Compute the trajectory first: it changed since it was last computed, or never was.");
             return;
         };
-        player::play(head, loop_token, span(&*p), move |t| {
-            show_sample(ctx, &p, t)
-        });
+        player::play(head, loop_token, span(&*p), move |t| show_at(&p, t));
     };
     let scrub_to = move |t: f64| {
         if let Some(p) = current() {
-            let (t0, t1) = span(&*p);
-            let t = t.clamp(t0, t1);
-            head.update(|h| {
-                h.t = t;
-                h.playing = false;
-            });
-            show_at(&p, t);
+            show_at(&p, player::seek(head, span(&*p), t));
         }
     };
 
