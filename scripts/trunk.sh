@@ -6,9 +6,11 @@
 #   - `-C panic=immediate-abort`: a panic traps at once, without formatting a message, so the
 #     panic strings and most of core::fmt leave the wasm (about 60 KB gzip on the WebGL2 build;
 #     wasm tests and native builds keep their panic messages);
-#   - `-Z fmt-debug=shallow`: derived `Debug` prints only the type's name (about 28 KB gzip on the
-#     WebGL2 build, mostly wgpu's and naga's). The app shows no derived `Debug` output to users:
-#     its messages quote strings with `{:?}`, whose `Debug` is written by hand and unchanged;
+#   - `-Z fmt-debug=none`: `Debug` formatting compiles to nothing (about 34 KB gzip on the WebGL2
+#     build against the full `Debug`, mostly wgpu's and naga's). The app shows no `Debug` output
+#     to users: its messages quote what a user typed with `linklab_kin::human::quoted`, never
+#     `{:?}` (only tests, which build without this flag, use it); a rare wgpu or naga error
+#     message may lose the `Debug` detail it embeds;
 #   - `-Z location-detail=none`: no file/line data for panic locations (which immediate-abort
 #     never prints; about 10 KB gzip on the WebGPU build).
 # Both are unstable options; RUSTC_BOOTSTRAP=1 lets the stable toolchain (Rust 1.95, README)
@@ -20,7 +22,7 @@ set -euo pipefail
 export RUSTC_BOOTSTRAP=1
 export CARGO_UNSTABLE_BUILD_STD=std,panic_abort
 export CARGO_UNSTABLE_BUILD_STD_FEATURES=optimize_for_size
-export CARGO_TARGET_WASM32_UNKNOWN_UNKNOWN_RUSTFLAGS="-Zunstable-options -Cpanic=immediate-abort -Zfmt-debug=shallow -Zlocation-detail=none"
+export CARGO_TARGET_WASM32_UNKNOWN_UNKNOWN_RUSTFLAGS="-Zunstable-options -Cpanic=immediate-abort -Zfmt-debug=none -Zlocation-detail=none"
 
 # Trunk runs cargo --offline (Trunk.toml): fetch first what the builds need, the workspace's
 # crates and the standard library's own (its workspace ships in rust-src with a Cargo.lock).

@@ -4,9 +4,9 @@
 // it; bad gains are refused by name and change nothing; a divergent run stops with the time and
 // the joint and plots nothing that is not finite; the simulation CSV equals `linklab simulate` on
 // the exported design to 1e-9. The "Manipulability ellipsoid" is drawn at the tool, live, and
-// flattens at the elbow singularity. The workspace (WebGPU build) samples in the worker with a
-// progress bar and Cancel, 100,000 samples within 2 s and no long main-thread task, and draws a
-// cloud, whole or as a section; the WebGL2 build says it has no workspace view.
+// flattens at the elbow singularity. The workspace samples in the worker with a progress bar and
+// Cancel, 100,000 samples within 2 s and no long main-thread task, and draws a cloud, whole or as
+// a section (both builds).
 
 import { describe, before, after } from 'node:test';
 import assert from 'node:assert/strict';
@@ -257,13 +257,6 @@ for (const mode of ['webgpu', 'webgl2']) describe(`the simulation panel (${mode}
 
   const shot = async () => PNG.sync.read(await page.getByTestId('viewport').screenshot({ timeout: WAIT_MS }));
 
-  if (mode === 'webgl2') {
-    step('the WebGL2 build says it has no workspace view', async () => {
-      assert.match(await page.getByTestId('workspace-unavailable').textContent(), /WebGPU build/);
-    });
-    return;
-  }
-
   step('a long workspace sampling shows its progress, and Cancel stops it', async () => {
     await type('Workspace samples', '2000000');
     await page.getByRole('button', { name: 'Workspace', exact: true }).click();
@@ -283,20 +276,23 @@ for (const mode of ['webgpu', 'webgl2']) describe(`the simulation panel (${mode}
       const observer = new PerformanceObserver((list) => long.push(...list.getEntries().map((e) => e.duration)));
       observer.observe({ type: 'longtask' });
       const legend = document.querySelector('[data-testid=workspace-legend]');
+      const canvas = document.querySelector('[data-testid=viewport]');
       const button = [...document.querySelectorAll('button')].find((b) => b.textContent === 'Workspace');
       const t0 = performance.now();
       button.click();
+      // Shown once the cloud's 200,000 dash ends are on the GPU (a slice a frame; thinned on
+      // WebGL2 with a software renderer).
       await new Promise((resolve) => {
-        const poll = () => (legend.dataset.samples === '100000' ? resolve() : setTimeout(poll, 0));
+        const poll = () => (legend.dataset.samples === '100000' && /\/200000$/.test(canvas.dataset.cloud ?? '') ? resolve() : setTimeout(poll, 0));
         poll();
       });
       const shown = performance.now() - t0;
       await new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(() => r())));
       const drawn = performance.now() - t0;
       observer.disconnect();
-      return { shown, drawn, longest: long.length ? Math.max(...long) : 0 };
+      return { shown, drawn, longest: long.length ? Math.max(...long) : 0, cloud: canvas.dataset.cloud };
     });
-    metric(`workspace_100k_${mode}`, { shown_ms: run.shown, drawn_ms: run.drawn, longest_task_ms: run.longest });
+    metric(`workspace_100k_${mode}`, { shown_ms: run.shown, drawn_ms: run.drawn, longest_task_ms: run.longest, drawn_vertices: run.cloud });
     assert.ok(run.drawn <= 2000, `100,000 samples drawn after ${run.drawn} ms`);
     assert.ok(run.longest <= 50, `a main-thread task of ${run.longest} ms`);
     assert.match(await page.getByTestId('workspace-legend').textContent(), /^manipulability 0 .* \(m³\/s³, translational\)$/);

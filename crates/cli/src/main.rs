@@ -2,14 +2,18 @@
 //! share-link codec and an in-process benchmark. See `linklab --help`.
 
 mod bench;
+mod failure;
 mod ops;
 mod plan;
+mod program;
 mod simulate;
 
 use std::io::{self, BufRead, Read, Write};
 use std::process::ExitCode;
 
 use linklab_kin::{codec, presets, share, Model};
+
+use failure::Failure;
 
 const USAGE: &str = "\
 usage:
@@ -20,6 +24,13 @@ usage:
   linklab plan --robot FILE [--csv]        the design's trajectory: a JSON line per sample
                                           {t,q,qd,qdd,tau}, then per way-point
                                           {waypoint,status,err_pos,err_rot}; --csv: the samples CSV
+  linklab program --robot FILE|preset:NAME [PROGRAM] [--q0 JSON] [--csv]
+                                          the robot program in the file PROGRAM (else the
+                                          design's \"program\"), with its objects, from the
+                                          design's home (or --q0 '[…]'), planned as the app
+                                          plans it, written as by `linklab plan` (way-point lines
+                                          add the program's \"line\"); an error in the program is
+                                          printed as `line N, column C: …` and writes nothing
   linklab simulate --robot FILE|preset:NAME < request.json
                                           one JSON object {q0,qd0,duration,dt,integrator:
                                           \"rk4\"|\"adaptive\",rtol,atol,controller:{kind:\"none\"|
@@ -35,14 +46,18 @@ fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
     match run(&args) {
         Ok(()) => ExitCode::SUCCESS,
-        Err(msg) => {
+        Err(Failure::Message(msg)) => {
             eprintln!("linklab: {msg}");
+            ExitCode::FAILURE
+        }
+        Err(Failure::Bare(msg)) => {
+            eprintln!("{msg}");
             ExitCode::FAILURE
         }
     }
 }
 
-fn run(args: &[String]) -> Result<(), String> {
+fn run(args: &[String]) -> Result<(), Failure> {
     let Some(cmd) = args.first() else {
         return Err(USAGE.into());
     };
@@ -57,12 +72,30 @@ fn run(args: &[String]) -> Result<(), String> {
             }
             Ok(())
         }
-        "share" => share_cmd(args.get(1).map(String::as_str)),
+        "share" => Ok(share_cmd(args.get(1).map(String::as_str))?),
         "plan" => {
             let model = load_model(&robot_arg(&args[1..])?)?;
-            plan::run(&model, args.iter().any(|a| a == "--csv"))
+            Ok(plan::run(&model, args.iter().any(|a| a == "--csv"))?)
         }
-        "simulate" => simulate::run(&load_model(&robot_arg(&args[1..])?)?.robot().clone()),
+        "program" => {
+            let model = load_model(&robot_arg(&args[1..])?)?;
+            let path = positional(&args[1..], &["--robot", "--q0"]);
+            let q0 = option_value(&args[1..], "--q0")
+                .map(|text| {
+                    serde_json::from_str::<Vec<f64>>(&text)
+                        .map_err(|e| format!("--q0 is not a JSON array of numbers: {e}"))
+                })
+                .transpose()?;
+            program::run(
+                &model,
+                path.as_deref(),
+                q0,
+                args.iter().any(|a| a == "--csv"),
+            )
+        }
+        "simulate" => Ok(simulate::run(
+            &load_model(&robot_arg(&args[1..])?)?.robot().clone(),
+        )?),
         "bench" => {
             let model = load_model(&robot_arg(&args[1..])?)?;
             bench::run(&model, args.iter().any(|a| a == "--json"));
@@ -70,20 +103,38 @@ fn run(args: &[String]) -> Result<(), String> {
         }
         op if ops::OPS.contains(&op) => {
             let model = load_model(&robot_arg(&args[1..])?)?;
-            batch(op, &model)
+            Ok(batch(op, &model)?)
         }
-        other => Err(format!("unknown command {other:?}\n{USAGE}")),
+        other => Err(format!("unknown command {other:?}\n{USAGE}").into()),
     }
 }
 
+/// The value after the option `name`, if given.
+fn option_value(args: &[String], name: &str) -> Option<String> {
+    let i = args.iter().position(|a| a == name)?;
+    args.get(i + 1).cloned()
+}
+
+/// The first argument that is neither an option nor the value of one of `with_value`.
+fn positional(args: &[String], with_value: &[&str]) -> Option<String> {
+    let mut k = 0;
+    while k < args.len() {
+        if with_value.contains(&args[k].as_str()) {
+            k += 2;
+        } else if args[k].starts_with("--") {
+            k += 1;
+        } else {
+            return Some(args[k].clone());
+        }
+    }
+    None
+}
+
 fn robot_arg(args: &[String]) -> Result<String, String> {
-    let i = args
-        .iter()
-        .position(|a| a == "--robot")
-        .ok_or("missing --robot FILE|preset:NAME")?;
-    args.get(i + 1)
-        .cloned()
-        .ok_or_else(|| "--robot needs FILE or preset:NAME".into())
+    if !args.iter().any(|a| a == "--robot") {
+        return Err("missing --robot FILE|preset:NAME".into());
+    }
+    option_value(args, "--robot").ok_or_else(|| "--robot needs FILE or preset:NAME".into())
 }
 
 /// Loads `preset:NAME` or a design file; a bad file lists every validation message.

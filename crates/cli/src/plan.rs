@@ -15,14 +15,25 @@ pub fn run(model: &Model, csv: bool) -> Result<(), String> {
         .as_ref()
         .ok_or("the design has no \"trajectory\" to plan")?;
     let p = plan(model, spec, &model.robot().q_home());
+    let text = if csv {
+        samples_csv(&p)
+    } else {
+        json_lines(&p, None)
+    };
+    write_stdout(&text)
+}
+
+/// Writes `text` to stdout.
+pub fn write_stdout(text: &str) -> Result<(), String> {
     let mut out = std::io::BufWriter::new(std::io::stdout().lock());
-    let text = if csv { samples_csv(&p) } else { json_lines(&p) };
     out.write_all(text.as_bytes())
         .and_then(|_| out.flush())
         .map_err(|e| format!("writing stdout: {e}"))
 }
 
-fn json_lines(p: &PlannedTrajectory) -> String {
+/// A JSON line per sample `{t,q,qd,qdd,tau}`, then per way-point `{waypoint,status,err_pos,
+/// err_rot}`, with `line` (the program line of each way-point) when `lines` are given.
+pub fn json_lines(p: &PlannedTrajectory, lines: Option<&[Option<usize>]>) -> String {
     let s = &p.samples;
     let mut text = String::new();
     for k in 0..s.t.len() {
@@ -32,7 +43,10 @@ fn json_lines(p: &PlannedTrajectory) -> String {
         text.push('\n');
     }
     for (i, w) in p.waypoints.iter().enumerate() {
-        let line = json!({ "waypoint": i + 1, "status": w.status.words(), "err_pos": w.err_pos_m, "err_rot": w.err_rot_rad });
+        let mut line = json!({ "waypoint": i + 1, "status": w.status.words(), "err_pos": w.err_pos_m, "err_rot": w.err_rot_rad });
+        if let Some(lines) = lines {
+            line["line"] = json!(lines.get(i).copied().flatten());
+        }
         text.push_str(&line.to_string());
         text.push('\n');
     }

@@ -8,7 +8,7 @@ use serde_json::{Map, Value};
 
 use crate::robot::{
     default_qlim, Convention, Goal, Interp, JointType, Link, LinkField, Payload, Robot,
-    TrajectorySpec, ViewSettings, Waypoint, DEFAULT_GRAVITY, DEFAULT_RATE_HZ,
+    SceneObject, Shape, TrajectorySpec, ViewSettings, Waypoint, DEFAULT_GRAVITY, DEFAULT_RATE_HZ,
 };
 use crate::validate::{self, Issues, ValidationError};
 
@@ -31,7 +31,18 @@ const ROBOT_FIELDS: &[&str] = &[
     "view",
     "trajectory",
     "payload",
+    "objects",
+    "program",
 ];
+
+/// The fields an object of `shape` may have.
+fn object_fields(shape: &str) -> &'static [&'static str] {
+    match shape {
+        "box" => &["name", "shape", "size", "xyz", "rpy", "color", "mass"],
+        "cylinder" => &["name", "shape", "radius", "height", "xyz", "rpy", "color", "mass"],
+        _ => &["name", "shape", "radius", "xyz", "rpy", "color", "mass"],
+    }
+}
 
 /// Parses and validates a design file. On failure, every problem found, each with its path.
 pub fn parse_robot(text: &str) -> Result<Robot, ValidationError> {
@@ -160,6 +171,22 @@ fn read_v1(obj: &Map<String, Value>) -> Result<Robot, ValidationError> {
         None | Some(Value::Null) => None,
         Some(v) => r.payload(v),
     };
+    let objects = match obj.get("objects") {
+        None | Some(Value::Null) => Vec::new(),
+        Some(Value::Array(items)) => items
+            .iter()
+            .enumerate()
+            .map(|(i, item)| r.object(item, i))
+            .collect(),
+        Some(v) => {
+            r.0.push(
+                "objects",
+                format!("expected an array of objects, found {}", kind(v)),
+            );
+            Vec::new()
+        }
+    };
+    let program = r.string(obj, "", "program");
     let issues = r.0;
     let robot = Robot {
         name,
@@ -171,6 +198,8 @@ fn read_v1(obj: &Map<String, Value>) -> Result<Robot, ValidationError> {
         view,
         trajectory,
         payload,
+        objects,
+        program,
     };
     // Value checks run even when some fields had the wrong type, so every problem shows at
     // once; a field that failed to read was defaulted and is reported once, by its type error.
@@ -318,6 +347,67 @@ impl Reader {
         Some(payload)
     }
 
+    /// Object `i` of `objects`: `{name, shape: "box"|"cylinder"|"sphere", size | radius,
+    /// height, xyz, rpy, color, mass}`. One that cannot be read is reported and stood in for, so
+    /// the paths of the objects after it stay right.
+    fn object(&mut self, v: &Value, i: usize) -> SceneObject {
+        let path = format!("objects[{i}]");
+        let stand_in = SceneObject {
+            name: format!("object {}", i + 1),
+            shape: Shape::Sphere { radius: 0.05 },
+            xyz: [0.0; 3],
+            rpy: [0.0; 3],
+            color: None,
+            mass: 0.0,
+        };
+        let Some(obj) = v.as_object() else {
+            self.0
+                .push(path, format!("expected an object, found {}", kind(v)));
+            return stand_in;
+        };
+        let prefix = format!("{path}.");
+        let shape_name = self.string(obj, &prefix, "shape");
+        let shape = match shape_name.as_deref() {
+            Some("box") => {
+                self.unknown_fields(obj, &prefix, object_fields("box"));
+                Shape::Box {
+                    size: self.array::<3>(obj, &prefix, "size").unwrap_or([0.1; 3]),
+                }
+            }
+            Some("cylinder") => {
+                self.unknown_fields(obj, &prefix, object_fields("cylinder"));
+                Shape::Cylinder {
+                    radius: self.opt_number(obj, &prefix, "radius").unwrap_or(0.05),
+                    height: self.opt_number(obj, &prefix, "height").unwrap_or(0.1),
+                }
+            }
+            Some("sphere") => {
+                self.unknown_fields(obj, &prefix, object_fields("sphere"));
+                Shape::Sphere {
+                    radius: self.opt_number(obj, &prefix, "radius").unwrap_or(0.05),
+                }
+            }
+            other => {
+                self.0.push(
+                    format!("{prefix}shape"),
+                    match other {
+                        Some(s) => format!("expected \"box\", \"cylinder\" or \"sphere\", found {}", crate::human::quoted(s)),
+                        None => "missing (\"box\", \"cylinder\" or \"sphere\")".into(),
+                    },
+                );
+                return stand_in;
+            }
+        };
+        SceneObject {
+            name: self.string(obj, &prefix, "name").unwrap_or(stand_in.name),
+            shape,
+            xyz: self.array::<3>(obj, &prefix, "xyz").unwrap_or([0.0; 3]),
+            rpy: self.array::<3>(obj, &prefix, "rpy").unwrap_or([0.0; 3]),
+            color: self.string(obj, &prefix, "color"),
+            mass: self.opt_number(obj, &prefix, "mass").unwrap_or(0.0),
+        }
+    }
+
     fn matrix4(&mut self, obj: &Map<String, Value>, key: &str) -> Option<[[f64; 4]; 4]> {
         match obj.get(key)? {
             Value::Null => None,
@@ -395,7 +485,8 @@ impl Reader {
                 self.0.push(
                     format!("{prefix}interp"),
                     format!(
-                        "{s:?} is not one of {}",
+                        "{} is not one of {}",
+                        crate::human::quoted(s),
                         Interp::ALL.map(|i| format!("\"{}\"", i.key())).join(", ")
                     ),
                 );

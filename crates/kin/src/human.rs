@@ -36,6 +36,13 @@ pub fn quantity(v: f64, unit: &str) -> String {
     }
 }
 
+/// `s` in double quotes, with quotes, backslashes and control characters escaped, as messages
+/// quote what a user typed (written out, not with `{:?}`, which the web builds compile to
+/// nothing: `-Z fmt-debug=none`, scripts/trunk.sh).
+pub fn quoted(s: &str) -> String {
+    format!("\"{}\"", s.escape_debug())
+}
+
 /// `1.50` → `1.5`, `2.00` → `2`, `-0.0` → `0` (only after a decimal point).
 fn trim_zeros(s: &str) -> &str {
     let t = if s.contains('.') {
@@ -53,6 +60,13 @@ fn trim_zeros(s: &str) -> &str {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn quoted_text_escapes_what_debug_would() {
+        for s in ["plain", "say \"hi\"", "back\\slash", "tab\tnew\nline", "ünï"] {
+            assert_eq!(quoted(s), format!("{s:?}"));
+        }
+    }
 
     #[test]
     fn three_significant_digits_plain_in_the_middle_scientific_outside() {

@@ -163,6 +163,17 @@ impl Model {
     }
 }
 
+impl Model {
+    /// The same arm with `load` (tool frame) held at the tool as well: an object gripped.
+    pub fn carrying(&self, load: &Payload) -> Model {
+        let mut out = self.clone();
+        if let Some(last) = out.links.last_mut() {
+            carry(last, load, &self.t_flange_tool);
+        }
+        out
+    }
+}
+
 /// Adds a load held at the tool to the last link's mass, centre of mass and inertia (the tool
 /// is rigid on the last link frame, so the two are one body).
 fn carry(last: &mut LinkConst, load: &Payload, t_flange_tool: &Pose) {

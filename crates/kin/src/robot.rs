@@ -156,6 +156,51 @@ pub struct Robot {
     /// A load held rigidly at the tool; `None` when the tool carries nothing.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub payload: Option<Payload>,
+    /// Solids in the scene for programs to pick and place.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub objects: Vec<SceneObject>,
+    /// The robot program ([`crate::program`]); `None` when the design has none.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub program: Option<String>,
+}
+
+/// A solid in the scene: a box, a cylinder or a sphere at a pose in the world.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct SceneObject {
+    pub name: String,
+    #[serde(flatten)]
+    pub shape: Shape,
+    /// Centre (world, m).
+    pub xyz: [f64; 3],
+    /// Orientation: roll, pitch, yaw (rad, `R = Rz(yaw) Ry(pitch) Rx(roll)`).
+    pub rpy: [f64; 3],
+    /// `#rrggbb`; `None` draws the default object colour.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub color: Option<String>,
+    /// Mass (kg): added to the tool's load while the object is gripped.
+    pub mass: f64,
+}
+
+/// An object's shape and size, about its centre.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+#[serde(tag = "shape", rename_all = "snake_case")]
+pub enum Shape {
+    /// Edge lengths along the object's x, y, z (m).
+    Box { size: [f64; 3] },
+    /// Radius (m) and height along the object's z (m).
+    Cylinder { radius: f64, height: f64 },
+    Sphere { radius: f64 },
+}
+
+impl Shape {
+    /// The name in the design file.
+    pub fn key(self) -> &'static str {
+        match self {
+            Shape::Box { .. } => "box",
+            Shape::Cylinder { .. } => "cylinder",
+            Shape::Sphere { .. } => "sphere",
+        }
+    }
 }
 
 /// A rigid load at the tool: its mass, where its centre of mass is and its inertia, in the tool
@@ -205,6 +250,8 @@ impl Robot {
             view: None,
             trajectory: None,
             payload: None,
+            objects: Vec::new(),
+            program: None,
         }
     }
 

@@ -6,7 +6,7 @@ use nalgebra::Vector3;
 
 use crate::model::Model;
 use crate::pose::Pose;
-use crate::robot::Convention;
+use crate::robot::{Convention, SceneObject, Shape};
 
 /// RGBA, linear 0–1.
 pub type Rgba = [f32; 4];
@@ -31,6 +31,14 @@ pub struct Cuboid {
     pub link: Option<u32>,
 }
 
+/// A solid sphere (world, m).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Sphere {
+    pub center: [f32; 3],
+    pub radius: f32,
+    pub color: Rgba,
+}
+
 /// A coordinate frame drawn as x (red), y (green), z (blue) arrows of length `scale` (m).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Triad {
@@ -49,6 +57,7 @@ pub struct Triad {
 pub struct Scene {
     pub cylinders: Vec<Cylinder>,
     pub cuboids: Vec<Cuboid>,
+    pub spheres: Vec<Sphere>,
     pub triads: Vec<Triad>,
     /// End-effector path of the planned trajectory (world, m).
     pub path: Vec<[f32; 3]>,
@@ -86,7 +95,13 @@ pub struct SceneOptions {
     /// Semi-axes of the velocity ellipsoid at the tool ([`crate::jacobian::velocity_ellipsoid`],
     /// m/s per unit joint speed), drawn as the motion of [`ELLIPSOID_SECONDS`].
     pub ellipsoid: Option<[Vector3<f64>; 3]>,
+    /// Where the design's objects are drawn (world), one per object, when not where the design
+    /// puts them (a program playing, an object gripped).
+    pub object_poses: Option<Vec<Pose>>,
 }
+
+/// The colour of an object that gives none.
+pub const OBJECT_COLOR: &str = "#b08d57";
 
 /// The manipulability ellipsoid is drawn as where the tool gets in this long (s) at unit joint
 /// speed: its semi-axes (m/s) times this.
@@ -120,6 +135,30 @@ fn v32(v: &Vector3<f64>) -> [f32; 3] {
 fn axes32(p: &Pose) -> [[f32; 3]; 3] {
     let r = p.rotation.matrix();
     [0, 1, 2].map(|c| v32(&r.column(c).into_owned()))
+}
+
+/// Numbers in a line-list vertex as the renderer takes them in bulk (the workspace cloud):
+/// position (world, m; 3) then linear RGBA (4).
+pub const LINE_VERTEX_FLOATS: usize = 7;
+
+/// The sRGB transfer function's inverse: an sRGB channel value (0–1, clamped) as linear light.
+pub fn srgb_to_linear(c: f32) -> f32 {
+    let c = c.clamp(0.0, 1.0);
+    if c <= 0.04045 {
+        c / 12.92
+    } else {
+        ((c + 0.055) / 1.055).powf(2.4)
+    }
+}
+
+/// A scene colour (sRGB) in the linear RGB that the renderer lights and blends in (alpha kept).
+pub fn linear(c: Rgba) -> [f32; 4] {
+    [
+        srgb_to_linear(c[0]),
+        srgb_to_linear(c[1]),
+        srgb_to_linear(c[2]),
+        c[3],
+    ]
 }
 
 /// A length scale for the arm (m): the sum of its link lengths, at least 0.1 m.
@@ -163,6 +202,41 @@ fn link_corner<'p>(
             let x_prev: Vector3<f64> = prev.rotation.matrix().column(0).into_owned();
             (o_prev + x_prev * a, o_next, next)
         }
+    }
+}
+
+/// Draws object `o` at `t_world_object`.
+fn add_object(scene: &mut Scene, o: &SceneObject, t_world_object: &Pose) {
+    let color = o
+        .color
+        .as_deref()
+        .and_then(parse_color)
+        .or_else(|| parse_color(OBJECT_COLOR))
+        .unwrap_or([0.7; 4]);
+    let center = t_world_object.translation.vector;
+    let axes = axes32(t_world_object);
+    match o.shape {
+        Shape::Box { size } => scene.cuboids.push(Cuboid {
+            center: v32(&center),
+            half_axes: [0, 1, 2].map(|k| axes[k].map(|c| c * 0.5 * size[k] as f32)),
+            color,
+            link: None,
+        }),
+        Shape::Cylinder { radius, height } => {
+            let half = t_world_object.rotation.matrix().column(2) * (0.5 * height);
+            scene.cylinders.push(Cylinder {
+                from: v32(&(center - half)),
+                to: v32(&(center + half)),
+                radius: radius as f32,
+                color,
+                link: None,
+            });
+        }
+        Shape::Sphere { radius } => scene.spheres.push(Sphere {
+            center: v32(&center),
+            radius: radius as f32,
+            color,
+        }),
     }
 }
 
@@ -317,6 +391,11 @@ pub fn build(
             );
         }
     }
+    let objects = &model.robot().objects;
+    for (i, o) in objects.iter().enumerate() {
+        let placed = opts.object_poses.as_ref().and_then(|p| p.get(i));
+        add_object(&mut scene, o, &placed.copied().unwrap_or_else(|| crate::objects::t_world_object(o)));
+    }
     scene.path = opts.path.iter().map(|p| p.map(|c| c as f32)).collect();
     scene.waypoints = opts.waypoints.iter().map(|p| p.map(|c| c as f32)).collect();
     // Bounds over every frame origin and the tool (padded by the base radius).
@@ -341,6 +420,27 @@ pub fn build(
 mod tests {
     use super::*;
     use crate::{fk, presets};
+
+    /// The sRGB encoding (IEC 61966-2-1), as `encode_srgb` in the shaders computes it.
+    fn linear_to_srgb(c: f32) -> f32 {
+        if c <= 0.0031308 {
+            c * 12.92
+        } else {
+            1.055 * c.powf(1.0 / 2.4) - 0.055
+        }
+    }
+
+    #[test]
+    fn srgb_round_trip() {
+        assert_eq!(srgb_to_linear(0.0), 0.0);
+        assert!((srgb_to_linear(1.0) - 1.0).abs() < 1e-6);
+        assert!((srgb_to_linear(0.5) - 0.214).abs() < 1e-3);
+        for k in 0..=255 {
+            let c = k as f32 / 255.0;
+            let back = linear_to_srgb(srgb_to_linear(c));
+            assert!((back - c).abs() < 1e-5, "{c} -> {back}");
+        }
+    }
 
     #[test]
     fn a_ghost_arm_is_drawn_faded_beside_the_arm_and_only_when_asked() {

@@ -12,15 +12,18 @@
 //! Jm,G,B,Tc+,Tc−,color,radius,Iyx,Izx,Izy,tau_max` with trailing empty fields dropped (Iyx, Izx,
 //! Izy are written only for an unsymmetric inertia). Text fields are percent-escaped; `~` is the
 //! empty string. Encoding 2 puts a trajectory part before the links; encoding 3 a trajectory part
-//! (`-` when there is none) and a tool-load part `mass,cx,cy,cz,Ixx,Ixy,Ixz,Iyy,Iyz,Izz,Iyx,Izx,Izy`.
+//! (`-` when there is none) and a tool-load part `mass,cx,cy,cz,Ixx,Ixy,Ixz,Iyy,Iyz,Izz,Iyx,Izx,Izy`;
+//! encoding 4 those two (`-` for none), an objects part (`|`-separated records
+//! `name,shape,size…,x,y,z,roll,pitch,yaw,color,mass`, shape `b` box (3 sizes), `c` cylinder
+//! (radius, height) or `s` sphere (radius)) and the program text (empty for none).
 
 use base64::engine::general_purpose::URL_SAFE_NO_PAD;
 use base64::Engine;
 use std::f64::consts::PI;
 
 use crate::robot::{
-    default_qlim, Convention, Goal, Interp, JointType, Link, Payload, Robot, TrajectorySpec,
-    ViewSettings, Waypoint, DEFAULT_GRAVITY, DEFAULT_RATE_HZ,
+    default_qlim, Convention, Goal, Interp, JointType, Link, Payload, Robot, SceneObject, Shape,
+    TrajectorySpec, ViewSettings, Waypoint, DEFAULT_GRAVITY, DEFAULT_RATE_HZ,
 };
 use crate::validate::{self, ValidationError};
 
@@ -31,7 +34,10 @@ pub const TAG: &str = "1.";
 pub const TAG_TRAJECTORY: &str = "2.";
 /// Tag of the encoding with a trajectory part and a tool-load part ([`part::TOOL_LOAD`]).
 pub const TAG_TOOL_LOAD: &str = "3.";
-/// The trajectory part of encoding 3 when the design has no trajectory.
+/// Tag of the encoding with the scene's objects and the program too ([`part::OBJECTS`],
+/// [`part::PROGRAM`]).
+pub const TAG_SCENE: &str = "4.";
+/// The trajectory or tool-load part of encodings 3 and 4 when the design has none.
 const NO_TRAJECTORY: &str = "-";
 /// Longest fragment accepted (characters): far above any real arm, small enough to be safe.
 pub const MAX_FRAGMENT_CHARS: usize = 256 * 1024;
@@ -51,8 +57,11 @@ mod part {
     pub const LINKS: usize = 7;
     /// Encodings 2 and 3: the trajectory sits here; in encoding 2 the links start after it.
     pub const TRAJECTORY: usize = 7;
-    /// Encoding 3: the load at the tool sits here and the links start after it.
+    /// Encodings 3 and 4: the load at the tool sits here; in encoding 3 the links start after it.
     pub const TOOL_LOAD: usize = 8;
+    /// Encoding 4: the objects, then the program; the links start after it.
+    pub const OBJECTS: usize = 9;
+    pub const PROGRAM: usize = 10;
 }
 
 /// The trajectory part (encoding 2): `rate|way-point|way-point|…`, each way-point
@@ -134,7 +143,22 @@ pub fn encode(robot: &Robot, q: Option<&[f64]>) -> String {
         fields[part::Q] = numbers(q);
     }
     let trajectory = robot.trajectory.as_ref().map(trajectory_record);
+    let scene = !robot.objects.is_empty() || robot.program.is_some();
     let tag = match (trajectory, &robot.payload) {
+        (trajectory, load) if scene => {
+            fields.push(trajectory.unwrap_or_else(|| NO_TRAJECTORY.into()));
+            fields.push(load.as_ref().map_or(NO_TRAJECTORY.into(), tool_load_record));
+            fields.push(
+                robot
+                    .objects
+                    .iter()
+                    .map(object_record)
+                    .collect::<Vec<_>>()
+                    .join(&WAYPOINT_SEP.to_string()),
+            );
+            fields.push(robot.program.as_deref().map(text).unwrap_or_default());
+            TAG_SCENE
+        }
         (trajectory, Some(load)) => {
             fields.push(trajectory.unwrap_or_else(|| NO_TRAJECTORY.into()));
             fields.push(tool_load_record(load));
@@ -257,6 +281,57 @@ fn read_tool_load(field: &str) -> Result<Payload, Bad> {
     })
 }
 
+fn object_record(o: &SceneObject) -> String {
+    let (shape, size) = match o.shape {
+        Shape::Box { size } => ("b", size.to_vec()),
+        Shape::Cylinder { radius, height } => ("c", vec![radius, height]),
+        Shape::Sphere { radius } => ("s", vec![radius]),
+    };
+    let pose = numbers(&[&size[..], &o.xyz, &o.rpy].concat());
+    let color = o.color.as_deref().map(text).unwrap_or_default();
+    format!(
+        "{},{shape},{pose},{color},{}",
+        text(&o.name),
+        number(o.mass)
+    )
+}
+
+fn read_object(i: usize, record: &str) -> Result<SceneObject, Bad> {
+    let place = format!("objects[{i}]");
+    let f: Vec<&str> = record.split(',').collect();
+    let sizes = match f.get(1) {
+        Some(&"b") => 3,
+        Some(&"c") => 2,
+        Some(&"s") => 1,
+        other => return Err(Bad(format!("{place}: unknown shape {}", crate::human::quoted(other.copied().unwrap_or_default())))),
+    };
+    if f.len() != 2 + sizes + 8 {
+        return Err(Bad(format!("{place}: expected {} fields, found {}", 2 + sizes + 8, f.len())));
+    }
+    let v = number_list(&f[2..2 + sizes + 6].join(","), sizes + 6, &place)?;
+    let shape = match sizes {
+        3 => Shape::Box {
+            size: [v[0], v[1], v[2]],
+        },
+        2 => Shape::Cylinder {
+            radius: v[0],
+            height: v[1],
+        },
+        _ => Shape::Sphere { radius: v[0] },
+    };
+    Ok(SceneObject {
+        name: unescape(f[0], &place)?,
+        shape,
+        xyz: [v[sizes], v[sizes + 1], v[sizes + 2]],
+        rpy: [v[sizes + 3], v[sizes + 4], v[sizes + 5]],
+        color: match f[2 + sizes + 6] {
+            "" => None,
+            c => Some(unescape(c, &place)?),
+        },
+        mass: parse_number(f[2 + sizes + 7], &place)?,
+    })
+}
+
 fn trajectory_record(spec: &TrajectorySpec) -> String {
     let mut parts = vec![if spec.rate_hz.to_bits() == DEFAULT_RATE_HZ.to_bits() {
         String::new()
@@ -297,7 +372,7 @@ fn read_trajectory(field: &str) -> Result<TrajectorySpec, Bad> {
                 "" => Interp::JointQuintic,
                 "t" => Interp::JointTrapezoidal,
                 "c" => Interp::CartesianLine,
-                other => return Err(Bad(format!("{place}: unknown interpolation {other:?}"))),
+                other => return Err(Bad(format!("{place}: unknown interpolation {}", crate::human::quoted(other)))),
             };
             let values = f[3..]
                 .iter()
@@ -330,7 +405,7 @@ fn read_trajectory(field: &str) -> Result<TrajectorySpec, Bad> {
                     }
                     Goal::Matrix { t }
                 }
-                other => return Err(Bad(format!("{place}: unknown way-point kind {other:?}"))),
+                other => return Err(Bad(format!("{place}: unknown way-point kind {}", crate::human::quoted(other)))),
             };
             Ok(Waypoint {
                 t: parse_number(f[0], &place)?,
@@ -387,7 +462,7 @@ fn pi_fraction(k: i32, n: i32) -> f64 {
     k as f64 * PI / n as f64
 }
 
-/// Percent-escapes the separators (and `%`, `~`); `~` alone is the empty string.
+/// Percent-escapes the separators (and `%`, `~`, `|`); `~` alone is the empty string.
 fn text(s: &str) -> String {
     if s.is_empty() {
         return "~".into();
@@ -395,7 +470,7 @@ fn text(s: &str) -> String {
     let mut out = String::with_capacity(s.len());
     for c in s.chars() {
         match c {
-            '%' | ';' | ',' | '~' => out.push_str(&format!("%{:02X}", c as u32)),
+            '%' | ';' | ',' | '~' | '|' => out.push_str(&format!("%{:02X}", c as u32)),
             c => out.push(c),
         }
     }
@@ -431,7 +506,7 @@ fn unescape(s: &str, place: &str) -> Result<String, Bad> {
 }
 
 fn parse_number(tok: &str, place: &str) -> Result<f64, Bad> {
-    let bad = || Bad(format!("{place}: {tok:?} is not a number"));
+    let bad = || Bad(format!("{place}: {} is not a number", crate::human::quoted(tok)));
     let v = if let Some(rest) = tok.strip_prefix('p') {
         let (k, n) = rest.split_once('/').unwrap_or((rest, "1"));
         let (k, n): (i32, i32) = (k.parse().map_err(|_| bad())?, n.parse().map_err(|_| bad())?);
@@ -499,7 +574,7 @@ fn read_link(i: usize, record: &str) -> Result<Link, Bad> {
     let joint = match get(slot::JOINT) {
         "" => JointType::Revolute,
         "p" => JointType::Prismatic,
-        other => return Err(Bad(format!("{place}: unknown joint type {other:?}"))),
+        other => return Err(Bad(format!("{place}: unknown joint type {}", crate::human::quoted(other)))),
     };
     let name = match get(slot::NAME) {
         "" => format!("L{}", i + 1),
@@ -560,6 +635,8 @@ enum Layout {
     Trajectory,
     /// Encoding 3: the trajectory (or `-`) and the load at the tool.
     ToolLoad,
+    /// Encoding 4: the trajectory and the tool load (each or `-`), the objects and the program.
+    Scene,
 }
 
 fn read_payload(payload: &str, layout: Layout) -> Result<Shared, Bad> {
@@ -568,6 +645,7 @@ fn read_payload(payload: &str, layout: Layout) -> Result<Shared, Bad> {
         Layout::Links => part::LINKS,
         Layout::Trajectory => part::TRAJECTORY + 1,
         Layout::ToolLoad => part::TOOL_LOAD + 1,
+        Layout::Scene => part::PROGRAM + 1,
     };
     if fields.len() <= first_link {
         return Err(Bad("the link holds no arm (too few fields)".into()));
@@ -582,7 +660,7 @@ fn read_payload(payload: &str, layout: Layout) -> Result<Shared, Bad> {
     let convention = match fields[part::CONVENTION] {
         "" => Convention::Standard,
         "m" => Convention::Modified,
-        other => return Err(Bad(format!("convention: unknown value {other:?}"))),
+        other => return Err(Bad(format!("convention: unknown value {}", crate::human::quoted(other)))),
     };
     let gravity = if fields[part::GRAVITY].is_empty() {
         DEFAULT_GRAVITY
@@ -605,12 +683,31 @@ fn read_payload(payload: &str, layout: Layout) -> Result<Shared, Bad> {
         }
     };
     let trajectory = match (layout, fields[part::TRAJECTORY]) {
-        (Layout::Links, _) | (Layout::ToolLoad, NO_TRAJECTORY) => None,
+        (Layout::Links, _) => None,
+        (Layout::ToolLoad | Layout::Scene, NO_TRAJECTORY) => None,
         (_, field) => Some(read_trajectory(field)?),
     };
     let payload = match layout {
-        Layout::ToolLoad => Some(read_tool_load(fields[part::TOOL_LOAD])?),
-        _ => None,
+        Layout::Scene if fields[part::TOOL_LOAD] == NO_TRAJECTORY => None,
+        Layout::ToolLoad | Layout::Scene => Some(read_tool_load(fields[part::TOOL_LOAD])?),
+        Layout::Links | Layout::Trajectory => None,
+    };
+    let (objects, program) = match layout {
+        Layout::Scene => (
+            match fields[part::OBJECTS] {
+                "" => Vec::new(),
+                f => f
+                    .split(WAYPOINT_SEP)
+                    .enumerate()
+                    .map(|(i, r)| read_object(i, r))
+                    .collect::<Result<Vec<_>, _>>()?,
+            },
+            match fields[part::PROGRAM] {
+                "" => None,
+                p => Some(unescape(p, "program")?),
+            },
+        ),
+        _ => (Vec::new(), None),
     };
     let links = fields[first_link..]
         .iter()
@@ -631,6 +728,8 @@ fn read_payload(payload: &str, layout: Layout) -> Result<Shared, Bad> {
         view,
         trajectory,
         payload,
+        objects,
+        program,
     };
     Ok(Shared { robot, q })
 }
@@ -658,6 +757,7 @@ pub fn decode(fragment: &str) -> Result<Shared, ValidationError> {
         (TAG, Layout::Links),
         (TAG_TRAJECTORY, Layout::Trajectory),
         (TAG_TOOL_LOAD, Layout::ToolLoad),
+        (TAG_SCENE, Layout::Scene),
     ]
     .into_iter()
     .find_map(|(tag, layout)| Some((fragment.strip_prefix(tag)?, layout)));
@@ -670,7 +770,7 @@ pub fn decode(fragment: &str) -> Result<Shared, ValidationError> {
                     && !tag.is_empty()
                     && tag.chars().all(|c| c.is_ascii_digit())
                 {
-                    format!("this link was made by a newer LinkLab (encoding {tag}); this one reads encodings 1 to 3")
+                    format!("this link was made by a newer LinkLab (encoding {tag}); this one reads encodings 1 to 4")
                 } else {
                     "this is not a LinkLab design link (it has no format tag)".into()
                 },

@@ -3,7 +3,7 @@
 use std::fmt;
 
 use crate::pose::{has_affine_last_row, has_rotation_block, matrix3_from_rows};
-use crate::robot::{Goal, Link, LinkField, Payload, Robot, TrajectorySpec};
+use crate::robot::{Goal, Link, LinkField, Payload, Robot, SceneObject, Shape, TrajectorySpec};
 
 /// The most links a design may have; far past any real arm, small enough to stay responsive.
 pub const MAX_LINKS: usize = 10_000;
@@ -15,6 +15,10 @@ pub const MAX_ANGLE_RAD: f64 = 1.0e3;
 pub const MAX_MASS_KG: f64 = 1.0e6;
 /// Latest way-point time accepted (s): a bit over a day.
 pub const MAX_TIME_S: f64 = 1.0e5;
+/// The most objects a scene may hold.
+pub const MAX_OBJECTS: usize = 256;
+/// The longest robot program accepted (characters).
+pub const MAX_PROGRAM_CHARS: usize = 100_000;
 
 /// One problem found in a design: where (`links[3].alpha`) and what.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -149,6 +153,28 @@ pub fn check(robot: &Robot) -> Result<(), ValidationError> {
         check_color(&mut issues, "view.background", &view.background);
         check_color(&mut issues, "view.grid", &view.grid);
     }
+    if robot.objects.len() > MAX_OBJECTS {
+        issues.push(
+            "objects",
+            format!(
+                "{} objects is more than the {MAX_OBJECTS} supported",
+                robot.objects.len()
+            ),
+        );
+    } else {
+        for (i, object) in robot.objects.iter().enumerate() {
+            check_object(&mut issues, i, object);
+        }
+    }
+    if let Some(program) = &robot.program {
+        let chars = program.chars().count();
+        if chars > MAX_PROGRAM_CHARS {
+            issues.push(
+                "program",
+                format!("{chars} characters is more than the {MAX_PROGRAM_CHARS} supported"),
+            );
+        }
+    }
     if issues.0.is_empty() {
         Ok(())
     } else {
@@ -242,6 +268,38 @@ fn check_payload(issues: &mut Issues, payload: &Payload) {
         issues.number(|| format!("payload.com[{k}]"), *c, MAX_LENGTH_M, "m");
     }
     check_inertia(issues, "payload.inertia", &payload.inertia);
+}
+
+fn check_object(issues: &mut Issues, i: usize, o: &SceneObject) {
+    let path = |field: &str| format!("objects[{i}].{field}");
+    if o.name.trim().is_empty() || o.name.chars().count() > 100 {
+        issues.push(path("name"), "give a name of 1 to 100 characters");
+    }
+    let mut size = |field: String, v: f64| {
+        if issues.number(|| field.clone(), v, MAX_LENGTH_M, "m") && v <= 0.0 {
+            issues.push(field, format!("must be more than 0 (got {v})"));
+        }
+    };
+    match o.shape {
+        Shape::Box { size: edges } => {
+            for (k, v) in edges.iter().enumerate() {
+                size(path(&format!("size[{k}]")), *v);
+            }
+        }
+        Shape::Cylinder { radius, height } => {
+            size(path("radius"), radius);
+            size(path("height"), height);
+        }
+        Shape::Sphere { radius } => size(path("radius"), radius),
+    }
+    for k in 0..3 {
+        issues.number(|| path(&format!("xyz[{k}]")), o.xyz[k], MAX_LENGTH_M, "m");
+        issues.number(|| path(&format!("rpy[{k}]")), o.rpy[k], MAX_ANGLE_RAD, "rad");
+    }
+    issues.non_negative(|| path("mass"), o.mass, MAX_MASS_KG, "kg");
+    if let Some(color) = &o.color {
+        check_color(issues, &path("color"), color);
+    }
 }
 
 /// The most way-points a trajectory may have.
@@ -406,7 +464,7 @@ fn check_color(issues: &mut Issues, path: &str, color: &str) {
     if !ok {
         issues.push(
             path,
-            format!("{color:?} is not a colour of the form #rrggbb"),
+            format!("{} is not a colour of the form #rrggbb", crate::human::quoted(color)),
         );
     }
 }

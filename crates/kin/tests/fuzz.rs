@@ -1,5 +1,5 @@
-//! Fuzzing the two parsers that read untrusted text — the design file and the share link —
-//! with mutated valid inputs and random bytes: no panic, no hang, bounded allocation.
+//! Fuzzing the parsers that read untrusted text — the design file, the share link and robot
+//! programs — with mutated valid inputs and random bytes: no panic, no hang, bounded allocation.
 //! The default run does 20,000 cases per parser; `LINKLAB_FUZZ_CASES=1000000 cargo test
 //! --release -p linklab-kin --test fuzz` is the long run (figures in the issue note).
 
@@ -7,14 +7,40 @@ mod common;
 
 use linklab_kin::codec::{parse_robot, robot_to_json};
 use linklab_kin::rng::SplitMix64;
-use linklab_kin::robot::Robot;
+use linklab_kin::robot::{Robot, SceneObject, Shape};
 use linklab_kin::trajectory::plan::plan;
 use linklab_kin::{presets, share, Model};
 
-/// Every preset, and the Puma 560 with a trajectory (joint values, poses, a matrix).
+/// A pick-and-place program on the Puma 560 using every statement.
+const PROGRAM: &str = "# pick\nSpeed 50%\nMoveJ 0 45deg -180deg 0 45deg 0\nMoveL 0.45 -0.15 0.1\nMoveL 450mm -150mm 50mm 0 180deg 0\nGrip\nWait 500ms\nMoveJ P2\nMoveL P1\nRelease\nHome\n";
+
+/// Every preset; the Puma 560 with a trajectory (joint values, poses, a matrix); and with it
+/// objects, a payload and a program.
 fn seed_designs() -> Vec<Robot> {
     let mut robots: Vec<Robot> = presets::PRESETS.iter().map(|p| p.robot()).collect();
     robots.push(common::puma_with_trajectory());
+    let mut scene = common::puma_with_trajectory();
+    scene.objects = vec![
+        SceneObject {
+            name: "box".into(),
+            shape: Shape::Box { size: [0.05, 0.06, 0.07] },
+            xyz: [0.45, -0.15, 0.025],
+            rpy: [0.0, 0.0, 0.3],
+            color: Some("#aa5500".into()),
+            mass: 1.0,
+        },
+        SceneObject {
+            name: "can".into(),
+            shape: Shape::Cylinder { radius: 0.03, height: 0.1 },
+            xyz: [0.4, 0.2, 0.05],
+            rpy: [0.0; 3],
+            color: None,
+            mass: 0.3,
+        },
+    ];
+    scene.payload = Some(linklab_kin::robot::Payload::point(0.5, [0.0, 0.0, 0.05]));
+    scene.program = Some(PROGRAM.into());
+    robots.push(scene);
     robots
 }
 
@@ -132,4 +158,32 @@ fn share_decoder_never_panics() {
         }
         let _ = share::decode(&String::from_utf8_lossy(&bytes));
     }
+}
+
+#[test]
+fn program_parser_never_panics() {
+    let model = Model::new(common::puma_with_trajectory()).unwrap();
+    let q = model.robot().q_home();
+    let mut rng = SplitMix64::new(3);
+    let mut compiled = 0usize;
+    for k in 0..cases() / 4 {
+        let mut bytes = PROGRAM.as_bytes().to_vec();
+        if k % 7 == 0 {
+            bytes = (0..rng.next_u64() % 200)
+                .map(|_| rng.next_u64() as u8)
+                .collect();
+        }
+        for _ in 0..1 + rng.next_u64() % 4 {
+            mutate(&mut rng, &mut bytes);
+        }
+        let text = String::from_utf8_lossy(&bytes);
+        if let Ok(program) = linklab_kin::program::parse(&text, &model) {
+            // Timing runs IK for the line targets: a few of them now and then.
+            if compiled.is_multiple_of(64) {
+                let _ = linklab_kin::program::compile(&model, &program, &q);
+            }
+            compiled += 1;
+        }
+    }
+    assert!(compiled > 0, "the mutator never produced a valid program");
 }

@@ -31,8 +31,8 @@ const GHOST_KEEP: f32 = 0.4;
 /// Way-point marker half-size as a fraction of the scene scale.
 const WAYPOINT_HALF: f32 = 0.012;
 
-/// One frame's instances (all cylinders, then all cubes) and line vertices; the Vecs are
-/// reused from frame to frame.
+/// One frame's instances (all cylinders, then all cubes, then all spheres) and line vertices;
+/// the Vecs are reused from frame to frame.
 #[derive(Debug, Default)]
 pub(crate) struct Geometry {
     pub instances: Vec<InstanceRaw>,
@@ -40,9 +40,9 @@ pub(crate) struct Geometry {
 }
 
 impl Geometry {
-    /// Turns the scene into instances (cylinders first) and line vertices, reusing the scratch
-    /// Vecs; returns the number of cylinder instances.
-    pub(crate) fn fill(&mut self, scene: &Scene) -> u32 {
+    /// Turns the scene into instances (cylinders, cubes, spheres) and line vertices, reusing the
+    /// scratch Vecs; returns the number of cylinder and of cube instances.
+    pub(crate) fn fill(&mut self, scene: &Scene) -> (u32, u32) {
         self.instances.clear();
         self.lines.clear();
         let scale = scene_scale(scene);
@@ -93,6 +93,11 @@ impl Geometry {
             self.instances
                 .push(instance((*p).into(), cols, WAYPOINT_COLOR));
         }
+        let n_cube = self.instances.len() as u32 - n_cyl;
+        for s in &scene.spheres {
+            let cols = [Vector3::x(), Vector3::y(), Vector3::z()].map(|a| a * s.radius);
+            self.instances.push(instance(s.center.into(), cols, s.color));
+        }
         Grid::of(scene).lines(scene.grid, &mut self.lines);
         let strips = std::iter::once((&scene.path, PATH_COLOR))
             .chain(scene.ellipsoid.iter().map(|l| (l, ELLIPSOID_COLOR)));
@@ -104,7 +109,7 @@ impl Geometry {
                 }
             }
         }
-        n_cyl
+        (n_cyl, n_cube)
     }
 }
 
@@ -208,7 +213,7 @@ mod tests {
             ..Scene::default()
         };
         let mut g = Geometry::default();
-        let n_cyl = g.fill(&scene);
+        let (n_cyl, _) = g.fill(&scene);
         // Three link cylinders and three triad arrows, then the cuboid and the way-point cube.
         assert_eq!(n_cyl, 6);
         assert_eq!(g.instances.len(), 8);

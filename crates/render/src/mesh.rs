@@ -1,4 +1,4 @@
-//! The two unit meshes every solid is an instance of.
+//! The three unit meshes every solid is an instance of.
 
 use crate::gpu::MeshVertex;
 
@@ -83,6 +83,47 @@ pub(crate) fn unit_cube() -> (Vec<MeshVertex>, Vec<u16>) {
     (v, idx)
 }
 
+/// Rings from pole to pole and sides of the unit sphere.
+pub const SPHERE_STACKS: u16 = 12;
+pub const SPHERE_SLICES: u16 = 24;
+
+/// Unit sphere: radius 1 about the origin, latitude rings (poles included, each pole a ring of
+/// coincident vertices); counter-clockwise triangles seen from outside.
+pub(crate) fn unit_sphere() -> (Vec<MeshVertex>, Vec<u16>) {
+    let (stacks, slices) = (SPHERE_STACKS, SPHERE_SLICES);
+    let mut v = Vec::with_capacity(((stacks + 1) * (slices + 1)) as usize);
+    let mut idx = Vec::with_capacity(6 * (stacks * slices) as usize);
+    for i in 0..=stacks {
+        let polar = std::f32::consts::PI * i as f32 / stacks as f32;
+        for j in 0..=slices {
+            let azimuth = std::f32::consts::TAU * j as f32 / slices as f32;
+            let p = [
+                polar.sin() * azimuth.cos(),
+                polar.sin() * azimuth.sin(),
+                polar.cos(),
+            ];
+            v.push(MeshVertex {
+                position: p,
+                normal: p,
+            });
+        }
+    }
+    let at = |i: u16, j: u16| i * (slices + 1) + j;
+    for i in 0..stacks {
+        for j in 0..slices {
+            let (a, b, c, d) = (at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1));
+            // Skip the triangles that collapse at the poles.
+            if i > 0 {
+                idx.extend_from_slice(&[a, b, d]);
+            }
+            if i + 1 < stacks {
+                idx.extend_from_slice(&[b, c, d]);
+            }
+        }
+    }
+    (v, idx)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -113,6 +154,14 @@ mod tests {
                 [0.0, 0.0, p[2]]
             }
         });
+    }
+
+    #[test]
+    fn sphere_is_outward_and_round() {
+        let (v, idx) = unit_sphere();
+        assert_eq!(idx.len(), 6 * ((SPHERE_STACKS - 1) * SPHERE_SLICES) as usize);
+        assert!(v.iter().all(|p| (nalgebra::Vector3::from(p.position).norm() - 1.0).abs() < 1e-6));
+        check_outward(&v, &idx, |_| [0.0; 3]);
     }
 
     #[test]

@@ -1,14 +1,25 @@
 //! The wgpu renderer: a [`Scene`] seen through a [`Camera`], drawn into any texture view.
 
-use linklab_kin::scene::Scene;
+use linklab_kin::scene::{srgb_to_linear, Scene, LINE_VERTEX_FLOATS};
 use wgpu::util::DeviceExt;
 
 use crate::camera::Camera;
-use crate::color::srgb_to_linear;
 use crate::geometry::Geometry;
 use crate::gpu::{Globals, InstanceRaw, LineVertex, MeshVertex};
 use crate::mesh;
 use crate::shader::{self, Program};
+
+// The cloud's vertices arrive as plain numbers ([`Renderer::append_cloud`]).
+const _: () = assert!(std::mem::size_of::<LineVertex>() == 4 * LINE_VERTEX_FLOATS);
+
+/// Every k-th dash (two vertices) of the cloud `vertices` (line vertices as
+/// [`Renderer::append_cloud`] takes them), k as small as leaves at most `max` vertices.
+pub fn thin_cloud(vertices: &[f32], max: usize) -> Vec<f32> {
+    let dash = 2 * LINE_VERTEX_FLOATS;
+    let dashes = vertices.len() / dash;
+    let k = dashes.div_ceil((max / 2).max(1)).max(1);
+    vertices.chunks_exact(dash).step_by(k).flatten().copied().collect()
+}
 
 /// Depth buffer format (available on WebGPU and WebGL2).
 pub const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth24Plus;
@@ -94,13 +105,17 @@ impl GrowBuffer {
         })
     }
 
-    fn upload(&mut self, device: &wgpu::Device, queue: &wgpu::Queue, bytes: &[u8]) {
-        let needed = bytes.len() as u64;
+    /// Makes room for `needed` bytes (a new, empty buffer when it grows).
+    fn reserve(&mut self, device: &wgpu::Device, needed: u64) {
         if needed > self.capacity {
             self.capacity = needed.next_power_of_two().max(256);
             self.buffer = Self::create(device, self.label, self.capacity);
         }
-        if needed > 0 {
+    }
+
+    fn upload(&mut self, device: &wgpu::Device, queue: &wgpu::Queue, bytes: &[u8]) {
+        self.reserve(device, bytes.len() as u64);
+        if !bytes.is_empty() {
             queue.write_buffer(&self.buffer, 0, bytes);
         }
     }
@@ -124,9 +139,11 @@ pub struct Renderer {
     bind_group: wgpu::BindGroup,
     cylinder: Mesh,
     cube: Mesh,
+    sphere: Mesh,
     instance_buffer: GrowBuffer,
     line_buffer: GrowBuffer,
-    /// The point cloud's dashes ([`Renderer::set_cloud`]): uploaded when it changes, not per frame.
+    /// The point cloud's dashes ([`Renderer::append_cloud`]): uploaded when it changes, not per
+    /// frame; `cloud_vertices` of them so far.
     cloud_buffer: GrowBuffer,
     cloud_vertices: u32,
     // Per-frame scratch, kept to avoid allocating every frame.
@@ -242,6 +259,7 @@ impl Renderer {
             bind_group,
             cylinder: Mesh::new(device, "linklab unit cylinder", mesh::unit_cylinder()),
             cube: Mesh::new(device, "linklab unit cube", mesh::unit_cube()),
+            sphere: Mesh::new(device, "linklab unit sphere", mesh::unit_sphere()),
             instance_buffer: GrowBuffer::new(device, "linklab instances", 128 * instance_stride),
             line_buffer: GrowBuffer::new(device, "linklab lines", 512 * line_stride),
             cloud_buffer: GrowBuffer::new(device, "linklab cloud", 256),
@@ -308,10 +326,12 @@ impl Renderer {
         };
         queue.write_buffer(&self.globals, 0, bytemuck::bytes_of(&globals));
 
-        let n_cyl = self.geometry.fill(scene);
-        let n_cube = self.geometry.instances.len() as u32 - n_cyl;
+        let (n_cyl, n_cube) = self.geometry.fill(scene);
+        let n_sphere = self.geometry.instances.len() as u32 - n_cyl - n_cube;
         let n_lines = self.geometry.lines.len() as u32;
-        let cube_offset = n_cyl as u64 * std::mem::size_of::<InstanceRaw>() as u64;
+        let instance_size = std::mem::size_of::<InstanceRaw>() as u64;
+        let cube_offset = n_cyl as u64 * instance_size;
+        let sphere_offset = (n_cyl + n_cube) as u64 * instance_size;
         self.instance_buffer.upload(
             device,
             queue,
@@ -368,13 +388,14 @@ impl Renderer {
             multiview_mask: None,
         });
         pass.set_bind_group(0, &self.bind_group, &[]);
-        if n_cyl + n_cube > 0 {
+        if n_cyl + n_cube + n_sphere > 0 {
             pass.set_pipeline(&self.mesh_pipeline);
             // Instance ranges start at 0 and the buffer is bound at an offset: WebGL2 has no
             // base instance.
             for (mesh, count, offset) in [
                 (&self.cylinder, n_cyl, 0),
                 (&self.cube, n_cube, cube_offset),
+                (&self.sphere, n_sphere, sphere_offset),
             ] {
                 if count == 0 {
                     continue;
@@ -391,36 +412,39 @@ impl Renderer {
             pass.draw(0..n_lines, 0..1);
         }
         if self.cloud_vertices > 0 {
+            // Only the part written so far: wgpu zero-fills the rest of a bound range before
+            // its first use, which WebGL2 does by uploading zeros (150 ms for a big cloud).
+            let written = self.cloud_vertices as u64 * (4 * LINE_VERTEX_FLOATS) as u64;
             pass.set_pipeline(&self.line_pipeline);
-            pass.set_vertex_buffer(0, self.cloud_buffer.buffer.slice(..));
+            pass.set_vertex_buffer(0, self.cloud_buffer.buffer.slice(..written));
             pass.draw(0..self.cloud_vertices, 0..1);
         }
     }
 
-    /// Sets the point cloud drawn with every frame (the workspace): each point `(position (world,
-    /// m), colour (linear RGBA, see [`crate::linear`]))` a dash `half_m` either side of it along
-    /// (1, 1, 1)/√3 — lines are one pixel on every backend, where WebGPU points have no size.
-    /// Empty clears it.
-    pub fn set_cloud(
-        &mut self,
-        device: &wgpu::Device,
-        queue: &wgpu::Queue,
-        points: &[([f32; 3], [f32; 4])],
-        half_m: f32,
-    ) {
-        let d = half_m / 3f32.sqrt();
-        let mut vertices = Vec::with_capacity(2 * points.len());
-        for &(p, color) in points {
-            for o in [-d, d] {
-                vertices.push(LineVertex {
-                    position: [p[0] + o, p[1] + o, p[2] + o],
-                    color,
-                });
-            }
-        }
+    /// Empties the point cloud drawn with every frame (the workspace) and makes room for
+    /// `n_vertices` of it, which [`Renderer::append_cloud`] then fills a slice at a time.
+    pub fn clear_cloud(&mut self, device: &wgpu::Device, n_vertices: usize) {
         self.cloud_buffer
-            .upload(device, queue, bytemuck::cast_slice(&vertices));
-        self.cloud_vertices = vertices.len() as u32;
+            .reserve(device, (n_vertices * 4 * LINE_VERTEX_FLOATS) as u64);
+        self.cloud_vertices = 0;
+    }
+
+    /// Appends line-list vertices to the cloud, [`linklab_kin::scene::LINE_VERTEX_FLOATS`]
+    /// numbers each (position (world, m), linear RGBA), a pair a dash; a trailing partial vertex
+    /// and anything past the room made by [`Renderer::clear_cloud`] are ignored.
+    pub fn append_cloud(&mut self, queue: &wgpu::Queue, vertices: &[f32]) {
+        let stride = (4 * LINE_VERTEX_FLOATS) as u64;
+        let offset = self.cloud_vertices as u64 * stride;
+        let room = (self.cloud_buffer.capacity.saturating_sub(offset) / stride) as usize;
+        let n = (vertices.len() / LINE_VERTEX_FLOATS).min(room);
+        if n > 0 {
+            queue.write_buffer(
+                &self.cloud_buffer.buffer,
+                offset,
+                bytemuck::cast_slice(&vertices[..n * LINE_VERTEX_FLOATS]),
+            );
+            self.cloud_vertices += n as u32;
+        }
     }
 
     fn ensure_attachments(&mut self, device: &wgpu::Device, size: (u32, u32)) {
@@ -448,5 +472,22 @@ impl Renderer {
         let color = (self.sample_count > 1).then(|| texture("linklab msaa colour", self.format));
         let depth = texture("linklab depth", DEPTH_FORMAT);
         self.attachments = Some(Attachments { size, color, depth });
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_thinned_cloud_keeps_whole_dashes_evenly_up_to_the_limit() {
+        let dash = 2 * LINE_VERTEX_FLOATS;
+        let cloud: Vec<f32> = (0..10 * dash).map(|k| (k / dash) as f32).collect();
+        let thin = thin_cloud(&cloud, 8);
+        assert_eq!(thin.len(), 4 * dash, "every 3rd of 10 dashes: 4 of them, 8 vertices");
+        let firsts: Vec<f32> = thin.chunks_exact(dash).map(|d| d[0]).collect();
+        assert_eq!(firsts, [0.0, 3.0, 6.0, 9.0]);
+        assert!(thin.chunks_exact(dash).all(|d| d.iter().all(|&v| v == d[0])), "whole dashes");
+        assert_eq!(thin_cloud(&cloud, 1000), cloud, "under the limit: all of it");
     }
 }

@@ -19,6 +19,8 @@ pub struct CanvasView {
     config: wgpu::SurfaceConfiguration,
     renderer: Renderer,
     backend: &'static str,
+    /// The adapter is a software renderer (SwiftShader, llvmpipe).
+    software: bool,
     /// The last error wgpu reported outside any error scope (validation, out of memory).
     error: Arc<Mutex<Option<String>>>,
 }
@@ -93,6 +95,9 @@ async fn webgpu(canvas: &HtmlCanvasElement) -> Result<Gpu, String> {
 async fn webgpu(_canvas: &HtmlCanvasElement) -> Result<Gpu, String> {
     Err("not in this build (the WebGL2 one)".into())
 }
+
+/// See [`CanvasView::cloud_limit`].
+pub const SOFTWARE_GL_CLOUD_VERTICES: usize = 20_000;
 
 /// A WebGL2 context on `canvas` through wgpu's GL backend.
 #[cfg(feature = "webgl")]
@@ -182,6 +187,7 @@ impl CanvasView {
         };
         surface.configure(&device, &config);
         let renderer = Renderer::new(&device, format, preferred_sample_count(&adapter, format));
+        let software = adapter.get_info().device_type == wgpu::DeviceType::Cpu;
         Ok(CanvasView {
             canvas,
             instance,
@@ -191,6 +197,7 @@ impl CanvasView {
             config,
             renderer,
             backend,
+            software,
             error,
         })
     }
@@ -228,10 +235,22 @@ impl CanvasView {
         }
     }
 
-    /// Sets the point cloud drawn with every frame ([`Renderer::set_cloud`]).
-    pub fn set_cloud(&mut self, points: &[([f32; 3], [f32; 4])], half_m: f32) {
-        self.renderer
-            .set_cloud(&self.device, &self.queue, points, half_m);
+    /// The most point-cloud vertices this view draws, where it must draw fewer than it is given:
+    /// WebGL2 on a software renderer spends main-thread time on every vertex of every frame
+    /// (SwiftShader: 100,000 points held the page 60–90 ms a frame; 10,000 draw within a frame),
+    /// so there a cloud is drawn thinned to 20,000 vertices (every k-th of its dashes).
+    pub fn cloud_limit(&self) -> Option<usize> {
+        (self.backend == "webgl2" && self.software).then_some(SOFTWARE_GL_CLOUD_VERTICES)
+    }
+
+    /// Empties the point cloud, with room for `n_vertices` ([`Renderer::clear_cloud`]).
+    pub fn clear_cloud(&mut self, n_vertices: usize) {
+        self.renderer.clear_cloud(&self.device, n_vertices);
+    }
+
+    /// Appends to the point cloud ([`Renderer::append_cloud`]).
+    pub fn append_cloud(&mut self, vertices: &[f32]) {
+        self.renderer.append_cloud(&self.queue, vertices);
     }
 
     /// Draws one frame. Outdated or lost surfaces are reconfigured (or recreated) and the

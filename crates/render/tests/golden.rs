@@ -267,6 +267,7 @@ fn snake_scene() -> Scene {
         target: Some(target),
         ghost: None,
         ellipsoid: None,
+        object_poses: None,
     };
     scene_for(snake12(), Some(q), &opts)
 }

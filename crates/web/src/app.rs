@@ -5,8 +5,11 @@ use linklab_kin::presets::{self, PRESETS};
 use linklab_kin::Convention;
 
 use crate::browser::{self, LocalStorage};
+use crate::components::jog::Jog;
 use crate::components::library::{install_drop_target, Library};
 use crate::components::motion::Motion;
+use crate::components::objects::Objects;
+use crate::components::program::Program;
 use crate::components::properties::LinkProperties;
 use crate::components::simulation::Simulation;
 use crate::components::trajectory::Trajectory;
@@ -59,6 +62,8 @@ pub fn App() -> impl IntoView {
         first_frame_shown: RwSignal::new(false),
         plan: RwSignal::new(None),
         cloud: RwSignal::new(None),
+        object_poses: RwSignal::new(None),
+        gripped: RwSignal::new(None),
     };
     // The panels wait for the view's first frame, but never longer than this.
     set_timeout(
@@ -222,12 +227,17 @@ fn Panels() -> impl IntoView {
         </section>
         <section class="panel side-panel">
             <JointSliders />
+            <Jog />
             <Matrices />
             <Motion />
             <Library />
         </section>
         <section class="panel trajectory-panel" aria-labelledby="trajectory-heading">
             <Trajectory />
+        </section>
+        <section class="panel program-panel" aria-labelledby="program-heading">
+            <Program />
+            <Objects />
         </section>
         <section class="panel simulation-panel" aria-labelledby="simulation-heading">
             <Simulation />

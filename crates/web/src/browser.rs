@@ -55,6 +55,16 @@ pub async fn next_task() {
     let _ = wasm_bindgen_futures::JsFuture::from(promise).await;
 }
 
+/// Resolves at the next animation frame (after the page has drawn the one before).
+pub async fn next_frame() {
+    let promise = js_sys::Promise::new(&mut |resolve, _| {
+        if let Some(w) = web_sys::window() {
+            let _ = w.request_animation_frame(&resolve);
+        }
+    });
+    let _ = wasm_bindgen_futures::JsFuture::from(promise).await;
+}
+
 /// Milliseconds since the Unix epoch.
 pub fn now_ms() -> f64 {
     js_sys::Date::now()
@@ -224,4 +234,20 @@ pub fn target_with(ev: &web_sys::Event, attr: &str) -> Option<(web_sys::Element,
 /// A property of a DOM object (`value`, `checked`); undefined when it has none.
 pub fn property(obj: &JsValue, key: &str) -> JsValue {
     js_sys::Reflect::get(obj, &JsValue::from_str(key)).unwrap_or_default()
+}
+
+/// The elements under `root` that match the CSS `selector`, in document order.
+pub fn select_all(root: &web_sys::Element, selector: &str) -> Vec<web_sys::Element> {
+    // Through the property, which needs no web-sys NodeList binding.
+    js_sys::Reflect::get(root, &JsValue::from_str("querySelectorAll"))
+        .ok()
+        .and_then(|f| f.dyn_into::<js_sys::Function>().ok())
+        .and_then(|f| f.call1(root, &JsValue::from_str(selector)).ok())
+        .map(|list| {
+            js_sys::Array::from(&list)
+                .iter()
+                .filter_map(|e| e.dyn_into().ok())
+                .collect()
+        })
+        .unwrap_or_default()
 }

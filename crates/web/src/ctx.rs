@@ -23,6 +23,15 @@ pub struct Overlay {
     pub ghost_q: Option<Vec<f64>>,
 }
 
+/// An object held at the tool ("Grip").
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Held {
+    /// Its index in the design's objects.
+    pub object: usize,
+    /// Where it sits in the tool frame.
+    pub t_tool_object: Pose,
+}
+
 /// A planned trajectory and the design revision it was computed for.
 #[derive(Clone)]
 pub struct Computed {
@@ -49,8 +58,24 @@ pub struct Ctx {
     pub first_frame_shown: RwSignal<bool>,
     /// The trajectory panel's last plan (the simulation tracks it while it is current).
     pub plan: RwSignal<Option<Computed>>,
+    /// Where a program run has put the design's objects (world, one per object; `None`: where
+    /// the design puts them).
+    pub object_poses: RwSignal<Option<Vec<Pose>>>,
+    /// The object the "Grip" button attached to the tool.
+    pub gripped: RwSignal<Option<Held>>,
     /// The sampled workspace the viewport draws (`None`: none).
-    pub cloud: RwSignal<Option<Arc<crate::workspace_view::Cloud>>>,
+    pub cloud: RwSignal<Option<Arc<Cloud>>>,
+}
+
+/// The workspace cloud the viewport draws (components::workspace).
+#[derive(Debug, Default, PartialEq)]
+pub struct Cloud {
+    /// Line-list vertices for the renderer (`Renderer::set_cloud`).
+    pub vertices: Vec<f32>,
+    /// Samples taken (drawn or not).
+    pub samples: usize,
+    /// The colour ramp's legend (HTML).
+    pub legend: String,
 }
 
 impl Ctx {

@@ -14,7 +14,6 @@ pub mod startup;
 pub mod state;
 pub mod storage;
 pub mod units;
-pub mod workspace_view;
 
 #[cfg(target_family = "wasm")]
 pub mod app;

@@ -61,12 +61,14 @@ impl Units {
             return if q == Quantity::Angle {
                 Ok(rad)
             } else {
-                Err(format!("{t:?} is an angle, not a {}", self.symbol(q)))
+                Err(format!("{} is an angle, not a {}", linklab_kin::human::quoted(t), self.symbol(q)))
             };
         }
-        let v: f64 = t.parse().map_err(|_| format!("{t:?} is not a number"))?;
+        let v: f64 = t
+            .parse()
+            .map_err(|_| format!("{} is not a number", linklab_kin::human::quoted(t)))?;
         if !v.is_finite() {
-            return Err(format!("{t:?} is not a finite number"));
+            return Err(format!("{} is not a finite number", linklab_kin::human::quoted(t)));
         }
         Ok(v / self.factor(q))
     }

@@ -27,7 +27,8 @@ fn get(obj: &JsValue, key: &str) -> JsValue {
 }
 
 fn text(v: &JsValue) -> String {
-    v.as_string().unwrap_or_else(|| format!("{v:?}"))
+    v.as_string()
+        .unwrap_or_else(|| String::from(js_sys::Object::from(v.clone()).to_string()))
 }
 
 /// The worker's file URLs, as the page's loader named them.

@@ -1,15 +1,19 @@
 //! LinkLab's compute worker. The page's app posts a job to `www/worker.js`, which runs it here,
 //! off the main thread, so that a long computation never blocks the page: the trajectory plan of
-//! `linklab plan`, the simulation of `linklab simulate` (the same inputs, the same code) and the
-//! workspace sampling, each reporting its progress as it goes; and the share-link encoder (deflate), which only
-//! "Copy link" needs, so that the page's own wasm does without it.
+//! `linklab plan`, the robot program of `linklab program`, the simulation of `linklab simulate`
+//! (the same inputs, the same code) and the workspace sampling (and the cloud the viewport draws
+//! of it), each reporting its progress as it goes; and the share-link encoder (deflate), which
+//! only "Copy link" needs, so that the page's own wasm does without it.
+
+#[cfg(any(target_family = "wasm", test))]
+mod cloud;
 
 #[cfg(target_family = "wasm")]
 mod exports {
     use js_sys::{Array, Float64Array, Function, Object, Reflect};
     use linklab_kin::sim::{pack, samples_csv, SimJob, SimRequest};
     use linklab_kin::trajectory::plan::PlanJob;
-    use linklab_kin::{codec, Model, ValidationError};
+    use linklab_kin::{codec, program, Model, ValidationError};
     use wasm_bindgen::prelude::*;
 
     /// Samples (simulated, or Cartesian samples planned) between clock reads.
@@ -77,24 +81,13 @@ mod exports {
         while !job.step(CHUNK) {
             reporter.report(job.progress());
         }
-        let (packed, problems) = job.finish().pack();
-        let list = Array::new();
-        for segment in problems {
-            list.push(&segment.into_iter().map(JsValue::from).collect::<Array>());
-        }
-        let out = Object::new();
-        set(
-            &out,
-            "packed",
-            &Float64Array::from(packed.as_slice()).into(),
-        );
-        set(&out, "problems", &list);
-        out.into()
+        planned(&job.finish()).into()
     }
 
-    /// Samples the design's workspace (`linklab_kin::workspace`): `options_json` is
-    /// `{"samples", "seed"}`. Returns `{packed: Float32Array}` (x, y, z, manipulability per
-    /// sample), or `{issues}`.
+    /// Samples the design's workspace (`linklab_kin::workspace`; `options_json` is
+    /// `{"samples", "seed"}`) and builds its cloud for the viewport ([`crate::cloud`]). Returns
+    /// `{whole, section: Float32Array (the renderer's line vertices), legend (HTML), samples}`,
+    /// or `{issues}`.
     #[wasm_bindgen]
     pub fn workspace(design_json: &str, options_json: &str, progress: &Function) -> JsValue {
         let model = match codec::parse_robot(design_json).and_then(Model::new) {
@@ -114,13 +107,108 @@ mod exports {
         while !job.step(10 * CHUNK) {
             reporter.report(job.progress());
         }
+        let cloud = crate::cloud::cloud(
+            &job.finish(),
+            model.t_world_base().translation.y as f32,
+            linklab_kin::scene::arm_reach(&model) as f32,
+        );
+        let out = Object::new();
+        for (key, vertices) in [("whole", &cloud.whole), ("section", &cloud.section)] {
+            set(
+                &out,
+                key,
+                &js_sys::Float32Array::from(vertices.as_slice()).into(),
+            );
+        }
+        set(
+            &out,
+            "legend",
+            &crate::cloud::legend_html(cloud.w_max).into(),
+        );
+        set(&out, "samples", &(cloud.samples as f64).into());
+        out.into()
+    }
+
+    /// Runs the design's robot program (`linklab program`) from the joint values `q_json` (a JSON
+    /// array), planning in slices and calling `progress(fraction)` now and then. Returns
+    /// `{packed, problems}` as [`plan`] does, with `lines: Float64Array` (each way-point's
+    /// program line, 0 for the start), `messages: [string]` (what went wrong, by line) and
+    /// `carries: Float64Array` (`program::pack_carries`); or `{error: {line, column, message}}`
+    /// for a program that cannot run, or `{issues}`.
+    #[wasm_bindgen]
+    pub fn program(design_json: &str, q_json: &str, progress: &Function) -> JsValue {
+        let model = match codec::parse_robot(design_json).and_then(Model::new) {
+            Ok(m) => m,
+            Err(e) => return issues(e),
+        };
+        let text = model.robot().program.clone().unwrap_or_default();
+        let q: Vec<f64> = serde_json::from_str(q_json)
+            .ok()
+            .filter(|q: &Vec<f64>| q.len() == model.dof())
+            .unwrap_or_else(|| model.robot().q_home());
+        let failed = |e: linklab_kin::program::ProgramError| {
+            let o = Object::new();
+            set(&o, "line", &(e.line as f64).into());
+            set(&o, "column", &(e.column as f64).into());
+            set(&o, "message", &e.message.into());
+            let out = Object::new();
+            set(&out, "error", &o);
+            out.into()
+        };
+        let compiled = match program::prepare(&model, &text, &q) {
+            Ok(c) => c,
+            Err(e) => return failed(e),
+        };
+        let mut job = PlanJob::new(&model, compiled.spec.clone(), &q);
+        let mut reporter = Reporter {
+            progress,
+            last_ms: js_sys::Date::now(),
+        };
+        while !job.step(CHUNK) {
+            reporter.report(job.progress());
+        }
+        let run = match program::finish(&model, compiled, job.finish()) {
+            Ok(r) => r,
+            Err(e) => return failed(e),
+        };
+        let out = planned(&run.plan);
+        let lines: Vec<f64> = run
+            .compiled
+            .lines
+            .iter()
+            .map(|l| l.map_or(0.0, |l| l as f64))
+            .collect();
+        set(&out, "lines", &Float64Array::from(lines.as_slice()).into());
+        let messages: Array = run
+            .compiled
+            .problems(&run.plan)
+            .into_iter()
+            .map(JsValue::from)
+            .collect();
+        set(&out, "messages", &messages);
+        set(
+            &out,
+            "carries",
+            &Float64Array::from(program::pack_carries(&run.carries).as_slice()).into(),
+        );
+        out.into()
+    }
+
+    /// A plan as `{packed: Float64Array (PlannedTrajectory::pack), problems: [[string]]}`.
+    fn planned(p: &linklab_kin::trajectory::plan::PlannedTrajectory) -> Object {
+        let (packed, problems) = p.pack();
+        let list = Array::new();
+        for segment in problems {
+            list.push(&segment.into_iter().map(JsValue::from).collect::<Array>());
+        }
         let out = Object::new();
         set(
             &out,
             "packed",
-            &js_sys::Float32Array::from(job.finish().as_slice()).into(),
+            &Float64Array::from(packed.as_slice()).into(),
         );
-        out.into()
+        set(&out, "problems", &list);
+        out
     }
 
     /// The share-link fragment (`linklab share encode`) of a design file (JSON) at the joint

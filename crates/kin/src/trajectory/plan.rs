@@ -419,7 +419,7 @@ impl Line {
 }
 
 /// The tool pose a goal asks for (FK for joint values).
-fn goal_pose(model: &Model, goal: &Goal) -> Pose {
+pub(crate) fn goal_pose(model: &Model, goal: &Goal) -> Pose {
     match goal {
         Goal::Joints { q } => fk::end_effector(model, q),
         Goal::Pose { xyz, rpy } => pose_from_xyz_rpy(*xyz, *rpy),

@@ -96,7 +96,7 @@ impl Cells<'_> {
             Ok(v) if v.is_finite() => Some(v),
             _ => {
                 let path = format!("row {row}, column {}", self.names[c]);
-                self.bad(path, format!("{text:?} is not a finite number"));
+                self.bad(path, format!("{} is not a finite number", crate::human::quoted(text)));
                 None
             }
         }
@@ -159,7 +159,8 @@ pub fn from_csv(
             r.bad(
                 format!("row 1, column {}", k + 1),
                 format!(
-                    "unknown column {c:?} (columns: t_s, {}, q1…, T11…T34_m, interp)",
+                    "unknown column {} (columns: t_s, {}, q1…, T11…T34_m, interp)",
+                        crate::human::quoted(c),
                     POSE.join(", ")
                 ),
             );
@@ -217,7 +218,8 @@ pub fn from_csv(
                 r.bad(
                     format!("row {row}, column interp"),
                     format!(
-                        "{s:?} is not one of {}",
+                        "{} is not one of {}",
+                        crate::human::quoted(s),
                         Interp::ALL.map(Interp::key).join(", ")
                     ),
                 );

@@ -1,25 +1,67 @@
-//! The link table: one row per link, every DH cell editable, and the row actions.
+//! The link table: one row per link, every DH cell editable, and the row actions. The rows are
+//! one HTML template rebuilt when the design or the units change, with delegated events; the
+//! selection and the error marks are set on the rows in place, so that focusing a cell (which
+//! selects its link) never rebuilds the table under the caret.
 
 use leptos::prelude::*;
 use linklab_kin::robot::{JointType, Link, LinkField};
 
+use crate::browser;
 use crate::ctx::Ctx;
+use crate::plot::escape;
 use crate::state::Field;
+use crate::units::Units;
+
+/// The rows: inputs tagged with `data-link` (the link's index), `data-field` (`name`, `joint`
+/// or the index in [`Field::ALL`]) and `data-path` (the design-file path errors name).
+fn rows_html(links: &[Link], units: Units) -> String {
+    let mut out = String::new();
+    for (i, l) in links.iter().enumerate() {
+        let n = i + 1;
+        let revolute = l.joint == JointType::Revolute;
+        let chosen = |yes: bool| if yes { " selected" } else { "" };
+        out.push_str(&format!(
+            r#"<tr data-link="{i}"><th scope="row">{n}</th><td><input type="text" aria-label="Link {n} name" data-link="{i}" data-field="name" data-path="{path}" value="{name}"></td><td><select aria-label="Link {n} joint type" data-link="{i}" data-field="joint"><option value="revolute"{r}>revolute</option><option value="prismatic"{p}>prismatic</option></select></td>"#,
+            path = LinkField::Name.path(i, &[]),
+            name = escape(&l.name),
+            r = chosen(revolute),
+            p = chosen(!revolute),
+        ));
+        for (k, f) in Field::ALL.into_iter().enumerate() {
+            let q = f.quantity(l.joint);
+            out.push_str(&format!(
+                r#"<td><input class="num" type="text" inputmode="decimal" aria-label="{name} {label} ({unit})" data-link="{i}" data-field="{k}" data-path="{path}" value="{value}"{disabled}></td>"#,
+                name = escape(&l.name),
+                label = f.label(),
+                unit = units.symbol(q),
+                path = f.path(i),
+                value = units.show(q, f.get(l)),
+                disabled = if f.applies(l.joint) { "" } else { " disabled" },
+            ));
+        }
+        out.push_str("</tr>");
+    }
+    out
+}
+
+/// The element of an event's target (or around it) that names a link, and the link's index.
+fn link_of(ev: &web_sys::Event) -> Option<(web_sys::Element, usize)> {
+    use wasm_bindgen::JsCast;
+    let target: web_sys::Element = ev.target()?.dyn_into().ok()?;
+    let el = target.closest("[data-link]").ok()??;
+    let i = el.get_attribute("data-link")?.parse().ok()?;
+    Some((el, i))
+}
 
 #[component]
 pub fn LinkTable() -> impl IntoView {
     let ctx = expect_context::<Ctx>();
     let sel = move || ctx.store.with(|s| s.selected());
     let paste = RwSignal::new(String::new());
+    let body = NodeRef::<leptos::html::Tbody>::new();
     let rows = move || {
         let units = ctx.units.get();
-        ctx.with_robot(|r| {
-            r.links
-                .iter()
-                .enumerate()
-                .map(|(i, l)| link_row(ctx, i, l, units))
-                .collect_view()
-        })
+        ctx.with_robot(|r| rows_html(&r.links, units))
     };
     // The unit follows the display units (a reactive text, so headings update with them).
     let heading = move |f: Field| {
@@ -37,7 +79,36 @@ pub fn LinkTable() -> impl IntoView {
         };
         view! { <th scope="col">{f.label()}<span class="unit">{unit}</span></th> }
     };
-    view! {
+    let select = move |ev: web_sys::Event| {
+        if let Some((_, i)) = link_of(&ev) {
+            ctx.store.update(|s| s.select(i));
+        }
+    };
+    let on_change = move |ev: web_sys::Event| {
+        let Some((el, i)) = link_of(&ev) else {
+            return;
+        };
+        let field = el.get_attribute("data-field").unwrap_or_default();
+        let text = browser::property(&el, "value").as_string().unwrap_or_default();
+        let units = ctx.units.get_untracked();
+        match field.as_str() {
+            "name" => ctx.act(|s| s.set_name(i, &text)),
+            "joint" => {
+                let j = if text == "prismatic" {
+                    JointType::Prismatic
+                } else {
+                    JointType::Revolute
+                };
+                ctx.act(|s| s.set_joint_type(i, j));
+            }
+            k => {
+                if let Some(f) = k.parse::<usize>().ok().and_then(|k| Field::ALL.get(k)) {
+                    ctx.act(|s| s.set_field(i, *f, &text, units));
+                }
+            }
+        }
+    };
+    let view = view! {
         <div class="row-actions" role="toolbar" aria-label="Link actions">
             <button on:click=move |_| ctx.act(|s| s.add_link())>"Add link"</button>
             <button on:click=move |_| ctx.act(|s| s.insert_link(s.selected()))>"Insert before"</button>
@@ -58,7 +129,7 @@ pub fn LinkTable() -> impl IntoView {
                         {Field::ALL.into_iter().map(heading).collect_view()}
                     </tr>
                 </thead>
-                <tbody>{rows}</tbody>
+                <tbody node_ref=body inner_html=rows on:focusin=move |ev: web_sys::FocusEvent| select(ev.into()) on:click=move |ev: web_sys::MouseEvent| select(ev.into()) on:change=on_change></tbody>
             </table>
         </div>
         <p class="hint">"Selected: link " {move || sel() + 1} ". Type a value and press Enter; angles accept pi/2."</p>
@@ -75,60 +146,27 @@ pub fn LinkTable() -> impl IntoView {
                 }
             }>"Create links from table"</button>
         </details>
-    }
-}
-
-fn link_row(ctx: Ctx, i: usize, l: &Link, units: crate::units::Units) -> impl IntoView {
-    let selected = move || ctx.store.with(|s| s.selected() == i);
-    let joint = l.joint;
-    let cells = Field::ALL
-        .into_iter()
-        .map(|f| {
-            let q = f.quantity(joint);
-            let value = units.show(q, f.get(l));
-            let label = format!("{} {} ({})", l.name, f.label(), units.symbol(q));
-            let used = f.applies(joint);
-            let path = f.path(i);
-            let bad = move || ctx.marks(&path);
-            view! {
-                <td>
-                    <input class="num" type="text" inputmode="decimal" aria-label=label prop:value=value
-                        class:invalid=bad.clone() aria-invalid=move || bad().to_string()
-                        disabled=!used
-                        on:focus=move |_| ctx.store.update(|s| s.select(i))
-                        on:change=move |ev| {
-                            let text = event_target_value(&ev);
-                            ctx.act(|s| s.set_field(i, f, &text, units));
-                        } />
-                </td>
-            }
-        })
-        .collect_view();
-    let name = l.name.clone();
-    view! {
-        <tr class:selected=selected aria-selected=move || selected().to_string() on:click=move |_| ctx.store.update(|s| s.select(i))>
-            <th scope="row">{i + 1}</th>
-            <td>
-                <input type="text" aria-label=format!("Link {} name", i + 1) prop:value=name
-                    class:invalid=move || ctx.marks(&LinkField::Name.path(i, &[]))
-                    on:focus=move |_| ctx.store.update(|s| s.select(i))
-                    on:change=move |ev| {
-                        let text = event_target_value(&ev);
-                        ctx.act(|s| s.set_name(i, &text));
-                    } />
-            </td>
-            <td>
-                <select aria-label=format!("Link {} joint type", i + 1)
-                    prop:value=if joint == JointType::Prismatic { "prismatic" } else { "revolute" }
-                    on:change=move |ev| {
-                        let j = if event_target_value(&ev) == "prismatic" { JointType::Prismatic } else { JointType::Revolute };
-                        ctx.act(|s| s.set_joint_type(i, j));
-                    }>
-                    <option value="revolute" selected=joint == JointType::Revolute>"revolute"</option>
-                    <option value="prismatic" selected=joint == JointType::Prismatic>"prismatic"</option>
-                </select>
-            </td>
-            {cells}
-        </tr>
-    }
+    };
+    // The selected row and the cells the current error names, marked in place (after the rows
+    // are rebuilt: this runs after the render effects).
+    Effect::new(move |_| {
+        let selected = sel();
+        ctx.error.track();
+        ctx.revision.track();
+        ctx.units.track();
+        let Some(tbody) = body.get() else {
+            return;
+        };
+        for tr in browser::select_all(&tbody, "tr") {
+            let here = tr.get_attribute("data-link").and_then(|v| v.parse::<usize>().ok()) == Some(selected);
+            let _ = tr.class_list().toggle_with_force("selected", here);
+            let _ = tr.set_attribute("aria-selected", if here { "true" } else { "false" });
+        }
+        for input in browser::select_all(&tbody, "[data-path]") {
+            let bad = input.get_attribute("data-path").is_some_and(|p| ctx.marks(&p));
+            let _ = input.class_list().toggle_with_force("invalid", bad);
+            let _ = input.set_attribute("aria-invalid", if bad { "true" } else { "false" });
+        }
+    });
+    view
 }

@@ -268,7 +268,7 @@ pub fn Simulation() -> impl IntoView {
         <div class="tplots">
             {Series::SIMULATED.into_iter().map(|s| {
                 let source = Signal::derive(move || current().map(|f| f.curves as Arc<dyn Sampled>));
-                time_plot(ctx, s, source, head, hover, Callback::new(scrub_to))
+                time_plot(ctx, "", s, source, head, hover, Callback::new(scrub_to))
             }).collect_view()}
         </div>
         <p class="plot-hover" data-testid="sim-plot-hover">{move || hover.get()}</p>

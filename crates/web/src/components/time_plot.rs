@@ -212,11 +212,12 @@ fn legend_html(d: &PlotData) -> String {
         .collect()
 }
 
-/// A plot of `series` from `current` (redrawn when it or the units change; playback only
-/// moves the cursor at `head`). Type-erased arguments, so that every plot shares one copy of
+/// A plot of `series` from `current`, its title after `prefix` (redrawn when it or the units
+/// change; playback only moves the cursor at `head`). Type-erased arguments, so that every plot shares one copy of
 /// this code.
 pub fn time_plot(
     ctx: Ctx,
+    prefix: &'static str,
     series: Series,
     current: Signal<Option<Arc<dyn Sampled>>>,
     head: RwSignal<Playhead>,
@@ -333,15 +334,15 @@ pub fn time_plot(
         }
     };
     view! {
-        <figure class="tplot" aria-label=series.title()>
+        <figure class="tplot" aria-label=format!("{prefix}{}", series.title())>
             <figcaption>
-                {series.title()} <span class="unit">{move || drawing.with(|d| d.as_ref().map(|d| format!(" ({})", d.unit)).unwrap_or_default())}</span>
+                {prefix}{series.title()} <span class="unit">{move || drawing.with(|d| d.as_ref().map(|d| format!(" ({})", d.unit)).unwrap_or_default())}</span>
                 <button on:click=export_png>"Export PNG"</button>
                 <button on:click=export_svg>"Export SVG"</button>
             </figcaption>
             <div class="tplot-area">
             <svg node_ref=svg_ref xmlns="http://www.w3.org/2000/svg" viewBox=format!("0 0 {W} {H}") width=W height=H role="img"
-                aria-label=format!("{} against time", series.title())
+                aria-label=format!("{prefix}{} against time", series.title())
                 on:pointerdown=move |ev| { if let Some(t) = time_at(&ev) { scrub_to.run(t); } }
                 on:pointermove=move |ev| {
                     if let Some(t) = time_at(&ev) {

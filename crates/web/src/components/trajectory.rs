@@ -16,7 +16,8 @@ use linklab_kin::{codec, fk, human, ValidationError};
 
 use crate::browser;
 use crate::components::player;
-use crate::components::time_plot::{span, time_plot, Sampled, Series, MAX_POINTS};
+use crate::components::plan_view::plan_view;
+use crate::components::time_plot::{span, Series, MAX_POINTS};
 use crate::ctx::{Computed, Ctx};
 use crate::playback::Playhead;
 use crate::state::{xyz_rpy, WaypointCell, POSE_CELLS};
@@ -59,7 +60,6 @@ pub fn Trajectory() -> impl IntoView {
     let computed = ctx.plan;
     let head = RwSignal::new(Playhead::new(0.0));
     let loop_token = StoredValue::new(0u32);
-    let hover = RwSignal::new(String::new());
     let file_input = NodeRef::<leptos::html::Input>::new();
     let matrix_text = RwSignal::new(String::new());
 
@@ -284,14 +284,7 @@ pub fn Trajectory() -> impl IntoView {
             <button on:click=export_samples>"Export samples CSV"</button>
         </div>
         <ul class="segment-problems" data-testid="segment-problems">{problems}</ul>
-        {player::bar(&PLAYBACK, head, Signal::derive(move || current().map_or((0.0, 0.0), |p| span(&*p))), Callback::new(play), Callback::new(scrub_to))}
-        <div class="tplots">
-            {Series::PLANNED.into_iter().enumerate().map(|(i, s)| {
-                let plan = Signal::derive(move || current().filter(|_| plotted.get() > i).map(|p| p as Arc<dyn Sampled>));
-                time_plot(ctx, s, plan, head, hover, Callback::new(scrub_to))
-            }).collect_view()}
-        </div>
-        <p class="plot-hover" data-testid="plot-hover">{move || hover.get()}</p>
+        {plan_view(ctx, &PLAYBACK, "", "plot-hover", head, Signal::derive(current), Signal::derive(move || plotted.get()), Callback::new(play), Callback::new(scrub_to))}
     }
 }
 

@@ -6,7 +6,7 @@ use std::rc::Rc;
 
 use leptos::prelude::*;
 use leptos::task::spawn_local;
-use linklab_kin::scene::{self, Scene, SceneOptions};
+use linklab_kin::scene::{self, Scene, SceneOptions, LINE_VERTEX_FLOATS};
 use linklab_render::camera::{wheel_zoom_factor, Camera, StandardView};
 use linklab_render::pick;
 use linklab_render::web::{CanvasView, HAS_WEBGL2};
@@ -20,9 +20,8 @@ use crate::ctx::Ctx;
 use crate::handle;
 use crate::labels::{axis_label_at, grid_label};
 
-/// Half length of a workspace point's dash, as a fraction of the scene's scale.
-#[cfg(feature = "webgpu")]
-const CLOUD_DASH: f32 = 0.003;
+/// Cloud vertices uploaded a frame (16,384 of 28 bytes: under 0.5 MB).
+const CLOUD_SLICE_VERTICES: usize = 16_384;
 /// Pointer travel (px) below which a press-release is a click (picking), not a drag.
 const CLICK_SLOP_PX: f64 = 4.0;
 
@@ -232,6 +231,7 @@ pub fn Viewport() -> impl IntoView {
                     ctx.kin
                         .with(|(r, ..)| r.ellipsoid.map(nalgebra::Vector3::from))
                 }),
+                object_poses: crate::components::objects::drawn_poses(ctx),
             });
             let revision = ctx.store.with(|s| s.revision());
             ctx.kin.with(|(_, frames, tool)| {
@@ -261,20 +261,47 @@ pub fn Viewport() -> impl IntoView {
     };
     Effect::new(rebuild.clone());
 
-    // The workspace cloud goes to the GPU when it changes, not with every frame (WebGPU build:
-    // see components::workspace).
-    #[cfg(feature = "webgpu")]
+    // The workspace cloud goes to the GPU when it changes, not with every frame, and a slice a
+    // frame, so that no upload blocks the page (WebGL2 copies buffers through the GPU process
+    // at the frame's submit: 100,000 points at once held the page for 170 ms), thinned where the
+    // view must draw fewer (`CanvasView::cloud_limit`). When all is uploaded the canvas says
+    // how many vertices it draws of how many (`data-cloud="20000/200000"`).
     {
         let shared = shared.clone();
+        let generation = StoredValue::new(0u32);
         Effect::new(move |_| {
             let cloud = ctx.cloud.get();
-            let mut st = shared.borrow_mut();
-            let half = st.scene.scale * CLOUD_DASH;
-            if let Some(view) = st.view.as_mut() {
-                view.set_cloud(cloud.as_ref().map_or(&[][..], |c| &c.points), half);
-            }
-            drop(st);
-            schedule(&shared);
+            let mine = generation.get_value().wrapping_add(1);
+            generation.set_value(mine);
+            let shared = shared.clone();
+            spawn_local(async move {
+                let all = cloud.as_ref().map_or(&[][..], |c| c.vertices.as_slice());
+                let limit = shared.borrow().view.as_ref().and_then(CanvasView::cloud_limit);
+                let thinned = limit.map(|max| linklab_render::thin_cloud(all, max));
+                let vertices = thinned.as_deref().unwrap_or(all);
+                let set = |f: &dyn Fn(&mut CanvasView)| {
+                    let mut st = shared.borrow_mut();
+                    if let Some(view) = st.view.as_mut() {
+                        f(view);
+                    }
+                };
+                set(&|v| v.clear_cloud(vertices.len() / LINE_VERTEX_FLOATS));
+                schedule(&shared);
+                let mut uploaded = 0;
+                for chunk in vertices.chunks(CLOUD_SLICE_VERTICES * LINE_VERTEX_FLOATS) {
+                    browser::next_frame().await;
+                    if generation.get_value() != mine {
+                        return;
+                    }
+                    set(&|v| v.append_cloud(chunk));
+                    uploaded += chunk.len() / LINE_VERTEX_FLOATS;
+                    schedule(&shared);
+                }
+                if let Some(c) = shared.borrow().canvas.as_ref() {
+                    let total = all.len() / LINE_VERTEX_FLOATS;
+                    let _ = c.set_attribute("data-cloud", &format!("{uploaded}/{total}"));
+                }
+            });
         });
     }
 

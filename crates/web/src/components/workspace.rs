@@ -1,48 +1,46 @@
 //! The workspace view ("Workspace"): the reachable workspace sampled in the compute worker
 //! ("Workspace samples", default 20,000; progress and "Cancel") and drawn in the viewport as a
 //! point cloud coloured by translational manipulability, with its legend, whole or as the
-//! "Section view" through the base; "Clear workspace" removes it.
-//!
-//! In the WebGPU build only: the WebGL2 build has no room for it in its size budget yet
-//! (README, "Size"), and says so.
+//! "Section view" through the base; "Clear workspace" removes it. The worker builds the cloud's
+//! vertices and legend too (`linklab-worker`'s `cloud`), so the page only uploads them.
 
 use leptos::prelude::*;
+use leptos::task::spawn_local;
+use linklab_kin::{codec, workspace, ValidationError};
+use std::sync::Arc;
+use wasm_bindgen::{JsCast, JsValue};
 
-#[cfg(feature = "webgpu")]
-use {
-    crate::browser,
-    crate::ctx::Ctx,
-    crate::worker,
-    crate::workspace_view::{cloud, controls_html, legend_html},
-    leptos::task::spawn_local,
-    linklab_kin::{codec, workspace, ValidationError},
-    std::sync::Arc,
-};
+use crate::browser;
+use crate::ctx::{Cloud, Ctx};
+use crate::worker;
 
-#[cfg(feature = "webgpu")]
 #[component]
 pub fn Workspace() -> impl IntoView {
     let ctx = expect_context::<Ctx>();
-    // The workspace: its samples (as the worker sent them), the typed settings (samples, section
-    // view), and its own progress.
+    // The typed settings (samples, section view), the worker's last result and the progress.
     let ws = StoredValue::new((workspace::DEFAULT_SAMPLES.to_string(), false));
-    let ws_packed = StoredValue::new(None::<Arc<Vec<f32>>>);
+    let ws_result = StoredValue::new_local(None::<JsValue>);
     let ws_progress = RwSignal::new(None::<f64>);
-    // The cloud for the viewport, then (in a task of its own, so that neither grows long) its
-    // upload to the GPU.
+    // The whole cloud or its section, copied out of the worker's result for the viewport.
     let show_cloud = move || {
-        spawn_local(async move {
-            let Some(packed) = ws_packed.get_value() else {
-                return;
-            };
-            let y0 = ctx
-                .store
-                .with_untracked(|s| s.model().t_world_base().translation.y as f32);
-            let section = ws.with_value(|w| w.1).then_some(y0);
-            let drawn = Arc::new(cloud(&packed, section));
-            browser::next_task().await;
-            ctx.cloud.set(Some(drawn));
-        })
+        let Some(r) = ws_result.get_value() else {
+            return;
+        };
+        let get = |key: &str| js_sys::Reflect::get(&r, &key.into()).unwrap_or_default();
+        let key = if ws.with_value(|w| w.1) {
+            "section"
+        } else {
+            "whole"
+        };
+        let vertices = get(key)
+            .dyn_into::<js_sys::Float32Array>()
+            .map(|a| a.to_vec())
+            .unwrap_or_default();
+        ctx.cloud.set(Some(Arc::new(Cloud {
+            vertices,
+            samples: get("samples").as_f64().unwrap_or(0.0) as usize,
+            legend: get("legend").as_string().unwrap_or_default(),
+        })));
     };
     let sample_workspace = move || {
         let samples = ws.with_value(|w| w.0.trim().parse::<usize>());
@@ -62,16 +60,11 @@ pub fn Workspace() -> impl IntoView {
         let design = ctx
             .store
             .with_untracked(|s| codec::robot_to_json(s.robot()));
-        let options = serde_json::json!({ "samples": samples, "seed": 1 }).to_string();
+        let options = format!(r#"{{"samples":{samples},"seed":1}}"#);
         spawn_local(async move {
             match worker::run_showing("workspace", (design, options), ws_progress).await {
                 Ok(r) => {
-                    let packed = js_sys::Float32Array::from(
-                        js_sys::Reflect::get(&r, &"packed".into()).unwrap_or_default(),
-                    )
-                    .to_vec();
-                    ws_packed.set_value(Some(Arc::new(packed)));
-                    browser::next_task().await;
+                    ws_result.set_value(Some(r));
                     show_cloud();
                 }
                 Err(e) if e == worker::CANCELLED => ctx.notice.set(Some(
@@ -87,7 +80,7 @@ pub fn Workspace() -> impl IntoView {
         match action.as_deref() {
             Some("workspace") => sample_workspace(),
             Some("clear_workspace") => {
-                ws_packed.set_value(None);
+                ws_result.set_value(None);
                 ctx.cloud.set(None);
             }
             Some("cancel") => worker::cancel(),
@@ -113,7 +106,7 @@ pub fn Workspace() -> impl IntoView {
     };
     view! {
         <h3>"Workspace"</h3>
-        <div class="file-actions" on:click=on_click on:change=on_change inner_html=ws.with_value(|w| controls_html(&w.0, w.1))></div>
+        <div class="file-actions" on:click=on_click on:change=on_change inner_html=CONTROLS_HTML.replace("{samples}", &workspace::DEFAULT_SAMPLES.to_string())></div>
         <div class="file-actions" on:click=on_click>
             {move || ws_progress.get().map(|f| view! {
                 <progress aria-label="Workspace progress" max="1" value=f></progress>
@@ -122,17 +115,10 @@ pub fn Workspace() -> impl IntoView {
         </div>
         <p class="legend" data-testid="workspace-legend" data-samples=move || ctx.cloud.with(|c| c.as_ref().map_or(0, |c| c.samples))
             hidden=move || ctx.cloud.with(Option::is_none)
-            inner_html=move || ctx.cloud.with(|c| c.as_ref().map(|c| legend_html(c.w_max)).unwrap_or_default())></p>
+            inner_html=move || ctx.cloud.with(|c| c.as_ref().map(|c| c.legend.clone()).unwrap_or_default())></p>
     }
 }
 
-#[cfg(not(feature = "webgpu"))]
-#[component]
-pub fn Workspace() -> impl IntoView {
-    view! {
-        <h3>"Workspace"</h3>
-        <p class="notice" data-testid="workspace-unavailable">
-            "The workspace view is in the WebGPU build of LinkLab; this browser runs the WebGL2 build, which has no room for it yet."
-        </p>
-    }
-}
+/// The workspace controls: "Workspace samples", "Section view", "Workspace" and "Clear workspace"
+/// (events delegated by their data-field and data-action).
+const CONTROLS_HTML: &str = r#"<label>Samples <input type="number" min="1" step="1" class="short" aria-label="Workspace samples" data-field="ws_samples" value="{samples}"></label> <label><input type="checkbox" data-field="ws_section"> Section view (the plane y = 0 through the base)</label> <button data-action="workspace">Workspace</button> <button data-action="clear_workspace">Clear workspace</button>"#;

@@ -283,11 +283,9 @@ impl Store {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::state::testing::puma;
     use linklab_kin::presets;
 
-    fn puma() -> Store {
-        Store::new(presets::robot("puma560").unwrap()).unwrap()
-    }
 
     #[test]
     fn cell_edit_applies_in_display_units_and_undoes() {

@@ -6,6 +6,8 @@
 
 mod actions;
 mod errors;
+mod jog;
+mod objects;
 mod paste;
 mod payload;
 mod props;
@@ -14,8 +16,21 @@ mod trajectory;
 
 pub use actions::Field;
 pub use errors::names_field;
+pub use jog::{JogMode, JogSteps, JOG_STOP_INVERSE_CONDITION};
+pub use objects::{new_object, ObjectField};
 pub use paste::parse_dh_table;
 pub use payload::PayloadField;
 pub use props::Prop;
 pub use store::{Store, HISTORY_LIMIT};
 pub use trajectory::{parse_matrix, xyz_rpy, WaypointCell, POSE_CELLS};
+
+/// What the state tests share.
+#[cfg(test)]
+pub(crate) mod testing {
+    use super::Store;
+
+    /// A store holding the Puma 560 preset, at home.
+    pub fn puma() -> Store {
+        Store::new(linklab_kin::presets::robot("puma560").unwrap()).unwrap()
+    }
+}

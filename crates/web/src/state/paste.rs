@@ -93,7 +93,11 @@ pub fn parse_dh_table(text: &str, units: Units) -> Result<Vec<Link>, String> {
             Some(s) if s.starts_with('r') || s == "0" => JointType::Revolute,
             Some(s) if s.starts_with('p') || s == "1" => JointType::Prismatic,
             Some(s) => {
-                errors.push(format!("row {}: joint {s:?} is not R or P", r + 1));
+                errors.push(format!(
+                    "row {}: joint {} is not R or P",
+                    r + 1,
+                    linklab_kin::human::quoted(&s)
+                ));
                 JointType::Revolute
             }
         };

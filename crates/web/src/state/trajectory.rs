@@ -60,7 +60,7 @@ pub fn parse_matrix(text: &str) -> Result<[[f64; 4]; 4], String> {
         .filter(|s| !s.is_empty())
         .map(|s| {
             s.parse::<f64>()
-                .map_err(|_| format!("{s:?} is not a number"))
+                .map_err(|_| format!("{} is not a number", linklab_kin::human::quoted(s)))
         })
         .collect::<Result<_, _>>()?;
     if numbers.len() != 12 && numbers.len() != 16 {
@@ -247,7 +247,10 @@ impl Store {
     /// Sets the sample rate (samples per second) from typed text.
     pub fn set_sample_rate(&mut self, text: &str) -> Result<(), ValidationError> {
         let v = text.trim().parse::<f64>().map_err(|_| {
-            ValidationError::single("trajectory.rate_hz", format!("{text:?} is not a number"))
+            ValidationError::single(
+                "trajectory.rate_hz",
+                format!("{} is not a number", linklab_kin::human::quoted(text)),
+            )
         })?;
         self.edit_trajectory(|s| s.rate_hz = v)
     }

@@ -1,0 +1,244 @@
+//! The program panel ("Program"): the robot program (`linklab_kin::program`) edited in a code
+//! area with line numbers and saved with the design; "Run program" compiles and plans it in the
+//! compute worker from the arm's joint values and plays it back with the trajectory panel's
+//! playback and plots, the objects it grips moving with the tool; "Export program CSV" writes
+//! its samples as `linklab program --csv` does. An error names its line and column under the
+//! editor, marks the line and runs nothing.
+//!
+//! In the WebGPU build only, for now: the WebGL2 build has no room for it in its size budget yet
+//! (README, "Size"), and says so.
+
+use leptos::prelude::*;
+
+#[cfg(feature = "webgpu")]
+use {
+    crate::components::plan_view::plan_view,
+    crate::components::player,
+    crate::components::time_plot::{span, Series},
+    crate::ctx::Ctx,
+    crate::playback::Playhead,
+    crate::worker,
+    leptos::task::spawn_local,
+    linklab_kin::codec,
+    linklab_kin::program::{poses_at, unpack_carries, Carry},
+    linklab_kin::trajectory::plan::{samples_csv, PlannedTrajectory},
+    std::sync::Arc,
+};
+
+/// The program's playback controls.
+#[cfg(feature = "webgpu")]
+static PLAYBACK: player::BarLabels = player::BarLabels {
+    group: "Program playback",
+    play: "Play program",
+    pause: "Pause program",
+    time: "Program time",
+    time_testid: "program-time",
+    speed: "Program speed",
+    looping: "Loop program",
+};
+
+/// A planned program and the design revision it ran on.
+#[cfg(feature = "webgpu")]
+#[derive(Clone)]
+struct Ran {
+    plan: Arc<PlannedTrajectory>,
+    carries: Arc<Vec<Carry>>,
+    revision: u64,
+}
+
+/// Where a program error is: 1-based line and column, and the message.
+#[cfg(feature = "webgpu")]
+#[derive(Clone, Debug, PartialEq)]
+struct Mistake {
+    line: usize,
+    column: usize,
+    message: String,
+}
+
+#[cfg(feature = "webgpu")]
+#[component]
+pub fn Program() -> impl IntoView {
+    let ctx = expect_context::<Ctx>();
+    let text = RwSignal::new(ctx.store.with_untracked(|s| s.robot().program.clone().unwrap_or_default()));
+    // The design's program changes with undo, a new design or a shared link: show it.
+    Effect::new(move |_| {
+        let saved = ctx.with_robot(|r| r.program.clone().unwrap_or_default());
+        if saved != text.get_untracked() {
+            text.set(saved);
+        }
+    });
+    let mistake = RwSignal::new(None::<Mistake>);
+    let messages = RwSignal::new(Vec::<String>::new());
+    let ran = RwSignal::new(None::<Ran>);
+    let progress = RwSignal::new(None::<f64>);
+    let runs = RwSignal::new(0u32);
+    let head = RwSignal::new(Playhead::new(0.0));
+    let loop_token = StoredValue::new(0u32);
+    let editor = NodeRef::<leptos::html::Textarea>::new();
+
+    let current = move || {
+        let revision = ctx.revision.get();
+        ran.with(|r| r.clone().filter(|r| r.revision == revision))
+    };
+    // The arm and the objects at time `t` of a run.
+    let show_at = move |r: &Ran, t: f64| {
+        player::show_joints(ctx, &r.plan.samples.t, &r.plan.samples.q, t);
+        let tool = ctx.kin.with_untracked(|k| k.2);
+        let poses = ctx.store.with_untracked(|s| {
+            poses_at(s.model(), &s.robot().objects, &r.plan, &r.carries, t, &tool)
+        });
+        ctx.object_poses.set(Some(poses));
+    };
+    let save = move || {
+        let t = text.get_untracked();
+        ctx.act(|s| s.set_program(&t));
+    };
+    let run = move |_| {
+        save();
+        mistake.set(None);
+        let (design, q, revision) = ctx.store.with_untracked(|s| {
+            (
+                codec::robot_to_json(s.robot()),
+                serde_json::Value::from(s.q().to_vec()).to_string(),
+                s.revision(),
+            )
+        });
+        spawn_local(async move {
+            let r = match worker::run_showing("program", (design, q), progress).await {
+                Ok(r) => r,
+                Err(e) if e == worker::CANCELLED => {
+                    return ctx.notice.set(Some("The program run was cancelled.".into()))
+                }
+                Err(e) => return ctx.fail(format!("The program could not run: {e}")),
+            };
+            if let Some(message) = worker::message_of(&r, "error") {
+                let at = |key: &str| {
+                    js_sys::Reflect::get(&js_sys::Reflect::get(&r, &"error".into()).unwrap_or_default(), &key.into())
+                        .ok()
+                        .and_then(|v| v.as_f64())
+                        .unwrap_or(1.0) as usize
+                };
+                let m = Mistake {
+                    line: at("line"),
+                    column: at("column"),
+                    message,
+                };
+                select_at(editor, &text.get_untracked(), m.line, m.column);
+                return mistake.set(Some(m));
+            }
+            if worker::issues(&r).is_some() {
+                return ctx.fail("The program could not run: the design was refused.");
+            }
+            let plan = PlannedTrajectory::unpack(
+                &worker::numbers(&r, "packed"),
+                worker::string_lists(&r, "problems"),
+            );
+            let carries = unpack_carries(&worker::numbers(&r, "carries"));
+            let (Some(plan), Some(carries)) = (plan, carries) else {
+                return ctx.fail("The program's plan was damaged on its way from the worker.");
+            };
+            messages.set(
+                js_sys::Array::from(&js_sys::Reflect::get(&r, &"messages".into()).unwrap_or_default())
+                    .iter()
+                    .filter_map(|m| m.as_string())
+                    .collect(),
+            );
+            let r = Ran {
+                plan: Arc::new(plan),
+                carries: Arc::new(carries),
+                revision,
+            };
+            let (t0, t1) = span(&*r.plan);
+            head.set(Playhead {
+                t: t0,
+                playing: false,
+                ..head.get_untracked()
+            });
+            ran.set(Some(r.clone()));
+            runs.update(|n| *n += 1);
+            player::play(head, loop_token, (t0, t1), move |t| show_at(&r, t));
+        });
+    };
+    let play = move |()| match current() {
+        Some(r) => {
+            let s = span(&*r.plan);
+            player::play(head, loop_token, s, move |t| show_at(&r, t));
+        }
+        None => ctx.fail("Run the program first: the design changed since it last ran, or it never did."),
+    };
+    let scrub_to = move |t: f64| {
+        if let Some(r) = current() {
+            let t = player::seek(head, span(&*r.plan), t);
+            show_at(&r, t);
+        }
+    };
+    let gutter = move || {
+        let bad = mistake.with(|m| m.as_ref().map(|m| m.line));
+        let n = text.with(|t| t.lines().count().max(1) + usize::from(t.ends_with('\n')));
+        (1..=n)
+            .map(|k| {
+                let mark = if Some(k) == bad { " class=\"bad\"" } else { "" };
+                format!("<span{mark}>{k}</span>\n")
+            })
+            .collect::<String>()
+    };
+
+    view! {
+        <h2 id="program-heading">"Program"</h2>
+        <div class="program-editor">
+            <pre class="gutter" aria-hidden="true" inner_html=gutter></pre>
+            <textarea aria-label="Program" spellcheck="false" node_ref=editor
+                rows=move || text.with(|t| t.lines().count() + 1).max(12)
+                aria-invalid=move || mistake.with(Option::is_some).to_string()
+                aria-describedby="program-error"
+                prop:value=move || text.get()
+                on:input=move |ev| text.set(event_target_value(&ev))
+                on:change=move |_| save()></textarea>
+        </div>
+        <p class="error" id="program-error" data-testid="program-error" hidden=move || mistake.with(Option::is_none)>
+            {move || mistake.with(|m| m.as_ref().map(|m| format!("line {}, column {}: {}", m.line, m.column, m.message)).unwrap_or_default())}
+        </p>
+        <div class="file-actions" data-testid="program-runs" data-runs=move || runs.get()>
+            <button on:click=run>"Run program"</button>
+            <button on:click=move |_| match current() {
+                Some(r) => { if let Err(e) = crate::browser::download("program.csv", &samples_csv(&r.plan), "text/csv") { ctx.fail(e); } }
+                None => ctx.fail("Run the program first."),
+            }>"Export program CSV"</button>
+            {move || progress.get().map(|f| view! {
+                <progress aria-label="Program progress" max="1" value=f></progress>
+                <button on:click=move |_| worker::cancel()>"Cancel"</button>
+            })}
+        </div>
+        <ul class="segment-problems" data-testid="program-problems">
+            {move || messages.get().into_iter().map(|m| view! { <li>{m}</li> }).collect_view()}
+        </ul>
+        {plan_view(ctx, &PLAYBACK, "Program ", "program-plot-hover", head, Signal::derive(move || current().map(|r| r.plan)), Signal::derive(|| Series::PLANNED.len()), Callback::new(play), Callback::new(scrub_to))}
+    }
+}
+
+/// Puts the editor's caret at 1-based `line`, `column` of `text` and focuses it.
+#[cfg(feature = "webgpu")]
+fn select_at(editor: NodeRef<leptos::html::Textarea>, text: &str, line: usize, column: usize) {
+    let Some(area) = editor.get_untracked() else {
+        return;
+    };
+    let offset: usize = text
+        .split_inclusive('\n')
+        .take(line.saturating_sub(1))
+        .map(|l| l.encode_utf16().count())
+        .sum::<usize>()
+        + column.saturating_sub(1);
+    let _ = area.focus();
+    let _ = area.set_selection_range(offset as u32, offset as u32);
+}
+
+#[cfg(not(feature = "webgpu"))]
+#[component]
+pub fn Program() -> impl IntoView {
+    view! {
+        <h2 id="program-heading">"Program"</h2>
+        <p class="notice" data-testid="program-unavailable">
+            "Robot programs are in the WebGPU build of LinkLab; this browser runs the WebGL2 build, which has no room for them yet."
+        </p>
+    }
+}
