@@ -51,10 +51,15 @@ fn text(root: &Element, selector: &str) -> String {
     q(root, selector).text_content().unwrap_or_default()
 }
 
+/// Types `value` into the input and fires `event` as a browser does: bubbling, so that the
+/// handlers delegated to a table see it.
 fn set_input(el: &Element, value: &str, event: &str) {
     let input: HtmlInputElement = el.clone().unchecked_into();
     input.set_value(value);
-    input.dispatch_event(&Event::new(event).unwrap()).unwrap();
+    let init = web_sys::EventInit::new();
+    init.set_bubbles(true);
+    let ev = Event::new_with_event_init_dict(event, &init).unwrap();
+    input.dispatch_event(&ev).unwrap();
 }
 
 #[wasm_bindgen_test]
