@@ -85,43 +85,34 @@ pub fn Jog() -> impl IntoView {
             }
         }
     });
-    let set_step = move |ev: web_sys::Event, angle: bool| {
-        let Ok(v) = event_target_value(&ev).trim().parse::<f64>() else {
-            return ctx.fail("Jog step: enter a number");
+    // The controls' changes, told apart by their data-field.
+    let on_change = move |ev: web_sys::Event| {
+        let Some((el, field)) = browser::target_with(&ev, "data-field") else {
+            return;
         };
-        if !(v > 0.0 && v.is_finite()) {
-            return ctx.fail("Jog step: enter a step more than 0");
-        }
-        steps.update_value(|s| {
-            if angle {
-                s.angle_rad = v.to_radians();
-            } else {
-                s.length_m = v / 1000.0;
+        let value = browser::property(&el, "value").as_string().unwrap_or_default();
+        if field == "mode" {
+            if let Some(m) = JogMode::ALL.into_iter().find(|m| m.key() == value) {
+                mode.set(m);
             }
-        });
+            return;
+        }
+        match value.trim().parse::<f64>() {
+            Ok(v) if v > 0.0 && v.is_finite() => steps.update_value(|s| {
+                if field == "angle" {
+                    s.angle_rad = v.to_radians();
+                } else {
+                    s.length_m = v / 1000.0;
+                }
+            }),
+            _ => ctx.fail("Jog step: enter a number more than 0"),
+        }
     };
     view! {
         <h3>"Jog"</h3>
-        <div class="file-actions">
-            <label>"Jog mode "
-                <select aria-label="Jog mode" on:change=move |ev| {
-                    let key = event_target_value(&ev);
-                    if let Some(m) = JogMode::ALL.into_iter().find(|m| m.key() == key) { mode.set(m); }
-                }>
-                    {JogMode::ALL.map(|m| view! { <option value=m.key()>{m.label()}</option> }).into_iter().collect_view()}
-                </select>
-            </label>
-            <label>"angle step (°) " <input type="number" class="short" min="0" step="any" value="1" aria-label="Jog angle step (°)" on:change=move |ev| set_step(ev, true) /></label>
-            <label>"length step (mm) " <input type="number" class="short" min="0" step="any" value="5" aria-label="Jog length step (mm)" on:change=move |ev| set_step(ev, false) /></label>
-        </div>
-        <details class="keys">
-            <summary>"Keys"</summary>
-            <ul>
-                <li>"Joints: 1–9 select a joint; → or ↑ steps it forward, ← or ↓ back."</li>
-                <li>"Tool: → ← along x, ↑ ↓ along y, Page Up / Page Down along z; with Shift, turns about x, y, z (roll, pitch, yaw), in the base or the tool frame."</li>
-                <li>"A step stops at a joint limit or near a singularity and says why; each burst of presses is one Undo step (Ctrl+Z)."</li>
-                <li>"Keys act when no text field has the focus."</li>
-            </ul>
-        </details>
+        <div on:change=on_change inner_html=CONTROLS_HTML></div>
     }
 }
+
+/// The jog controls and the "Keys" help (changes delegated by data-field).
+const CONTROLS_HTML: &str = r#"<div class="file-actions"><label>Jog mode <select aria-label="Jog mode" data-field="mode"><option value="joint">joints</option><option value="base">tool, base frame</option><option value="tool">tool, tool frame</option></select></label> <label>angle step (°) <input type="number" class="short" min="0" step="any" value="1" aria-label="Jog angle step (°)" data-field="angle"></label> <label>length step (mm) <input type="number" class="short" min="0" step="any" value="5" aria-label="Jog length step (mm)" data-field="length"></label></div><details class="keys"><summary>Keys</summary><ul><li>Joints: 1–9 select a joint; → or ↑ steps it forward, ← or ↓ back.</li><li>Tool: → ← along x, ↑ ↓ along y, Page Up / Page Down along z; with Shift, turns about x, y, z (roll, pitch, yaw), in the base or the tool frame.</li><li>A step stops at a joint limit or near a singularity and says why; each burst of presses is one Undo step (Ctrl+Z).</li><li>Keys act when no text field has the focus.</li></ul></details>"#;

@@ -31,14 +31,6 @@ impl JogMode {
             JogMode::Tool => "tool",
         }
     }
-
-    pub fn label(self) -> &'static str {
-        match self {
-            JogMode::Joint => "joints",
-            JogMode::Base => "tool, base frame",
-            JogMode::Tool => "tool, tool frame",
-        }
-    }
 }
 
 /// Step sizes: a revolute joint or a tool turn (rad), a prismatic joint or a tool move (m).
