@@ -122,7 +122,7 @@ for (const mode of ['webgpu', 'webgl2']) describe(`the trajectory panel (${mode}
     const x = Number(await page.getByTestId('ee-x').textContent());
     assert.ok(Math.abs(x - POSES[1][0]) < 1e-4, `tool x at t = 1 s is ${x}`);
     // Clicking a plot scrubs too.
-    const plot = page.getByRole('figure', { name: 'Joint position' }).locator('svg[role=img]');
+    const plot = page.getByRole('figure', { name: 'Joint position', exact: true }).locator('svg[role=img]');
     const box = await plot.boundingBox();
     await page.mouse.click(box.x + box.width * 0.98, box.y + box.height / 2);
     const t = Number((await page.getByTestId('playback-time').textContent()).replace(' s', ''));
@@ -144,7 +144,7 @@ for (const mode of ['webgpu', 'webgl2']) describe(`the trajectory panel (${mode}
   });
 
   step('the plots export as PNG and SVG files', async () => {
-    const figure = page.getByRole('figure', { name: 'Joint torque' });
+    const figure = page.getByRole('figure', { name: 'Joint torque', exact: true });
     const svg = readFileSync(await download('Export SVG', 'torque.svg', figure), 'utf8');
     assert.match(svg, /^<svg[^>]*xmlns="http:\/\/www.w3.org\/2000\/svg"/);
     assert.equal((svg.match(/<polyline /g) || []).length, 6, 'one line per joint');
@@ -189,7 +189,8 @@ for (const mode of ['webgpu', 'webgl2']) describe(`the trajectory panel (${mode}
     for (const [hz, samples] of [[500, 1001], [5000, 10001]]) {
       await rate.fill(String(hz));
       await rate.press('Enter');
-      await page.waitForFunction((v) => document.querySelector('input[type=number]')?.value === String(v), hz, { timeout: 5_000 });
+      await page.waitForFunction((v) => [...document.querySelectorAll('label')]
+        .some((l) => l.textContent.startsWith('Samples per second') && l.querySelector('input')?.value === String(v)), hz, { timeout: 5_000 });
       const runs = [];
       for (let k = 0; k < 3; k++) {
         runs.push(await page.evaluate(async () => {
