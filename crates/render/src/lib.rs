@@ -32,6 +32,4 @@ pub use color::linear;
 pub use geometry::{AXIS_COLORS, PATH_COLOR, WAYPOINT_COLOR};
 pub use grid::Grid;
 pub use pick::{nearest_hit, pick, Hit};
-pub use renderer::{
-    preferred_sample_count, supported_sample_count, thin_cloud, Renderer, DEPTH_FORMAT,
-};
+pub use renderer::{preferred_sample_count, supported_sample_count, Renderer, DEPTH_FORMAT};

@@ -12,15 +12,6 @@ use crate::shader::{self, Program};
 // The cloud's vertices arrive as plain numbers ([`Renderer::append_cloud`]).
 const _: () = assert!(std::mem::size_of::<LineVertex>() == 4 * LINE_VERTEX_FLOATS);
 
-/// Every k-th dash (two vertices) of the cloud `vertices` (line vertices as
-/// [`Renderer::append_cloud`] takes them), k as small as leaves at most `max` vertices.
-pub fn thin_cloud(vertices: &[f32], max: usize) -> Vec<f32> {
-    let dash = 2 * LINE_VERTEX_FLOATS;
-    let dashes = vertices.len() / dash;
-    let k = dashes.div_ceil((max / 2).max(1)).max(1);
-    vertices.chunks_exact(dash).step_by(k).flatten().copied().collect()
-}
-
 /// Depth buffer format (available on WebGPU and WebGL2).
 pub const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth24Plus;
 
@@ -472,22 +463,5 @@ impl Renderer {
         let color = (self.sample_count > 1).then(|| texture("linklab msaa colour", self.format));
         let depth = texture("linklab depth", DEPTH_FORMAT);
         self.attachments = Some(Attachments { size, color, depth });
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn a_thinned_cloud_keeps_whole_dashes_evenly_up_to_the_limit() {
-        let dash = 2 * LINE_VERTEX_FLOATS;
-        let cloud: Vec<f32> = (0..10 * dash).map(|k| (k / dash) as f32).collect();
-        let thin = thin_cloud(&cloud, 8);
-        assert_eq!(thin.len(), 4 * dash, "every 3rd of 10 dashes: 4 of them, 8 vertices");
-        let firsts: Vec<f32> = thin.chunks_exact(dash).map(|d| d[0]).collect();
-        assert_eq!(firsts, [0.0, 3.0, 6.0, 9.0]);
-        assert!(thin.chunks_exact(dash).all(|d| d.iter().all(|&v| v == d[0])), "whole dashes");
-        assert_eq!(thin_cloud(&cloud, 1000), cloud, "under the limit: all of it");
     }
 }

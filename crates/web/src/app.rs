@@ -62,6 +62,7 @@ pub fn App() -> impl IntoView {
         first_frame_shown: RwSignal::new(false),
         plan: RwSignal::new(None),
         cloud: RwSignal::new(None),
+        cloud_limit: RwSignal::new(None),
         object_poses: RwSignal::new(None),
         gripped: RwSignal::new(None),
     };

@@ -63,6 +63,8 @@ pub struct Ctx {
     pub object_poses: RwSignal<Option<Vec<Pose>>>,
     /// The object the "Grip" button attached to the tool.
     pub gripped: RwSignal<Option<Held>>,
+    /// The most workspace-cloud vertices the 3D view draws (`CanvasView::cloud_limit`).
+    pub cloud_limit: RwSignal<Option<usize>>,
     /// The sampled workspace the viewport draws (`None`: none).
     pub cloud: RwSignal<Option<Arc<Cloud>>>,
 }
@@ -74,6 +76,8 @@ pub struct Cloud {
     pub vertices: Vec<f32>,
     /// Samples taken (drawn or not).
     pub samples: usize,
+    /// The whole cloud's vertices before the worker thinned it for this view.
+    pub total_vertices: usize,
     /// The colour ramp's legend (HTML).
     pub legend: String,
 }

@@ -38,9 +38,9 @@ pub fn ramp(t: f32) -> Rgba {
 /// sample), and the manipulability the ramp's top stands for.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Cloud {
-    /// Every sample.
+    /// Every sample (thinned to the view's limit, when it has one).
     pub whole: Vec<f32>,
-    /// Only the samples near the plane y = y0 through the base.
+    /// Only the samples near the plane y = y0 through the base (thinned the same way).
     pub section: Vec<f32>,
     /// The largest manipulability among the samples (the ramp's top).
     pub w_max: f32,
@@ -48,11 +48,23 @@ pub struct Cloud {
     pub samples: usize,
 }
 
+/// Every k-th dash (two vertices) of the line vertices `vertices`, k as small as leaves at most
+/// `max` vertices: what a view that must draw fewer gets.
+pub fn thin(vertices: Vec<f32>, max: usize) -> Vec<f32> {
+    let dash = 2 * LINE_VERTEX_FLOATS;
+    let dashes = vertices.len() / dash;
+    let k = dashes.div_ceil((max / 2).max(1)).max(1);
+    if k == 1 {
+        return vertices;
+    }
+    vertices.chunks_exact(dash).step_by(k).flatten().copied().collect()
+}
+
 /// The cloud of `packed` samples (x, y, z, manipulability each; `workspace::STRIDE`), each a dash
 /// [`DASH_HALF`] × `reach_m` (the arm's length scale) either side of it along (1, 1, 1)/√3; the
 /// section keeps the samples within [`SECTION_HALF`] of the samples' extent of the plane
-/// y = `section_y`.
-pub fn cloud(packed: &[f32], section_y: f32, reach_m: f32) -> Cloud {
+/// y = `section_y`. With `max_vertices`, both are [`thin`]ned to it.
+pub fn cloud(packed: &[f32], section_y: f32, reach_m: f32, max_vertices: Option<usize>) -> Cloud {
     let dash_half_m = DASH_HALF * reach_m;
     let samples = packed.chunks_exact(STRIDE);
     let finite_max = |values: &mut dyn Iterator<Item = f32>| {
@@ -91,6 +103,10 @@ pub fn cloud(packed: &[f32], section_y: f32, reach_m: f32) -> Cloud {
             }
         }
     }
+    if let Some(max) = max_vertices {
+        out.whole = thin(std::mem::take(&mut out.whole), max);
+        out.section = thin(std::mem::take(&mut out.section), max);
+    }
     out
 }
 
@@ -128,7 +144,7 @@ mod tests {
         let mid = ramp(0.125);
         assert!((mid[2] - 0.5 * (RAMP[0][2] + RAMP[1][2])).abs() < 1e-6);
         let packed = [0.1, 0.0, 0.2, 0.0, 0.3, 0.5, 0.1, 2.0, 0.2, -0.01, 0.4, 1.0];
-        let c = cloud(&packed, 0.0, 3f32.sqrt() * 0.01 / DASH_HALF);
+        let c = cloud(&packed, 0.0, 3f32.sqrt() * 0.01 / DASH_HALF, None);
         let vertex = |buf: &[f32], k: usize| buf[k * LINE_VERTEX_FLOATS..][..LINE_VERTEX_FLOATS].to_vec();
         assert_eq!((c.samples, c.w_max), (3, 2.0));
         assert_eq!(c.whole.len(), 3 * 2 * LINE_VERTEX_FLOATS);
@@ -144,5 +160,21 @@ mod tests {
         );
         assert_eq!(vertex(&c.section, 2)[..3], vertex(&c.whole, 4)[..3]);
         assert!(legend_html(2.0).contains(" 2 (m³/s³"));
+        let thinned = cloud(&packed, 0.0, 1.0, Some(4));
+        assert_eq!(thinned.whole.len(), 2 * 2 * LINE_VERTEX_FLOATS, "every 2nd of 3 dashes");
+        assert_eq!(thinned.whole[..2 * LINE_VERTEX_FLOATS], cloud(&packed, 0.0, 1.0, None).whole[..2 * LINE_VERTEX_FLOATS]);
+        assert_eq!(thinned.samples, 3);
+    }
+
+    #[test]
+    fn a_thinned_cloud_keeps_whole_dashes_evenly_up_to_the_limit() {
+        let dash = 2 * LINE_VERTEX_FLOATS;
+        let all: Vec<f32> = (0..10 * dash).map(|k| (k / dash) as f32).collect();
+        let few = thin(all.clone(), 8);
+        assert_eq!(few.len(), 4 * dash, "every 3rd of 10 dashes: 4 of them, 8 vertices");
+        let firsts: Vec<f32> = few.chunks_exact(dash).map(|d| d[0]).collect();
+        assert_eq!(firsts, [0.0, 3.0, 6.0, 9.0]);
+        assert!(few.chunks_exact(dash).all(|d| d.iter().all(|&v| v == d[0])), "whole dashes");
+        assert_eq!(thin(all.clone(), 1000), all, "under the limit: all of it");
     }
 }

@@ -85,9 +85,10 @@ mod exports {
     }
 
     /// Samples the design's workspace (`linklab_kin::workspace`; `options_json` is
-    /// `{"samples", "seed"}`) and builds its cloud for the viewport ([`crate::cloud`]). Returns
-    /// `{whole, section: Float32Array (the renderer's line vertices), legend (HTML), samples}`,
-    /// or `{issues}`.
+    /// `{"samples", "seed", "max_vertices"}`, the last only for a view that draws fewer) and
+    /// builds its cloud for the viewport ([`crate::cloud`]). Returns `{whole, section:
+    /// Float32Array (the renderer's line vertices), legend (HTML), samples, total (vertices
+    /// before thinning)}`, or `{issues}`.
     #[wasm_bindgen]
     pub fn workspace(design_json: &str, options_json: &str, progress: &Function) -> JsValue {
         let model = match codec::parse_robot(design_json).and_then(Model::new) {
@@ -107,10 +108,12 @@ mod exports {
         while !job.step(10 * CHUNK) {
             reporter.report(job.progress());
         }
+        let packed = job.finish();
         let cloud = crate::cloud::cloud(
-            &job.finish(),
+            &packed,
             model.t_world_base().translation.y as f32,
             linklab_kin::scene::arm_reach(&model) as f32,
+            options["max_vertices"].as_u64().map(|n| n as usize),
         );
         let out = Object::new();
         for (key, vertices) in [("whole", &cloud.whole), ("section", &cloud.section)] {
@@ -126,6 +129,8 @@ mod exports {
             &crate::cloud::legend_html(cloud.w_max).into(),
         );
         set(&out, "samples", &(cloud.samples as f64).into());
+        // The vertices of the whole cloud before any thinning.
+        set(&out, "total", &((2 * cloud.samples) as f64).into());
         out.into()
     }
 

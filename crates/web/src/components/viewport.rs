@@ -263,9 +263,10 @@ pub fn Viewport() -> impl IntoView {
 
     // The workspace cloud goes to the GPU when it changes, not with every frame, and a slice a
     // frame, so that no upload blocks the page (WebGL2 copies buffers through the GPU process
-    // at the frame's submit: 100,000 points at once held the page for 170 ms), thinned where the
-    // view must draw fewer (`CanvasView::cloud_limit`). When all is uploaded the canvas says
-    // how many vertices it draws of how many (`data-cloud="20000/200000"`).
+    // at the frame's submit: 100,000 points at once held the page for 170 ms); where the view
+    // must draw fewer (`CanvasView::cloud_limit`), the worker has thinned it. When all is
+    // uploaded the canvas says how many vertices it draws of how many
+    // (`data-cloud="20000/200000"`).
     {
         let shared = shared.clone();
         let generation = StoredValue::new(0u32);
@@ -275,10 +276,7 @@ pub fn Viewport() -> impl IntoView {
             generation.set_value(mine);
             let shared = shared.clone();
             spawn_local(async move {
-                let all = cloud.as_ref().map_or(&[][..], |c| c.vertices.as_slice());
-                let limit = shared.borrow().view.as_ref().and_then(CanvasView::cloud_limit);
-                let thinned = limit.map(|max| linklab_render::thin_cloud(all, max));
-                let vertices = thinned.as_deref().unwrap_or(all);
+                let vertices = cloud.as_ref().map_or(&[][..], |c| c.vertices.as_slice());
                 let set = |f: &dyn Fn(&mut CanvasView)| {
                     let mut st = shared.borrow_mut();
                     if let Some(view) = st.view.as_mut() {
@@ -298,7 +296,7 @@ pub fn Viewport() -> impl IntoView {
                     schedule(&shared);
                 }
                 if let Some(c) = shared.borrow().canvas.as_ref() {
-                    let total = all.len() / LINE_VERTEX_FLOATS;
+                    let total = cloud.as_ref().map_or(0, |c| c.total_vertices);
                     let _ = c.set_attribute("data-cloud", &format!("{uploaded}/{total}"));
                 }
             });
@@ -351,6 +349,7 @@ pub fn Viewport() -> impl IntoView {
                         browser::mark("linklab-gpu-ready");
                         let _ = canvas.set_attribute("data-backend", view.backend());
                         view.resize(canvas.width().max(1), canvas.height().max(1));
+                        ctx.cloud_limit.set(view.cloud_limit());
                         status.set(String::new());
                         shared.borrow_mut().view = Some(view);
                         shared.borrow_mut().fitted = None;

@@ -39,6 +39,7 @@ pub fn Workspace() -> impl IntoView {
         ctx.cloud.set(Some(Arc::new(Cloud {
             vertices,
             samples: get("samples").as_f64().unwrap_or(0.0) as usize,
+            total_vertices: get("total").as_f64().unwrap_or(0.0) as usize,
             legend: get("legend").as_string().unwrap_or_default(),
         })));
     };
@@ -60,7 +61,11 @@ pub fn Workspace() -> impl IntoView {
         let design = ctx
             .store
             .with_untracked(|s| codec::robot_to_json(s.robot()));
-        let options = format!(r#"{{"samples":{samples},"seed":1}}"#);
+        let limit = ctx.cloud_limit.get_untracked();
+        let options = match limit {
+            Some(max) => format!(r#"{{"samples":{samples},"seed":1,"max_vertices":{max}}}"#),
+            None => format!(r#"{{"samples":{samples},"seed":1}}"#),
+        };
         spawn_local(async move {
             match worker::run_showing("workspace", (design, options), ws_progress).await {
                 Ok(r) => {
