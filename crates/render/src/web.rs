@@ -97,7 +97,7 @@ async fn webgpu(_canvas: &HtmlCanvasElement) -> Result<Gpu, String> {
 }
 
 /// See [`CanvasView::cloud_limit`].
-pub const SOFTWARE_GL_CLOUD_VERTICES: usize = 20_000;
+pub const SOFTWARE_GL_CLOUD_VERTICES: usize = 10_000;
 
 /// A WebGL2 context on `canvas` through wgpu's GL backend.
 #[cfg(feature = "webgl")]
@@ -238,7 +238,7 @@ impl CanvasView {
     /// The most point-cloud vertices this view draws, where it must draw fewer than it is given:
     /// WebGL2 on a software renderer spends main-thread time on every vertex of every frame
     /// (SwiftShader: 100,000 points held the page 60–90 ms a frame; 10,000 draw within a frame),
-    /// so there a cloud is drawn thinned to 20,000 vertices (the compute worker thins it).
+    /// so there a cloud is drawn thinned to 10,000 vertices (the compute worker thins it).
     pub fn cloud_limit(&self) -> Option<usize> {
         (self.backend == "webgl2" && self.software).then_some(SOFTWARE_GL_CLOUD_VERTICES)
     }

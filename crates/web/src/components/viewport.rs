@@ -266,7 +266,7 @@ pub fn Viewport() -> impl IntoView {
     // at the frame's submit: 100,000 points at once held the page for 170 ms); where the view
     // must draw fewer (`CanvasView::cloud_limit`), the worker has thinned it. When all is
     // uploaded the canvas says how many vertices it draws of how many
-    // (`data-cloud="20000/200000"`).
+    // (`data-cloud="10000/200000"`).
     {
         let shared = shared.clone();
         let generation = StoredValue::new(0u32);
