@@ -4,8 +4,8 @@
 use linklab_kin::trajectory::plan::samples_csv;
 use linklab_kin::Model;
 
-use crate::plan::{json_lines, write_stdout};
 use crate::failure::Failure;
+use crate::plan::{json_lines, write_stdout};
 
 /// Runs the program in the file `path` (the design's own `program` when `None`) on `model` from `q_start` (rad or m; the design's home
 /// when `None`), with the design's objects to grip. A program error (a grip that touches nothing
@@ -37,7 +37,8 @@ pub fn run(
         )
         .into());
     }
-    let run = linklab_kin::program::run(model, &text, &q_start).map_err(|e| Failure::Bare(e.to_string()))?;
+    let run = linklab_kin::program::run(model, &text, &q_start)
+        .map_err(|e| Failure::Bare(e.to_string()))?;
     let (compiled, p) = (&run.compiled, &run.plan);
     write_stdout(&if csv {
         samples_csv(p)
@@ -47,8 +48,8 @@ pub fn run(
     for problem in compiled.problems(p) {
         eprintln!("{problem}");
     }
-    let failed = p.waypoints.iter().any(|w| !w.status.reached())
-        || p.segments.iter().any(|s| !s.computed);
+    let failed =
+        p.waypoints.iter().any(|w| !w.status.reached()) || p.segments.iter().any(|s| !s.computed);
     if failed {
         return Err("the program cannot run to its end (see the lines above)".into());
     }

@@ -338,28 +338,59 @@ fn program_plans_a_robot_program_and_names_the_line_of_an_error() {
         "# from home\nMoveJ 0 0.8 -0.8 0 0.8 0\nMoveJ P2\nSpeed 50\nMoveL P3\nWait 200ms\nHome\n",
     );
     let out = linklab(&["program", "--robot", design, &good], "");
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let l = lines(&out);
     let (samples, waypoints): (Vec<&Value>, Vec<&Value>) =
         l.iter().partition(|v| v.get("t").is_some());
     let t: Vec<f64> = samples.iter().map(|s| s["t"].as_f64().unwrap()).collect();
     assert!(t.windows(2).all(|w| w[1] > w[0]), "times increase");
     let program_lines: Vec<Value> = waypoints.iter().map(|w| w["line"].clone()).collect();
-    assert_eq!(program_lines, [Value::Null, 2.into(), 3.into(), 5.into(), 6.into(), 7.into()]);
-    assert!(waypoints.iter().all(|w| w["status"] == "converged"), "{waypoints:?}");
+    assert_eq!(
+        program_lines,
+        [
+            Value::Null,
+            2.into(),
+            3.into(),
+            5.into(),
+            6.into(),
+            7.into()
+        ]
+    );
+    assert!(
+        waypoints.iter().all(|w| w["status"] == "converged"),
+        "{waypoints:?}"
+    );
     let last_q = samples.last().unwrap()["q"].clone();
-    let home: Vec<Value> = serde_json::from_str::<Value>(include_str!("../../kin/presets/puma560.json"))
-        .unwrap()["links"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .map(|l| l["home"].clone())
-        .collect();
+    let home: Vec<Value> =
+        serde_json::from_str::<Value>(include_str!("../../kin/presets/puma560.json")).unwrap()
+            ["links"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|l| l["home"].clone())
+            .collect();
     for (q, h) in last_q.as_array().unwrap().iter().zip(&home) {
-        assert!((q.as_f64().unwrap() - h.as_f64().unwrap()).abs() < 1e-12, "Home is the design's home");
+        assert!(
+            (q.as_f64().unwrap() - h.as_f64().unwrap()).abs() < 1e-12,
+            "Home is the design's home"
+        );
     }
     // From --q0 the first move starts there.
-    let from = linklab(&["program", "--robot", design, &good, "--q0", "[0.1,0.8,-0.8,0,0.8,0]"], "");
+    let from = linklab(
+        &[
+            "program",
+            "--robot",
+            design,
+            &good,
+            "--q0",
+            "[0.1,0.8,-0.8,0,0.8,0]",
+        ],
+        "",
+    );
     assert!(from.status.success());
     assert_eq!(lines(&from)[0]["q"][0], 0.1);
 

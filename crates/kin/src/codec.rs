@@ -39,7 +39,9 @@ const ROBOT_FIELDS: &[&str] = &[
 fn object_fields(shape: &str) -> &'static [&'static str] {
     match shape {
         "box" => &["name", "shape", "size", "xyz", "rpy", "color", "mass"],
-        "cylinder" => &["name", "shape", "radius", "height", "xyz", "rpy", "color", "mass"],
+        "cylinder" => &[
+            "name", "shape", "radius", "height", "xyz", "rpy", "color", "mass",
+        ],
         _ => &["name", "shape", "radius", "xyz", "rpy", "color", "mass"],
     }
 }
@@ -391,7 +393,10 @@ impl Reader {
                 self.0.push(
                     format!("{prefix}shape"),
                     match other {
-                        Some(s) => format!("expected \"box\", \"cylinder\" or \"sphere\", found {}", crate::human::quoted(s)),
+                        Some(s) => format!(
+                            "expected \"box\", \"cylinder\" or \"sphere\", found {}",
+                            crate::human::quoted(s)
+                        ),
                         None => "missing (\"box\", \"cylinder\" or \"sphere\")".into(),
                     },
                 );

@@ -63,7 +63,13 @@ mod tests {
 
     #[test]
     fn quoted_text_escapes_what_debug_would() {
-        for s in ["plain", "say \"hi\"", "back\\slash", "tab\tnew\nline", "ünï"] {
+        for s in [
+            "plain",
+            "say \"hi\"",
+            "back\\slash",
+            "tab\tnew\nline",
+            "ünï",
+        ] {
             assert_eq!(quoted(s), format!("{s:?}"));
         }
     }

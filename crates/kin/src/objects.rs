@@ -39,7 +39,10 @@ pub fn inertia(o: &SceneObject) -> [[f64; 3]; 3] {
         Shape::Box { size: [x, y, z] } => {
             [y * y + z * z, x * x + z * z, x * x + y * y].map(|s| m * s / 12.0)
         }
-        Shape::Cylinder { radius: r, height: h } => {
+        Shape::Cylinder {
+            radius: r,
+            height: h,
+        } => {
             let across = m * (3.0 * r * r + h * h) / 12.0;
             [across, across, 0.5 * m * r * r]
         }

@@ -186,10 +186,17 @@ pub struct SceneObject {
 #[serde(tag = "shape", rename_all = "snake_case")]
 pub enum Shape {
     /// Edge lengths along the object's x, y, z (m).
-    Box { size: [f64; 3] },
+    Box {
+        size: [f64; 3],
+    },
     /// Radius (m) and height along the object's z (m).
-    Cylinder { radius: f64, height: f64 },
-    Sphere { radius: f64 },
+    Cylinder {
+        radius: f64,
+        height: f64,
+    },
+    Sphere {
+        radius: f64,
+    },
 }
 
 impl Shape {

@@ -394,7 +394,13 @@ pub fn build(
     let objects = &model.robot().objects;
     for (i, o) in objects.iter().enumerate() {
         let placed = opts.object_poses.as_ref().and_then(|p| p.get(i));
-        add_object(&mut scene, o, &placed.copied().unwrap_or_else(|| crate::objects::t_world_object(o)));
+        add_object(
+            &mut scene,
+            o,
+            &placed
+                .copied()
+                .unwrap_or_else(|| crate::objects::t_world_object(o)),
+        );
     }
     scene.path = opts.path.iter().map(|p| p.map(|c| c as f32)).collect();
     scene.waypoints = opts.waypoints.iter().map(|p| p.map(|c| c as f32)).collect();

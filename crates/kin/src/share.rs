@@ -303,10 +303,19 @@ fn read_object(i: usize, record: &str) -> Result<SceneObject, Bad> {
         Some(&"b") => 3,
         Some(&"c") => 2,
         Some(&"s") => 1,
-        other => return Err(Bad(format!("{place}: unknown shape {}", crate::human::quoted(other.copied().unwrap_or_default())))),
+        other => {
+            return Err(Bad(format!(
+                "{place}: unknown shape {}",
+                crate::human::quoted(other.copied().unwrap_or_default())
+            )))
+        }
     };
     if f.len() != 2 + sizes + 8 {
-        return Err(Bad(format!("{place}: expected {} fields, found {}", 2 + sizes + 8, f.len())));
+        return Err(Bad(format!(
+            "{place}: expected {} fields, found {}",
+            2 + sizes + 8,
+            f.len()
+        )));
     }
     let v = number_list(&f[2..2 + sizes + 6].join(","), sizes + 6, &place)?;
     let shape = match sizes {
@@ -372,7 +381,12 @@ fn read_trajectory(field: &str) -> Result<TrajectorySpec, Bad> {
                 "" => Interp::JointQuintic,
                 "t" => Interp::JointTrapezoidal,
                 "c" => Interp::CartesianLine,
-                other => return Err(Bad(format!("{place}: unknown interpolation {}", crate::human::quoted(other)))),
+                other => {
+                    return Err(Bad(format!(
+                        "{place}: unknown interpolation {}",
+                        crate::human::quoted(other)
+                    )))
+                }
             };
             let values = f[3..]
                 .iter()
@@ -405,7 +419,12 @@ fn read_trajectory(field: &str) -> Result<TrajectorySpec, Bad> {
                     }
                     Goal::Matrix { t }
                 }
-                other => return Err(Bad(format!("{place}: unknown way-point kind {}", crate::human::quoted(other)))),
+                other => {
+                    return Err(Bad(format!(
+                        "{place}: unknown way-point kind {}",
+                        crate::human::quoted(other)
+                    )))
+                }
             };
             Ok(Waypoint {
                 t: parse_number(f[0], &place)?,
@@ -506,7 +525,12 @@ fn unescape(s: &str, place: &str) -> Result<String, Bad> {
 }
 
 fn parse_number(tok: &str, place: &str) -> Result<f64, Bad> {
-    let bad = || Bad(format!("{place}: {} is not a number", crate::human::quoted(tok)));
+    let bad = || {
+        Bad(format!(
+            "{place}: {} is not a number",
+            crate::human::quoted(tok)
+        ))
+    };
     let v = if let Some(rest) = tok.strip_prefix('p') {
         let (k, n) = rest.split_once('/').unwrap_or((rest, "1"));
         let (k, n): (i32, i32) = (k.parse().map_err(|_| bad())?, n.parse().map_err(|_| bad())?);
@@ -574,7 +598,12 @@ fn read_link(i: usize, record: &str) -> Result<Link, Bad> {
     let joint = match get(slot::JOINT) {
         "" => JointType::Revolute,
         "p" => JointType::Prismatic,
-        other => return Err(Bad(format!("{place}: unknown joint type {}", crate::human::quoted(other)))),
+        other => {
+            return Err(Bad(format!(
+                "{place}: unknown joint type {}",
+                crate::human::quoted(other)
+            )))
+        }
     };
     let name = match get(slot::NAME) {
         "" => format!("L{}", i + 1),
@@ -660,7 +689,12 @@ fn read_payload(payload: &str, layout: Layout) -> Result<Shared, Bad> {
     let convention = match fields[part::CONVENTION] {
         "" => Convention::Standard,
         "m" => Convention::Modified,
-        other => return Err(Bad(format!("convention: unknown value {}", crate::human::quoted(other)))),
+        other => {
+            return Err(Bad(format!(
+                "convention: unknown value {}",
+                crate::human::quoted(other)
+            )))
+        }
     };
     let gravity = if fields[part::GRAVITY].is_empty() {
         DEFAULT_GRAVITY

@@ -294,7 +294,12 @@ fn check_object(issues: &mut Issues, i: usize, o: &SceneObject) {
     }
     for k in 0..3 {
         issues.number(|| path(&format!("xyz[{k}]")), o.xyz[k], MAX_LENGTH_M, "m");
-        issues.number(|| path(&format!("rpy[{k}]")), o.rpy[k], MAX_ANGLE_RAD, "rad");
+        issues.number(
+            || path(&format!("rpy[{k}]")),
+            o.rpy[k],
+            MAX_ANGLE_RAD,
+            "rad",
+        );
     }
     issues.non_negative(|| path("mass"), o.mass, MAX_MASS_KG, "kg");
     if let Some(color) = &o.color {
@@ -464,7 +469,10 @@ fn check_color(issues: &mut Issues, path: &str, color: &str) {
     if !ok {
         issues.push(
             path,
-            format!("{} is not a colour of the form #rrggbb", crate::human::quoted(color)),
+            format!(
+                "{} is not a colour of the form #rrggbb",
+                crate::human::quoted(color)
+            ),
         );
     }
 }

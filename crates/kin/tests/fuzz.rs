@@ -23,7 +23,9 @@ fn seed_designs() -> Vec<Robot> {
     scene.objects = vec![
         SceneObject {
             name: "box".into(),
-            shape: Shape::Box { size: [0.05, 0.06, 0.07] },
+            shape: Shape::Box {
+                size: [0.05, 0.06, 0.07],
+            },
             xyz: [0.45, -0.15, 0.025],
             rpy: [0.0, 0.0, 0.3],
             color: Some("#aa5500".into()),
@@ -31,7 +33,10 @@ fn seed_designs() -> Vec<Robot> {
         },
         SceneObject {
             name: "can".into(),
-            shape: Shape::Cylinder { radius: 0.03, height: 0.1 },
+            shape: Shape::Cylinder {
+                radius: 0.03,
+                height: 0.1,
+            },
             xyz: [0.4, 0.2, 0.05],
             rpy: [0.0; 3],
             color: None,

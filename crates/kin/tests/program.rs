@@ -42,7 +42,10 @@ fn puma_with_box(centre: Vector3<f64>) -> Robot {
 
 /// The tool at the nominal pose, and a box 20 cm below it.
 fn scene() -> (Model, Pose, Vector3<f64>) {
-    let t0 = fk::end_effector(&Model::new(presets::robot("puma560").unwrap()).unwrap(), &QN);
+    let t0 = fk::end_effector(
+        &Model::new(presets::robot("puma560").unwrap()).unwrap(),
+        &QN,
+    );
     let centre = t0.translation.vector + Vector3::new(0.05, 0.05, -0.2);
     let robot = puma_with_box(centre);
     (Model::new(robot).unwrap(), t0, centre)
@@ -75,7 +78,11 @@ fn a_pick_and_place_program_carries_the_box_to_where_it_puts_it() {
         plan: p,
         carries,
     } = program::run(&model, &pick_and_place(centre, place), &QN).unwrap();
-    assert!(compiled.problems(&p).is_empty(), "{:?}", compiled.problems(&p));
+    assert!(
+        compiled.problems(&p).is_empty(),
+        "{:?}",
+        compiled.problems(&p)
+    );
     assert_eq!(carries.len(), 1);
     let c = &carries[0];
     assert_eq!(c.object, 0, "the box, not the ball");
@@ -83,21 +90,60 @@ fn a_pick_and_place_program_carries_the_box_to_where_it_puts_it() {
     let release = compiled.events[1];
     assert_eq!((grip.line, release.line), (5, 9));
     assert_eq!((c.t_grip_s, c.t_release_s), (grip.t_s, Some(release.t_s)));
-    assert_eq!(program::unpack_carries(&program::pack_carries(&carries)).as_ref(), Some(&carries));
+    assert_eq!(
+        program::unpack_carries(&program::pack_carries(&carries)).as_ref(),
+        Some(&carries)
+    );
 
     // The box ends where the program put it (the lines keep the tool's orientation).
     let t_end = *p.samples.t.last().unwrap();
     let tool_end = fk::end_effector(&model, p.samples.q.last().unwrap());
-    let poses = program::poses_at(&model, &model.robot().objects, &p, &carries, t_end, &tool_end);
-    assert!((poses[0].translation.vector - place).norm() < 1e-6, "{:?}", poses[0].translation);
-    let turned = poses[0].rotation.inverse() * objects::t_world_object(&model.robot().objects[0]).rotation;
-    assert!(nalgebra::UnitQuaternion::from_rotation_matrix(&turned).angle() < 1e-6, "its orientation kept");
-    assert_eq!(poses[1], objects::t_world_object(&model.robot().objects[1]), "the ball stays");
+    let poses = program::poses_at(
+        &model,
+        &model.robot().objects,
+        &p,
+        &carries,
+        t_end,
+        &tool_end,
+    );
+    assert!(
+        (poses[0].translation.vector - place).norm() < 1e-6,
+        "{:?}",
+        poses[0].translation
+    );
+    let turned =
+        poses[0].rotation.inverse() * objects::t_world_object(&model.robot().objects[0]).rotation;
+    assert!(
+        nalgebra::UnitQuaternion::from_rotation_matrix(&turned).angle() < 1e-6,
+        "its orientation kept"
+    );
+    assert_eq!(
+        poses[1],
+        objects::t_world_object(&model.robot().objects[1]),
+        "the ball stays"
+    );
     // Halfway through the carry it is with the tool.
-    let k = p.samples.t.iter().position(|&t| t > 0.5 * (grip.t_s + release.t_s)).unwrap();
+    let k = p
+        .samples
+        .t
+        .iter()
+        .position(|&t| t > 0.5 * (grip.t_s + release.t_s))
+        .unwrap();
     let tool = fk::end_effector(&model, &p.samples.q[k]);
-    let mid = program::poses_at(&model, &model.robot().objects, &p, &carries, p.samples.t[k], &tool);
-    assert!((mid[0].translation.vector - (tool.translation.vector - Vector3::new(0.0, 0.0, 0.5 * EDGE))).norm() < 1e-6);
+    let mid = program::poses_at(
+        &model,
+        &model.robot().objects,
+        &p,
+        &carries,
+        p.samples.t[k],
+        &tool,
+    );
+    assert!(
+        (mid[0].translation.vector
+            - (tool.translation.vector - Vector3::new(0.0, 0.0, 0.5 * EDGE)))
+        .norm()
+            < 1e-6
+    );
     // Before the grip, at the start.
     let start = program::poses_at(&model, &model.robot().objects, &p, &carries, 0.0, &t0);
     assert!((start[0].translation.vector - centre).norm() < 1e-12);
@@ -105,7 +151,12 @@ fn a_pick_and_place_program_carries_the_box_to_where_it_puts_it() {
     // While carried, the torques hold its weight: the same motion without the box differs by
     // the box's gravity load, and not before the grip.
     let bare = plan(&model, &compiled.spec, &QN);
-    let during = p.samples.t.iter().position(|&t| t > grip.t_s + 0.01).unwrap();
+    let during = p
+        .samples
+        .t
+        .iter()
+        .position(|&t| t > grip.t_s + 0.01)
+        .unwrap();
     let before = p.samples.t.iter().position(|&t| t >= grip.t_s).unwrap() - 1;
     assert_eq!(p.tau[before], bare.tau[before]);
     let loaded = model.carrying(&c.load(&model.robot().objects[0]));
@@ -113,10 +164,20 @@ fn a_pick_and_place_program_carries_the_box_to_where_it_puts_it() {
     let mut g = vec![0.0; 6];
     let mut g_bare = vec![0.0; 6];
     linklab_kin::dynamics::gravload(&loaded, &mut data, &p.samples.q[during], &mut g);
-    linklab_kin::dynamics::gravload(&model, &mut linklab_kin::Data::new(&model), &p.samples.q[during], &mut g_bare);
+    linklab_kin::dynamics::gravload(
+        &model,
+        &mut linklab_kin::Data::new(&model),
+        &p.samples.q[during],
+        &mut g_bare,
+    );
     for j in 0..6 {
         let extra = p.tau[during][j] - bare.tau[during][j];
-        assert!((extra - (g[j] - g_bare[j])).abs() < 0.05 * (g[j] - g_bare[j]).abs().max(0.1), "joint {}: {extra} vs {}", j + 1, g[j] - g_bare[j]);
+        assert!(
+            (extra - (g[j] - g_bare[j])).abs() < 0.05 * (g[j] - g_bare[j]).abs().max(0.1),
+            "joint {}: {extra} vs {}",
+            j + 1,
+            g[j] - g_bare[j]
+        );
     }
     assert!((g[1] - g_bare[1]).abs() > 0.5, "the shoulder feels 2 kg");
 }
@@ -129,10 +190,16 @@ fn a_grip_that_touches_nothing_and_a_release_with_nothing_name_their_lines() {
     assert_eq!(e.line, 3);
     assert!(e.message.starts_with("Grip: the tool touches no object (the nearest, box, is 0.03 m away; it must be within 0.01 m)"), "{e}");
     let e = program::run(&model, "Home\nRelease\n", &QN).unwrap_err();
-    assert_eq!(e.to_string(), "line 2, column 1: Release with nothing gripped");
+    assert_eq!(
+        e.to_string(),
+        "line 2, column 1: Release with nothing gripped"
+    );
     let touch = centre + Vector3::new(0.0, 0.0, 0.5 * EDGE + 0.5 * GRIP_TOLERANCE_M);
     let e = program::run(&model, &format!("MoveL {}\nGrip\nGrip\n", at(touch)), &QN).unwrap_err();
-    assert_eq!(e.to_string(), "line 3, column 1: Grip while holding box: Release it first");
+    assert_eq!(
+        e.to_string(),
+        "line 3, column 1: Grip while holding box: Release it first"
+    );
 }
 
 #[test]
@@ -160,7 +227,12 @@ fn objects_and_the_program_travel_in_the_design_file_and_the_share_link() {
     // A program alone takes the new encoding too; a design without either keeps the old ones.
     let mut only_program = presets::robot("puma560").unwrap();
     only_program.program = Some(String::new());
-    assert_eq!(share::decode(&share::encode(&only_program, None)).unwrap().robot, only_program);
+    assert_eq!(
+        share::decode(&share::encode(&only_program, None))
+            .unwrap()
+            .robot,
+        only_program
+    );
     assert!(share::encode(&presets::robot("puma560").unwrap(), None).starts_with(share::TAG));
 }
 

@@ -21,7 +21,6 @@ pub(crate) fn mix(base: Rgba, c: Rgba, keep: f32) -> Rgba {
     [0, 1, 2, 3].map(|k| base[k] + (c[k] - base[k]) * keep)
 }
 
-
 #[cfg(test)]
 mod tests {
     use super::*;

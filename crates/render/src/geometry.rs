@@ -96,7 +96,8 @@ impl Geometry {
         let n_cube = self.instances.len() as u32 - n_cyl;
         for s in &scene.spheres {
             let cols = [Vector3::x(), Vector3::y(), Vector3::z()].map(|a| a * s.radius);
-            self.instances.push(instance(s.center.into(), cols, s.color));
+            self.instances
+                .push(instance(s.center.into(), cols, s.color));
         }
         Grid::of(scene).lines(scene.grid, &mut self.lines);
         let strips = std::iter::once((&scene.path, PATH_COLOR))

@@ -159,8 +159,13 @@ mod tests {
     #[test]
     fn sphere_is_outward_and_round() {
         let (v, idx) = unit_sphere();
-        assert_eq!(idx.len(), 6 * ((SPHERE_STACKS - 1) * SPHERE_SLICES) as usize);
-        assert!(v.iter().all(|p| (nalgebra::Vector3::from(p.position).norm() - 1.0).abs() < 1e-6));
+        assert_eq!(
+            idx.len(),
+            6 * ((SPHERE_STACKS - 1) * SPHERE_SLICES) as usize
+        );
+        assert!(v
+            .iter()
+            .all(|p| (nalgebra::Vector3::from(p.position).norm() - 1.0).abs() < 1e-6));
         check_outward(&v, &idx, |_| [0.0; 3]);
     }
 

@@ -100,7 +100,10 @@ impl SimInputs {
                 _ => {
                     issues.push(Issue {
                         path,
-                        message: format!("{} is not a number", linklab_kin::human::quoted(text.trim())),
+                        message: format!(
+                            "{} is not a number",
+                            linklab_kin::human::quoted(text.trim())
+                        ),
                     });
                     f64::NAN
                 }

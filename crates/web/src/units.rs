@@ -61,14 +61,21 @@ impl Units {
             return if q == Quantity::Angle {
                 Ok(rad)
             } else {
-                Err(format!("{} is an angle, not a {}", linklab_kin::human::quoted(t), self.symbol(q)))
+                Err(format!(
+                    "{} is an angle, not a {}",
+                    linklab_kin::human::quoted(t),
+                    self.symbol(q)
+                ))
             };
         }
         let v: f64 = t
             .parse()
             .map_err(|_| format!("{} is not a number", linklab_kin::human::quoted(t)))?;
         if !v.is_finite() {
-            return Err(format!("{} is not a finite number", linklab_kin::human::quoted(t)));
+            return Err(format!(
+                "{} is not a finite number",
+                linklab_kin::human::quoted(t)
+            ));
         }
         Ok(v / self.factor(q))
     }

@@ -57,7 +57,12 @@ pub fn thin(vertices: Vec<f32>, max: usize) -> Vec<f32> {
     if k == 1 {
         return vertices;
     }
-    vertices.chunks_exact(dash).step_by(k).flatten().copied().collect()
+    vertices
+        .chunks_exact(dash)
+        .step_by(k)
+        .flatten()
+        .copied()
+        .collect()
 }
 
 /// The cloud of `packed` samples (x, y, z, manipulability each; `workspace::STRIDE`), each a dash
@@ -145,7 +150,8 @@ mod tests {
         assert!((mid[2] - 0.5 * (RAMP[0][2] + RAMP[1][2])).abs() < 1e-6);
         let packed = [0.1, 0.0, 0.2, 0.0, 0.3, 0.5, 0.1, 2.0, 0.2, -0.01, 0.4, 1.0];
         let c = cloud(&packed, 0.0, 3f32.sqrt() * 0.01 / DASH_HALF, None);
-        let vertex = |buf: &[f32], k: usize| buf[k * LINE_VERTEX_FLOATS..][..LINE_VERTEX_FLOATS].to_vec();
+        let vertex =
+            |buf: &[f32], k: usize| buf[k * LINE_VERTEX_FLOATS..][..LINE_VERTEX_FLOATS].to_vec();
         assert_eq!((c.samples, c.w_max), (3, 2.0));
         assert_eq!(c.whole.len(), 3 * 2 * LINE_VERTEX_FLOATS);
         // The second sample's dash: 0.01 either side along (1, 1, 1), the ramp's top colour.
@@ -161,8 +167,15 @@ mod tests {
         assert_eq!(vertex(&c.section, 2)[..3], vertex(&c.whole, 4)[..3]);
         assert!(legend_html(2.0).contains(" 2 (m³/s³"));
         let thinned = cloud(&packed, 0.0, 1.0, Some(4));
-        assert_eq!(thinned.whole.len(), 2 * 2 * LINE_VERTEX_FLOATS, "every 2nd of 3 dashes");
-        assert_eq!(thinned.whole[..2 * LINE_VERTEX_FLOATS], cloud(&packed, 0.0, 1.0, None).whole[..2 * LINE_VERTEX_FLOATS]);
+        assert_eq!(
+            thinned.whole.len(),
+            2 * 2 * LINE_VERTEX_FLOATS,
+            "every 2nd of 3 dashes"
+        );
+        assert_eq!(
+            thinned.whole[..2 * LINE_VERTEX_FLOATS],
+            cloud(&packed, 0.0, 1.0, None).whole[..2 * LINE_VERTEX_FLOATS]
+        );
         assert_eq!(thinned.samples, 3);
     }
 
@@ -171,10 +184,17 @@ mod tests {
         let dash = 2 * LINE_VERTEX_FLOATS;
         let all: Vec<f32> = (0..10 * dash).map(|k| (k / dash) as f32).collect();
         let few = thin(all.clone(), 8);
-        assert_eq!(few.len(), 4 * dash, "every 3rd of 10 dashes: 4 of them, 8 vertices");
+        assert_eq!(
+            few.len(),
+            4 * dash,
+            "every 3rd of 10 dashes: 4 of them, 8 vertices"
+        );
         let firsts: Vec<f32> = few.chunks_exact(dash).map(|d| d[0]).collect();
         assert_eq!(firsts, [0.0, 3.0, 6.0, 9.0]);
-        assert!(few.chunks_exact(dash).all(|d| d.iter().all(|&v| v == d[0])), "whole dashes");
+        assert!(
+            few.chunks_exact(dash).all(|d| d.iter().all(|&v| v == d[0])),
+            "whole dashes"
+        );
         assert_eq!(thin(all.clone(), 1000), all, "under the limit: all of it");
     }
 }

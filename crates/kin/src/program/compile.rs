@@ -3,8 +3,8 @@
 //! holds the last way-point; `Grip` and `Release` become events at their time. The result is a
 //! [`TrajectorySpec`] for the trajectory planner, with each way-point's program line.
 
-use super::parse::{Command, JointTarget, LineTarget, Name, Program};
 use super::error::{waypoint_name, ProgramError};
+use super::parse::{Command, JointTarget, LineTarget, Name, Program};
 use crate::fk;
 use crate::ik::{IkOptions, IkSolver, IkTarget, LevenbergMarquardt};
 use crate::model::Model;
@@ -65,7 +65,11 @@ impl Compiled {
         let mut out = Vec::new();
         for (i, w) in plan.waypoints.iter().enumerate() {
             if !w.status.reached() {
-                let what = if i == 0 { "joint values are" } else { "target is" };
+                let what = if i == 0 {
+                    "joint values are"
+                } else {
+                    "target is"
+                };
                 out.push(format!("{}: the {what} {}", place(i), w.status.words()));
             }
         }
@@ -230,7 +234,12 @@ pub fn compile(
             Command::Home => {
                 let q = model.robot().q_home();
                 let duration = cursor.joint_move_s(&q);
-                (Goal::Joints { q: q.clone() }, q, duration, Interp::JointQuintic)
+                (
+                    Goal::Joints { q: q.clone() },
+                    q,
+                    duration,
+                    Interp::JointQuintic,
+                )
             }
             Command::MoveL(target) => {
                 let (goal, pose) = match target {
@@ -242,7 +251,12 @@ pub fn compile(
                     LineTarget::Position(xyz) => {
                         let mut pose = fk::end_effector(model, &cursor.q);
                         pose.translation.vector = (*xyz).into();
-                        (Goal::Matrix { t: pose_to_rows(&pose) }, pose)
+                        (
+                            Goal::Matrix {
+                                t: pose_to_rows(&pose),
+                            },
+                            pose,
+                        )
                     }
                     LineTarget::Pose(v) => {
                         let pose = pose_from_xyz_rpy([v[0], v[1], v[2]], [v[3], v[4], v[5]]);
@@ -312,7 +326,10 @@ mod tests {
         let t1 = QUINTIC_PEAK * 0.5;
         let t2 = t1 + QUINTIC_PEAK * 1.0 / 0.5;
         let times: Vec<f64> = c.spec.waypoints.iter().map(|w| w.t).collect();
-        assert!((times[1] - t1).abs() < 1e-12 && (times[2] - t2).abs() < 1e-12, "{times:?}");
+        assert!(
+            (times[1] - t1).abs() < 1e-12 && (times[2] - t2).abs() < 1e-12,
+            "{times:?}"
+        );
         assert_eq!(c.lines, [None, Some(1), Some(3), Some(4)]);
         assert_eq!(c.spec.waypoints[3].interp, Interp::CartesianLine);
         // The same way-points written by hand plan to the very same samples.
@@ -331,21 +348,47 @@ mod tests {
         let by_hand = TrajectorySpec {
             rate_hz: DEFAULT_RATE_HZ,
             waypoints: vec![
-                Waypoint { t: 0.0, goal: Goal::Joints { q: QN.to_vec() }, interp: Interp::JointQuintic },
-                Waypoint { t: t1, goal: Goal::Joints { q: q_at(1) }, interp: Interp::JointQuintic },
-                Waypoint { t: t2, goal: Goal::Joints { q: q_at(2) }, interp: Interp::JointQuintic },
-                Waypoint { t: t2 + line_s, goal: Goal::Matrix { t: pose_to_rows(&target) }, interp: Interp::CartesianLine },
+                Waypoint {
+                    t: 0.0,
+                    goal: Goal::Joints { q: QN.to_vec() },
+                    interp: Interp::JointQuintic,
+                },
+                Waypoint {
+                    t: t1,
+                    goal: Goal::Joints { q: q_at(1) },
+                    interp: Interp::JointQuintic,
+                },
+                Waypoint {
+                    t: t2,
+                    goal: Goal::Joints { q: q_at(2) },
+                    interp: Interp::JointQuintic,
+                },
+                Waypoint {
+                    t: t2 + line_s,
+                    goal: Goal::Matrix {
+                        t: pose_to_rows(&target),
+                    },
+                    interp: Interp::CartesianLine,
+                },
             ],
         };
         assert_eq!(c.spec, by_hand);
         assert_eq!(p, plan(&model, &by_hand, &QN));
-        assert!(p.waypoints.iter().all(|w| w.status == WaypointStatus::Converged), "{:?}", c.problems(&p));
+        assert!(
+            p.waypoints
+                .iter()
+                .all(|w| w.status == WaypointStatus::Converged),
+            "{:?}",
+            c.problems(&p)
+        );
         assert!(c.problems(&p).is_empty());
         // The line keeps the tool's orientation and ends at the target.
         let k0 = p.samples.t.iter().position(|&t| t >= t2).unwrap();
         for q in &p.samples.q[k0..] {
             let r = fk::end_effector(&model, q).rotation;
-            let off = nalgebra::UnitQuaternion::from_rotation_matrix(&(r.inverse() * t_start.rotation)).angle();
+            let off =
+                nalgebra::UnitQuaternion::from_rotation_matrix(&(r.inverse() * t_start.rotation))
+                    .angle();
             assert!(off < 1e-6, "turned by {off} rad");
         }
         let end = fk::end_effector(&model, p.samples.q.last().unwrap());
@@ -355,17 +398,36 @@ mod tests {
     #[test]
     fn wait_holds_home_returns_and_grip_and_release_are_events_at_their_time() {
         let model = puma();
-        let (c, p) = run(&model, "MoveL 0.45 -0.1 0.2\nGrip\nWait 0.5\n\nRelease # done\nHome\nWait 0\n");
+        let (c, p) = run(
+            &model,
+            "MoveL 0.45 -0.1 0.2\nGrip\nWait 0.5\n\nRelease # done\nHome\nWait 0\n",
+        );
         let t1 = c.spec.waypoints[1].t;
         assert_eq!(c.spec.waypoints.len(), 4, "Wait 0 adds nothing");
         assert!((c.spec.waypoints[2].t - (t1 + 0.5)).abs() < 1e-12);
-        assert_eq!(c.spec.waypoints[2].goal, c.spec.waypoints[1].goal, "the wait holds the last target");
-        assert_eq!(c.spec.waypoints[3].goal, Goal::Joints { q: model.robot().q_home() });
+        assert_eq!(
+            c.spec.waypoints[2].goal, c.spec.waypoints[1].goal,
+            "the wait holds the last target"
+        );
+        assert_eq!(
+            c.spec.waypoints[3].goal,
+            Goal::Joints {
+                q: model.robot().q_home()
+            }
+        );
         assert_eq!(
             c.events,
             [
-                Event { t_s: t1, line: 2, kind: EventKind::Grip },
-                Event { t_s: t1 + 0.5, line: 5, kind: EventKind::Release },
+                Event {
+                    t_s: t1,
+                    line: 2,
+                    kind: EventKind::Grip
+                },
+                Event {
+                    t_s: t1 + 0.5,
+                    line: 5,
+                    kind: EventKind::Release
+                },
             ]
         );
         // Still during the wait.
@@ -378,9 +440,14 @@ mod tests {
             .map(|(_, q)| q)
             .collect();
         assert!(during.len() > 40);
-        assert!(during.windows(2).all(|w| w[0].iter().zip(w[1]).all(|(a, b)| (a - b).abs() < 1e-9)));
+        assert!(during
+            .windows(2)
+            .all(|w| w[0].iter().zip(w[1]).all(|(a, b)| (a - b).abs() < 1e-9)));
         let last = p.samples.q.last().unwrap();
-        assert!(last.iter().zip(model.robot().q_home()).all(|(a, b)| (a - b).abs() < 1e-12));
+        assert!(last
+            .iter()
+            .zip(model.robot().q_home())
+            .all(|(a, b)| (a - b).abs() < 1e-12));
         assert!(c.problems(&p).is_empty(), "{:?}", c.problems(&p));
     }
 
@@ -390,33 +457,71 @@ mod tests {
         let model = Model::new(robot.clone()).unwrap();
         let program = parse("MoveJ P1\nMoveL p2\n", &model).unwrap();
         let e = compile(&model, &program, &QN).unwrap_err();
-        assert_eq!(e.to_string(), "line 1, column 7: no way-point named `P1`: the design's trajectory has no way-points");
+        assert_eq!(
+            e.to_string(),
+            "line 1, column 7: no way-point named `P1`: the design's trajectory has no way-points"
+        );
         let pose = fk::end_effector(&model, &QN);
         let mut lower = pose;
         lower.translation.vector.z -= 0.1;
         robot.trajectory = Some(TrajectorySpec {
             rate_hz: 50.0,
             waypoints: vec![
-                Waypoint { t: 0.0, goal: Goal::Joints { q: QN.to_vec() }, interp: Interp::JointQuintic },
-                Waypoint { t: 1.0, goal: Goal::Matrix { t: pose_to_rows(&lower) }, interp: Interp::CartesianLine },
+                Waypoint {
+                    t: 0.0,
+                    goal: Goal::Joints { q: QN.to_vec() },
+                    interp: Interp::JointQuintic,
+                },
+                Waypoint {
+                    t: 1.0,
+                    goal: Goal::Matrix {
+                        t: pose_to_rows(&lower),
+                    },
+                    interp: Interp::CartesianLine,
+                },
             ],
         });
         let model = Model::new(robot).unwrap();
         let c = compile(&model, &parse("MoveJ P1\nMoveL p2\n", &model).unwrap(), &QN).unwrap();
         assert_eq!(c.spec.rate_hz, 50.0);
-        assert_eq!(c.spec.waypoints[2].goal, model.robot().trajectory.as_ref().unwrap().waypoints[1].goal);
+        assert_eq!(
+            c.spec.waypoints[2].goal,
+            model.robot().trajectory.as_ref().unwrap().waypoints[1].goal
+        );
         let e = compile(&model, &parse("Home\nMoveJ P3", &model).unwrap(), &QN).unwrap_err();
-        assert_eq!(e.to_string(), "line 2, column 7: no way-point named `P3`: the trajectory has P1 to P2");
+        assert_eq!(
+            e.to_string(),
+            "line 2, column 7: no way-point named `P3`: the trajectory has P1 to P2"
+        );
     }
 
     #[test]
     fn an_unreachable_target_names_its_line_and_a_program_that_moves_nothing_is_refused() {
         let model = puma();
-        let (c, p) = run(&model, "Speed 100\nMoveJ 0 0.7 -3 0 0.7 0\nMoveL 3 0 0.5\nHome\n");
+        let (c, p) = run(
+            &model,
+            "Speed 100\nMoveJ 0 0.7 -3 0 0.7 0\nMoveL 3 0 0.5\nHome\n",
+        );
         let problems = c.problems(&p);
-        assert!(problems.iter().any(|m| m == "line 3: the target is unreachable"), "{problems:?}");
-        assert!(problems.iter().all(|m| m.starts_with("line 3:")), "{problems:?}");
-        let e = compile(&model, &parse("# nothing\nSpeed 20\nGrip\n", &model).unwrap(), &QN).unwrap_err();
-        assert_eq!(e.to_string(), "line 3, column 1: the program moves nothing: add a MoveJ, MoveL, Home or Wait");
+        assert!(
+            problems
+                .iter()
+                .any(|m| m == "line 3: the target is unreachable"),
+            "{problems:?}"
+        );
+        assert!(
+            problems.iter().all(|m| m.starts_with("line 3:")),
+            "{problems:?}"
+        );
+        let e = compile(
+            &model,
+            &parse("# nothing\nSpeed 20\nGrip\n", &model).unwrap(),
+            &QN,
+        )
+        .unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            "line 3, column 1: the program moves nothing: add a MoveJ, MoveL, Home or Wait"
+        );
     }
 }

@@ -80,7 +80,10 @@ impl Carry {
 /// the end).
 fn t_world_tool_at(model: &Model, plan: &PlannedTrajectory, t_s: f64) -> Option<Pose> {
     let s = &plan.samples;
-    let k = s.t.iter().position(|&t| t >= t_s - 1e-9).or(s.t.len().checked_sub(1))?;
+    let k =
+        s.t.iter()
+            .position(|&t| t >= t_s - 1e-9)
+            .or(s.t.len().checked_sub(1))?;
     Some(fk::end_effector(model, &s.q[k]))
 }
 
@@ -129,7 +132,9 @@ pub fn carries(
             message,
         };
         let Some(t_world_tool) = t_world_tool_at(model, plan, e.t_s) else {
-            return Err(error("the program has no motion to grip or release in".into()));
+            return Err(error(
+                "the program has no motion to grip or release in".into(),
+            ));
         };
         let holding = out.last().filter(|c| c.t_release_s.is_none());
         match (e.kind, holding) {
@@ -139,9 +144,7 @@ pub fn carries(
                     objects[c.object].name
                 )))
             }
-            (EventKind::Release, None) => {
-                return Err(error("Release with nothing gripped".into()))
-            }
+            (EventKind::Release, None) => return Err(error("Release with nothing gripped".into())),
             (EventKind::Release, Some(_)) => {
                 let c = out.last_mut().expect("a carry is held");
                 c.t_release_s = Some(e.t_s);
@@ -178,12 +181,10 @@ pub fn poses_at(
             continue;
         };
         *pose = match c.t_release_s {
-            Some(t_release) if t_release <= t_s => {
-                match t_world_tool_at(model, plan, t_release) {
-                    Some(t) => t * c.t_tool_object,
-                    None => *pose,
-                }
-            }
+            Some(t_release) if t_release <= t_s => match t_world_tool_at(model, plan, t_release) {
+                Some(t) => t * c.t_tool_object,
+                None => *pose,
+            },
             _ => t_world_tool * c.t_tool_object,
         };
     }

@@ -31,9 +31,9 @@ pub use compile::{
     compile, Compiled, Event, EventKind, JOINT_SPEED_M_S, JOINT_SPEED_RAD_S, MIN_MOVE_S,
     TOOL_SPEED_M_S, TOOL_SPEED_RAD_S,
 };
-pub use parse::{parse, Command, JointTarget, LineTarget, Name, Program, Statement};
 pub use error::{waypoint_name, ProgramError};
 pub use grip::{
     add_carried_loads, carries, pack_carries, poses_at, touched, unpack_carries, Carry,
 };
+pub use parse::{parse, Command, JointTarget, LineTarget, Name, Program, Statement};
 pub use run::{finish, prepare, run, ProgramRun};

@@ -201,10 +201,7 @@ impl<'a> LineReader<'a> {
         let factor = kind.factor(unit).ok_or_else(|| {
             self.error(
                 tok.column,
-                format!(
-                    "`{unit}` is not a unit of {what}: give {}",
-                    kind.words()
-                ),
+                format!("`{unit}` is not a unit of {what}: give {}", kind.words()),
             )
         })?;
         let v = number * factor;
@@ -239,7 +236,10 @@ impl<'a> LineReader<'a> {
         let Some(tok) = self.tokens.get(1) else {
             return Ok(None);
         };
-        if !tok.text.starts_with(|c: char| c.is_alphabetic() || c == '_') {
+        if !tok
+            .text
+            .starts_with(|c: char| c.is_alphabetic() || c == '_')
+        {
             return Ok(None);
         }
         self.expect_count(1, "one way-point name")?;
@@ -259,7 +259,11 @@ impl<'a> LineReader<'a> {
             .iter()
             .enumerate()
             .map(|(j, l)| {
-                let kind = if l.revolute { Kind::Angle } else { Kind::Length };
+                let kind = if l.revolute {
+                    Kind::Angle
+                } else {
+                    Kind::Length
+                };
                 self.value(1 + j, kind, &format!("joint {}'s value", j + 1))
             })
             .collect::<Result<Vec<_>, _>>()?;
@@ -382,7 +386,14 @@ mod tests {
         let commands: Vec<Command> = p.statements.into_iter().map(|s| s.command).collect();
         assert_eq!(
             commands[0],
-            Command::MoveJ(JointTarget::Joints(vec![0.0, 45.0 * d, 3.14159, 0.0, 0.5, -10.0 * d]))
+            Command::MoveJ(JointTarget::Joints(vec![
+                0.0,
+                45.0 * d,
+                3.14159,
+                0.0,
+                0.5,
+                -10.0 * d
+            ]))
         );
         let Command::MoveL(LineTarget::Position(xyz)) = &commands[1] else {
             panic!("{:?}", commands[1])
@@ -399,23 +410,31 @@ mod tests {
                 column: 7
             }))
         );
-        assert!(matches!(&commands[4], Command::MoveL(LineTarget::Named(n)) if n.name == "P1" && n.column == 7));
-        assert_eq!(commands[5..], [
-            Command::Speed(0.5),
-            Command::Speed(0.25),
-            Command::Wait(0.5),
-            Command::Wait(2.0),
-            Command::Home,
-            Command::Grip,
-            Command::Release
-        ]);
+        assert!(
+            matches!(&commands[4], Command::MoveL(LineTarget::Named(n)) if n.name == "P1" && n.column == 7)
+        );
+        assert_eq!(
+            commands[5..],
+            [
+                Command::Speed(0.5),
+                Command::Speed(0.25),
+                Command::Wait(0.5),
+                Command::Wait(2.0),
+                Command::Home,
+                Command::Grip,
+                Command::Release
+            ]
+        );
     }
 
     #[test]
     fn a_prismatic_joint_takes_a_length() {
         let scara = Model::new(presets::robot("scara").unwrap()).unwrap();
         let kinds: Vec<bool> = scara.links().iter().map(|l| l.revolute).collect();
-        let values: Vec<&str> = kinds.iter().map(|&r| if r { "10deg" } else { "50mm" }).collect();
+        let values: Vec<&str> = kinds
+            .iter()
+            .map(|&r| if r { "10deg" } else { "50mm" })
+            .collect();
         let p = parse(&format!("MoveJ {}", values.join(" ")), &scara).unwrap();
         let Command::MoveJ(JointTarget::Joints(q)) = &p.statements[0].command else {
             panic!()
@@ -428,7 +447,13 @@ mod tests {
         let mut bad = values.clone();
         bad[j] = "10deg";
         let e = parse(&format!("MoveJ {}", bad.join(" ")), &scara).unwrap_err();
-        assert!(e.message.contains(&format!("not a unit of joint {}'s value: give a length", j + 1)), "{e}");
+        assert!(
+            e.message.contains(&format!(
+                "not a unit of joint {}'s value: give a length",
+                j + 1
+            )),
+            "{e}"
+        );
     }
 
     #[test]

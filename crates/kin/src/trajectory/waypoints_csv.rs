@@ -96,7 +96,10 @@ impl Cells<'_> {
             Ok(v) if v.is_finite() => Some(v),
             _ => {
                 let path = format!("row {row}, column {}", self.names[c]);
-                self.bad(path, format!("{} is not a finite number", crate::human::quoted(text)));
+                self.bad(
+                    path,
+                    format!("{} is not a finite number", crate::human::quoted(text)),
+                );
                 None
             }
         }
@@ -160,7 +163,7 @@ pub fn from_csv(
                 format!("row 1, column {}", k + 1),
                 format!(
                     "unknown column {} (columns: t_s, {}, q1…, T11…T34_m, interp)",
-                        crate::human::quoted(c),
+                    crate::human::quoted(c),
                     POSE.join(", ")
                 ),
             );

@@ -90,7 +90,9 @@ pub fn Jog() -> impl IntoView {
         let Some((el, field)) = browser::target_with(&ev, "data-field") else {
             return;
         };
-        let value = browser::property(&el, "value").as_string().unwrap_or_default();
+        let value = browser::property(&el, "value")
+            .as_string()
+            .unwrap_or_default();
         if field == "mode" {
             if let Some(m) = JogMode::ALL.into_iter().find(|m| m.key() == value) {
                 mode.set(m);

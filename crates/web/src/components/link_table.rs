@@ -89,7 +89,9 @@ pub fn LinkTable() -> impl IntoView {
             return;
         };
         let field = el.get_attribute("data-field").unwrap_or_default();
-        let text = browser::property(&el, "value").as_string().unwrap_or_default();
+        let text = browser::property(&el, "value")
+            .as_string()
+            .unwrap_or_default();
         let units = ctx.units.get_untracked();
         match field.as_str() {
             "name" => ctx.act(|s| s.set_name(i, &text)),
@@ -158,12 +160,17 @@ pub fn LinkTable() -> impl IntoView {
             return;
         };
         for tr in browser::select_all(&tbody, "tr") {
-            let here = tr.get_attribute("data-link").and_then(|v| v.parse::<usize>().ok()) == Some(selected);
+            let here = tr
+                .get_attribute("data-link")
+                .and_then(|v| v.parse::<usize>().ok())
+                == Some(selected);
             let _ = tr.class_list().toggle_with_force("selected", here);
             let _ = tr.set_attribute("aria-selected", if here { "true" } else { "false" });
         }
         for input in browser::select_all(&tbody, "[data-path]") {
-            let bad = input.get_attribute("data-path").is_some_and(|p| ctx.marks(&p));
+            let bad = input
+                .get_attribute("data-path")
+                .is_some_and(|p| ctx.marks(&p));
             let _ = input.class_list().toggle_with_force("invalid", bad);
             let _ = input.set_attribute("aria-invalid", if bad { "true" } else { "false" });
         }

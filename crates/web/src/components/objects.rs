@@ -39,7 +39,10 @@ fn rows_html(objects: &[SceneObject], units: Units, now: Option<&[Pose]>) -> Str
                 value = units.show(q, f.get(o)),
             ));
         }
-        let color = o.color.as_deref().unwrap_or(linklab_kin::scene::OBJECT_COLOR);
+        let color = o
+            .color
+            .as_deref()
+            .unwrap_or(linklab_kin::scene::OBJECT_COLOR);
         let at = now.and_then(|p| p.get(i)).map_or(String::new(), |p| {
             let v = p.translation.vector;
             let f = units.factor(crate::units::Quantity::Length);
@@ -96,17 +99,26 @@ pub fn Objects() -> impl IntoView {
         let Some((el, field)) = browser::target_with(&ev, "data-field") else {
             return;
         };
-        let Some(i) = el.get_attribute("data-object").and_then(|v| v.parse::<usize>().ok()) else {
+        let Some(i) = el
+            .get_attribute("data-object")
+            .and_then(|v| v.parse::<usize>().ok())
+        else {
             return;
         };
-        let value = browser::property(&el, "value").as_string().unwrap_or_default();
+        let value = browser::property(&el, "value")
+            .as_string()
+            .unwrap_or_default();
         let units = ctx.units.get_untracked();
         match field.as_str() {
             "name" => ctx.act(|s| s.set_object_name(i, &value)),
             "color" => ctx.act(|s| s.set_object_color(i, &value)),
             k => {
                 let shape = ctx.with_robot(|r| r.objects.get(i).map(|o| o.shape));
-                let f = shape.and_then(|sh| k.parse::<usize>().ok().and_then(|k| ObjectField::all(sh).get(k).copied()));
+                let f = shape.and_then(|sh| {
+                    k.parse::<usize>()
+                        .ok()
+                        .and_then(|k| ObjectField::all(sh).get(k).copied())
+                });
                 if let Some(f) = f {
                     ctx.act(|s| s.set_object_field(i, f, &value, units));
                 }
@@ -117,7 +129,9 @@ pub fn Objects() -> impl IntoView {
         let Some((el, action)) = browser::target_with(&ev, "data-action") else {
             return;
         };
-        let index = el.get_attribute("data-object").and_then(|v| v.parse::<usize>().ok());
+        let index = el
+            .get_attribute("data-object")
+            .and_then(|v| v.parse::<usize>().ok());
         match (action.as_str(), index) {
             ("delete", Some(i)) => {
                 if ctx.gripped.get_untracked().is_some_and(|h| h.object == i) {
@@ -188,7 +202,12 @@ fn release(ctx: Ctx) {
 
 fn drawn_poses_untracked(ctx: Ctx) -> Vec<Pose> {
     ctx.object_poses.get_untracked().unwrap_or_else(|| {
-        ctx.store
-            .with_untracked(|s| s.robot().objects.iter().map(objects::t_world_object).collect())
+        ctx.store.with_untracked(|s| {
+            s.robot()
+                .objects
+                .iter()
+                .map(objects::t_world_object)
+                .collect()
+        })
     })
 }

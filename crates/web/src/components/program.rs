@@ -59,7 +59,10 @@ struct Mistake {
 #[component]
 pub fn Program() -> impl IntoView {
     let ctx = expect_context::<Ctx>();
-    let text = RwSignal::new(ctx.store.with_untracked(|s| s.robot().program.clone().unwrap_or_default()));
+    let text = RwSignal::new(
+        ctx.store
+            .with_untracked(|s| s.robot().program.clone().unwrap_or_default()),
+    );
     // The design's program changes with undo, a new design or a shared link: show it.
     Effect::new(move |_| {
         let saved = ctx.with_robot(|r| r.program.clone().unwrap_or_default());
@@ -107,16 +110,21 @@ pub fn Program() -> impl IntoView {
             let r = match worker::run_showing("program", (design, q), progress).await {
                 Ok(r) => r,
                 Err(e) if e == worker::CANCELLED => {
-                    return ctx.notice.set(Some("The program run was cancelled.".into()))
+                    return ctx
+                        .notice
+                        .set(Some("The program run was cancelled.".into()))
                 }
                 Err(e) => return ctx.fail(format!("The program could not run: {e}")),
             };
             if let Some(message) = worker::message_of(&r, "error") {
                 let at = |key: &str| {
-                    js_sys::Reflect::get(&js_sys::Reflect::get(&r, &"error".into()).unwrap_or_default(), &key.into())
-                        .ok()
-                        .and_then(|v| v.as_f64())
-                        .unwrap_or(1.0) as usize
+                    js_sys::Reflect::get(
+                        &js_sys::Reflect::get(&r, &"error".into()).unwrap_or_default(),
+                        &key.into(),
+                    )
+                    .ok()
+                    .and_then(|v| v.as_f64())
+                    .unwrap_or(1.0) as usize
                 };
                 let m = Mistake {
                     line: at("line"),
@@ -138,10 +146,12 @@ pub fn Program() -> impl IntoView {
                 return ctx.fail("The program's plan was damaged on its way from the worker.");
             };
             messages.set(
-                js_sys::Array::from(&js_sys::Reflect::get(&r, &"messages".into()).unwrap_or_default())
-                    .iter()
-                    .filter_map(|m| m.as_string())
-                    .collect(),
+                js_sys::Array::from(
+                    &js_sys::Reflect::get(&r, &"messages".into()).unwrap_or_default(),
+                )
+                .iter()
+                .filter_map(|m| m.as_string())
+                .collect(),
             );
             let r = Ran {
                 plan: Arc::new(plan),
@@ -164,7 +174,8 @@ pub fn Program() -> impl IntoView {
             let s = span(&*r.plan);
             player::play(head, loop_token, s, move |t| show_at(&r, t));
         }
-        None => ctx.fail("Run the program first: the design changed since it last ran, or it never did."),
+        None => ctx
+            .fail("Run the program first: the design changed since it last ran, or it never did."),
     };
     let scrub_to = move |t: f64| {
         if let Some(r) = current() {

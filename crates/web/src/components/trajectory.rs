@@ -15,8 +15,8 @@ use linklab_kin::trajectory::waypoints_csv;
 use linklab_kin::{codec, fk, human, ValidationError};
 
 use crate::browser;
-use crate::components::player;
 use crate::components::plan_view::plan_view;
+use crate::components::player;
 use crate::components::time_plot::{span, Series, MAX_POINTS};
 use crate::ctx::{Computed, Ctx};
 use crate::playback::Playhead;

@@ -286,7 +286,6 @@ mod tests {
     use crate::state::testing::puma;
     use linklab_kin::presets;
 
-
     #[test]
     fn cell_edit_applies_in_display_units_and_undoes() {
         let mut s = puma();

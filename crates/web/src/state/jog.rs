@@ -136,13 +136,15 @@ impl Store {
                 human::quantity(r.pos_err_m, "m")
             ));
         }
-        let (j, jump) = r
-            .q
-            .iter()
-            .zip(&q)
-            .map(|(a, b)| (a - b).abs())
-            .enumerate()
-            .fold((0, 0.0), |best, (j, d)| if d > best.1 { (j, d) } else { best });
+        let (j, jump) =
+            r.q.iter()
+                .zip(&q)
+                .map(|(a, b)| (a - b).abs())
+                .enumerate()
+                .fold(
+                    (0, 0.0),
+                    |best, (j, d)| if d > best.1 { (j, d) } else { best },
+                );
         if jump > MAX_JOINT_STEP {
             return Err(format!(
                 "That step would swing joint {} by {}: the arm is near a singularity or a limit; the jog stopped.",
@@ -171,7 +173,6 @@ mod tests {
     use super::*;
     use crate::state::testing::puma;
     use linklab_kin::presets;
-
 
     #[test]
     fn a_joint_jog_steps_and_stops_at_the_limit() {
@@ -207,7 +208,10 @@ mod tests {
                 _ => Vector3::z(),
             };
             let moved = after.translation.vector - before.translation.vector;
-            assert!((moved - axis * steps.length_m).norm() < 1e-6, "{mode:?}: {moved}");
+            assert!(
+                (moved - axis * steps.length_m).norm() < 1e-6,
+                "{mode:?}: {moved}"
+            );
             assert!((before.rotation.inverse() * after.rotation).angle() < 1e-6);
             // A turn about the tool's x axis keeps the tool point.
             s.jog_tool(mode, 3, -1.0, steps).unwrap();
@@ -233,11 +237,15 @@ mod tests {
         let mut near = q.clone();
         near[4] = 0.01;
         s.set_joints(&near);
-        let e = s.jog_tool(JogMode::Tool, 3, 1.0, JogSteps::default()).unwrap_err();
+        let e = s
+            .jog_tool(JogMode::Tool, 3, 1.0, JogSteps::default())
+            .unwrap_err();
         assert!(e.contains("singularity"), "{e}");
         let planar = Store::new(presets::robot("planar3").unwrap());
         let mut planar = planar.unwrap();
-        let e = planar.jog_tool(JogMode::Base, 4, 1.0, JogSteps::default()).unwrap_err();
+        let e = planar
+            .jog_tool(JogMode::Base, 4, 1.0, JogSteps::default())
+            .unwrap_err();
         assert!(e.contains("cannot turn the tool"), "{e}");
     }
 }

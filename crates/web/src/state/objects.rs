@@ -216,16 +216,29 @@ mod tests {
         s.add_object("cylinder", [0.4, 0.2, 0.025]).unwrap();
         assert!(s.add_object("cone", [0.0; 3]).is_err());
         assert_eq!(s.robot().objects[1].name, "cylinder 2");
-        s.set_object_field(0, ObjectField::Position(2), "100", u).unwrap();
-        s.set_object_field(0, ObjectField::Rotation(2), "90", u).unwrap();
-        s.set_object_field(1, ObjectField::Size(1), "120", u).unwrap();
+        s.set_object_field(0, ObjectField::Position(2), "100", u)
+            .unwrap();
+        s.set_object_field(0, ObjectField::Rotation(2), "90", u)
+            .unwrap();
+        s.set_object_field(1, ObjectField::Size(1), "120", u)
+            .unwrap();
         let o = &s.robot().objects;
         assert_eq!(o[0].xyz[2], 0.1);
         assert!((o[0].rpy[2] - std::f64::consts::FRAC_PI_2).abs() < 1e-15);
-        assert_eq!(o[1].shape, Shape::Cylinder { radius: 0.025, height: 0.12 });
-        let e = s.set_object_field(1, ObjectField::Size(0), "-5", u).unwrap_err();
+        assert_eq!(
+            o[1].shape,
+            Shape::Cylinder {
+                radius: 0.025,
+                height: 0.12
+            }
+        );
+        let e = s
+            .set_object_field(1, ObjectField::Size(0), "-5", u)
+            .unwrap_err();
         assert_eq!(e.issues[0].path, "objects[1].radius");
-        let e = s.set_object_field(0, ObjectField::Mass, "heavy", u).unwrap_err();
+        let e = s
+            .set_object_field(0, ObjectField::Mass, "heavy", u)
+            .unwrap_err();
         assert_eq!(e.issues[0].path, "objects[0].mass");
         assert!(s.set_object_color(0, "#123").is_err());
         s.set_object_color(0, "#112233").unwrap();
