@@ -37,6 +37,21 @@ export function foregroundFraction(png, tolerance = 16) {
   return diffFraction(png, background(png), tolerance);
 }
 
+/**
+ * View `index` (row by row) of a canvas screenshot split `cols` × `rows`, less `inset` px at
+ * each edge (where the views' outlines are drawn over the canvas); every view of a split comes
+ * out the same size, so that views can be compared.
+ */
+export function viewOf(png, index, cols = 2, rows = 2, inset = 4) {
+  const [col, row] = [index % cols, Math.floor(index / cols)];
+  const [x0, y0] = [Math.round((png.width * col) / cols), Math.round((png.height * row) / rows)];
+  const width = Math.floor(png.width / cols) - 2 * inset;
+  const height = Math.floor(png.height / rows) - 2 * inset;
+  const out = new PNG({ width, height });
+  PNG.bitblt(png, out, x0 + inset, y0 + inset, out.width, out.height, 0, 0);
+  return out;
+}
+
 /** Writes |a − b| (×4, opaque) as a PNG at `path`, for a failed comparison. */
 export function writeDifference(path, a, b) {
   const out = new PNG({ width: a.width, height: a.height });

@@ -218,6 +218,27 @@ for (const mode of ['webgpu', 'webgl2']) describe(`objects and jogging (${mode})
     assert.match(await alertText(page) ?? '', /touches no object/, 'joint 1 is still at 30°: the tool is away from the box');
   });
 
+  step('a box dragged in the 3D view follows the pointer, and Undo takes the drag back in one step', async () => {
+    const start = await boxAt();
+    const canvas = page.getByTestId('viewport');
+    await page.waitForFunction(() => /^[\d.]+,[\d.]+/.test(document.querySelector('[data-testid=viewport]')?.dataset.objects ?? ''), null, { timeout: WAIT_MS });
+    const [x, y] = (await canvas.getAttribute('data-objects')).split(';')[0].split(',').map(Number);
+    await canvas.scrollIntoViewIfNeeded();
+    const box = await canvas.boundingBox();
+    await page.mouse.move(box.x + x, box.y + y);
+    await page.mouse.down();
+    for (let i = 1; i <= 10; i++) await page.mouse.move(box.x + x + 6 * i, box.y + y - 2 * i);
+    await page.mouse.up();
+    const dropped = await boxAt();
+    const moved = Math.hypot(...dropped.map((v, k) => v - start[k]));
+    assert.ok(moved > 0.02, `the box moved with the pointer: ${start} → ${dropped}`);
+    const [nx, ny] = (await canvas.getAttribute('data-objects')).split(';')[0].split(',').map(Number);
+    assert.ok(Math.hypot(nx - (x + 60), ny - (y - 20)) < 3, `its centre stays under the pointer: (${nx}, ${ny}) vs (${x + 60}, ${y - 20})`);
+    await page.getByRole('button', { name: 'Undo', exact: true }).click();
+    const back = await boxAt();
+    back.forEach((v, k) => assert.ok(Math.abs(v - start[k]) < 1e-9, `Undo puts it back: ${back} vs ${start}`));
+  });
+
   step('the arrow keys jog the selected joint by the step, stop at its limit, and a burst is one Undo step', async () => {
     await setSlider(page, 'L1', 0);
     await press('1', 'ArrowRight', 'ArrowRight');

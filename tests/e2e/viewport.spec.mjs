@@ -1,5 +1,5 @@
 // End-to-end: the 3D viewport on both backends. It reports its backend, orbiting changes the
-// picture; and it prints (as # METRIC lines) the main-thread time per frame while orbiting the
+// picture, four views draw the arm each with its own camera; and it prints (as # METRIC lines) the main-thread time per frame while orbiting the
 // 7-DOF preset and the time from navigation start to the first frame a user can see: the first
 // animation frame after the page's first draw call, as ../shared/bench/first-frame measures it.
 // Speeds are figures, not pass/fail: only generous sanity bounds are asserted.
@@ -12,7 +12,7 @@ import { fileURLToPath } from 'node:url';
 import pngjs from 'pngjs';
 import { launch, appUrl, modeConfig, watchErrors } from './browser.mjs';
 import { WAIT_MS, median, metric, frames, waitFramesAbove } from './helpers.mjs';
-import { diffFraction, writeDifference } from './image.mjs';
+import { diffFraction, foregroundFraction, viewOf, writeDifference } from './image.mjs';
 
 const { PNG } = pngjs;
 const HERE = dirname(fileURLToPath(import.meta.url));
@@ -134,14 +134,8 @@ for (const mode of ['webgpu', 'webgl2']) {
       assert.ok(moved > 5, `the x axis label follows the orbit (moved ${moved.toFixed(1)} px)`);
     });
 
-    test('frame time while orbiting the 7-DOF preset (a figure; sanity bound only)', async (t) => {
-      const n0 = await frames(page);
-      await page.locator('select[aria-label=Preset]').selectOption('redundant7');
-      await page.getByRole('slider', { name: 'L7', exact: true }).waitFor({ state: 'attached', timeout: 10_000 });
-      await waitFramesAbove(page, n0, 10_000);
-      await waitIdle(page);
-      const box = await canvas.boundingBox();
-      let [x, y] = [box.x + box.width / 2 - 90, box.y + box.height / 2];
+    /** Orbits from (x, y) by small steps and returns the main-thread ms of each frame drawn. */
+    async function orbitFrameMs(x, y) {
       await page.mouse.move(x, y);
       await page.mouse.down();
       const ms = [];
@@ -158,12 +152,96 @@ for (const mode of ['webgpu', 'webgl2']) {
         await page.mouse.up();
       }
       assert.ok(ms.every(Number.isFinite), `data-frame-ms values: ${ms}`);
+      return ms;
+    }
+
+    /** Prints a frame-time figure and asserts only its sanity bound. */
+    function reportFrameMs(t, name, what, ms) {
       const med = median(ms);
       const sorted = [...ms].sort((a, b) => a - b);
       const p90 = sorted[Math.floor(0.9 * (sorted.length - 1))];
-      metric(`orbit_frame_ms_${backend}`, { preset: 'redundant7', frames: ms.length, median: med, p90, max: sorted.at(-1) });
-      t.diagnostic(`${backend}: frame ms median ${med.toFixed(3)}, p90 ${p90.toFixed(3)}, max ${sorted.at(-1).toFixed(3)} (target ${FRAME_MS_TARGET} ms, print-only)`);
+      metric(name, { preset: 'redundant7', frames: ms.length, median: med, p90, max: sorted.at(-1) });
+      t.diagnostic(`${backend}, ${what}: frame ms median ${med.toFixed(3)}, p90 ${p90.toFixed(3)}, max ${sorted.at(-1).toFixed(3)} (target ${FRAME_MS_TARGET} ms, print-only)`);
       assert.ok(med <= FRAME_MS_SANITY, `median main-thread frame time ${med.toFixed(3)} ms on ${backend}: the viewport is stuck`);
+    }
+
+    test('frame time while orbiting the 7-DOF preset (a figure; sanity bound only)', async (t) => {
+      const n0 = await frames(page);
+      await page.locator('select[aria-label=Preset]').selectOption('redundant7');
+      await page.getByRole('slider', { name: 'L7', exact: true }).waitFor({ state: 'attached', timeout: 10_000 });
+      await waitFramesAbove(page, n0, 10_000);
+      await waitIdle(page);
+      const box = await canvas.boundingBox();
+      const ms = await orbitFrameMs(box.x + box.width / 2 - 90, box.y + box.height / 2);
+      reportFrameMs(t, `orbit_frame_ms_${backend}`, 'one view', ms);
+    });
+
+    test('four views: each draws the arm with its own camera, and an orbit or a standard view turns only the view it is aimed at', async (t) => {
+      const shot = async () => PNG.sync.read(await canvas.screenshot({ timeout: WAIT_MS }));
+      const n0 = await frames(page);
+      await page.locator('select[aria-label=Views]').selectOption('4');
+      assert.equal(await canvas.getAttribute('data-views'), '4');
+      await waitFramesAbove(page, n0, 10_000);
+      await waitIdle(page);
+      const box = await canvas.boundingBox();
+      // A click in the top-right view makes it the active one (its outline is marked).
+      await page.mouse.click(box.x + 0.75 * box.width, box.y + 0.25 * box.height);
+      await page.getByTestId('view-2').and(page.locator('.active')).waitFor({ timeout: 10_000 });
+      assert.equal(await page.locator('.view-outline').count(), 4, 'an outline over each view');
+      assert.deepEqual(await page.locator('.view-outline').allTextContents(), ['iso', 'front', 'side', 'top'], 'each view is labelled with its standard view');
+      const outline = await page.getByTestId('view-4').boundingBox();
+      assert.ok(Math.abs(outline.x + outline.width - (box.x + box.width)) < 2 && Math.abs(outline.width - box.width / 2) < 2,
+        `the fourth view's outline covers the bottom-right quarter (${JSON.stringify(outline)} in ${JSON.stringify(box)})`);
+      await waitIdle(page);
+      const four = await shot();
+      mkdirSync(RESULTS, { recursive: true });
+      writeFileSync(join(RESULTS, `four-views-${mode}.png`), PNG.sync.write(four));
+      const views = [0, 1, 2, 3].map((i) => viewOf(four, i));
+      views.forEach((v, i) => {
+        const drawn = foregroundFraction(v);
+        t.diagnostic(`${backend}: view ${i + 1} draws ${(100 * drawn).toFixed(1)} % of its pixels`);
+        assert.ok(drawn > 0.01, `view ${i + 1} shows the arm (${(100 * drawn).toFixed(2)} % drawn)`);
+        for (let j = 0; j < i; j++) {
+          const d = diffFraction(v, views[j]);
+          assert.ok(d > 0.01, `views ${j + 1} and ${i + 1} differ (${(100 * d).toFixed(2)} %)`);
+        }
+      });
+      // Each change touches the active view only.
+      const onlyView2Changes = async (what, act) => {
+        const before = await shot();
+        const n = await frames(page);
+        await act();
+        await waitFramesAbove(page, n, 10_000);
+        await waitIdle(page);
+        const after = await shot();
+        for (let i = 0; i < 4; i++) {
+          const d = diffFraction(viewOf(before, i), viewOf(after, i));
+          if (i === 1) assert.ok(d > 0.01, `${what} changed view 2 (${(100 * d).toFixed(2)} %)`);
+          else assert.ok(d < 0.002, `${what} left view ${i + 1} as it was (${(100 * d).toFixed(2)} % changed)`);
+        }
+      };
+      await onlyView2Changes('an orbit in view 2', async () => {
+        let [x, y] = [box.x + 0.75 * box.width, box.y + 0.25 * box.height];
+        await page.mouse.move(x, y);
+        await page.mouse.down();
+        for (let i = 0; i < 10; i++) await page.mouse.move((x += 8), y);
+        await page.mouse.up();
+      });
+      assert.equal(await page.getByTestId('view-2').textContent(), '', 'an orbited view loses its label');
+      await onlyView2Changes('the Top button', () => page.getByRole('button', { name: 'Top', exact: true }).click());
+      assert.equal(await page.getByTestId('view-2').textContent(), 'top');
+    });
+
+    test('frame time while orbiting the 7-DOF preset in four views (a figure; sanity bound only)', async (t) => {
+      assert.equal(await canvas.getAttribute('data-views'), '4');
+      const box = await canvas.boundingBox();
+      const ms = await orbitFrameMs(box.x + box.width / 4 - 60, box.y + box.height / 4);
+      reportFrameMs(t, `orbit_frame_ms_four_views_${backend}`, 'four views', ms);
+      const n = await frames(page);
+      await page.locator('select[aria-label=Views]').selectOption('1');
+      assert.equal(await canvas.getAttribute('data-views'), '1');
+      await waitFramesAbove(page, n, 10_000);
+      assert.equal(await page.locator('.view-outline').count(), 0, 'one view has no outlines');
     });
 
     test('raised no page error', () => {

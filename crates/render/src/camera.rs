@@ -56,6 +56,24 @@ pub enum StandardView {
 }
 
 impl StandardView {
+    /// Every standard view.
+    pub const ALL: [StandardView; 4] = [
+        StandardView::Front,
+        StandardView::Side,
+        StandardView::Top,
+        StandardView::Iso,
+    ];
+
+    /// Its name in lower case (`front`, `side`, `top`, `iso`).
+    pub fn key(self) -> &'static str {
+        match self {
+            StandardView::Front => "front",
+            StandardView::Side => "side",
+            StandardView::Top => "top",
+            StandardView::Iso => "iso",
+        }
+    }
+
     /// (yaw, pitch) in radians for this view.
     pub fn angles(self) -> (f32, f32) {
         use std::f32::consts::FRAC_PI_2;

@@ -7,6 +7,7 @@
 //!   buffer and 4× MSAA where the format allows ([`supported_sample_count`]) and the adapter is
 //!   not a software renderer ([`preferred_sample_count`]).
 //! - [`camera`]: the z-up orbit camera, standard views, fit-to-bounds, pointer gestures.
+//! - [`layout`]: one, two or four views on one canvas, each with its own camera.
 //! - [`pick`]: which link is under a pixel (CPU ray casts, no GPU read-back).
 //!
 //! Scene colours are sRGB (`#rrggbb` / 255); lighting runs in linear RGB and the output is
@@ -20,6 +21,7 @@ mod color;
 mod geometry;
 mod gpu;
 mod grid;
+pub mod layout;
 mod mesh;
 pub mod pick;
 mod renderer;
@@ -31,5 +33,6 @@ pub use camera::{scene_balls, Camera, Ray, StandardView};
 pub use color::linear;
 pub use geometry::{AXIS_COLORS, PATH_COLOR, WAYPOINT_COLOR};
 pub use grid::Grid;
+pub use layout::{Layout, Pane, MAX_VIEWS};
 pub use pick::{nearest_hit, pick, Hit};
 pub use renderer::{preferred_sample_count, supported_sample_count, Renderer, DEPTH_FORMAT};

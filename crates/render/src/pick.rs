@@ -143,6 +143,19 @@ pub fn ray_obb(ray: &Ray, center: Vector3<f32>, half_axes: &[Vector3<f32>; 3]) -
     }
 }
 
+/// Distance along `ray` to the first hit (t > 0) with the sphere at `center` of `radius`.
+pub fn ray_sphere(ray: &Ray, center: Vector3<f32>, radius: f32) -> Option<f32> {
+    // |o + t d − c|² = r² with |d| = 1: t² − 2 t (d·(c − o)) + |c − o|² − r² = 0.
+    let oc = center - ray.origin;
+    let b = ray.dir.dot(&oc);
+    let disc = b * b - (oc.norm_squared() - radius * radius);
+    if disc < 0.0 {
+        return None;
+    }
+    let root = disc.sqrt();
+    [b - root, b + root].into_iter().find(|&t| t > 0.0)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -154,6 +167,24 @@ mod tests {
             origin: o.into(),
             dir: Vector3::from(d).normalize(),
         }
+    }
+
+    #[test]
+    fn sphere_front_inside_and_miss() {
+        let c = Vector3::new(0.0, 0.0, 1.0);
+        let front = ray_sphere(&ray([0.0, 0.0, 0.0], [0.0, 0.0, 1.0]), c, 0.25).unwrap();
+        assert!((front - 0.75).abs() < 1e-6);
+        // From inside, the far side; behind the origin, nothing.
+        let inside = ray_sphere(&ray([0.0, 0.0, 1.0], [1.0, 0.0, 0.0]), c, 0.25).unwrap();
+        assert!((inside - 0.25).abs() < 1e-6);
+        assert_eq!(
+            ray_sphere(&ray([0.0, 0.0, 0.0], [0.0, 0.0, -1.0]), c, 0.25),
+            None
+        );
+        assert_eq!(
+            ray_sphere(&ray([0.3, 0.0, 0.0], [0.0, 0.0, 1.0]), c, 0.25),
+            None
+        );
     }
 
     #[test]

@@ -3,9 +3,9 @@
 use linklab_kin::scene::{srgb_to_linear, Scene, LINE_VERTEX_FLOATS};
 use wgpu::util::DeviceExt;
 
-use crate::camera::Camera;
 use crate::geometry::Geometry;
 use crate::gpu::{Globals, InstanceRaw, LineVertex, MeshVertex};
+use crate::layout::{Pane, MAX_VIEWS};
 use crate::mesh;
 use crate::shader::{self, Program};
 
@@ -126,7 +126,9 @@ pub struct Renderer {
     sample_count: u32,
     mesh_pipeline: wgpu::RenderPipeline,
     line_pipeline: wgpu::RenderPipeline,
+    /// One [`Globals`] per view, `globals_stride` bytes apart (bound at a dynamic offset).
     globals: wgpu::Buffer,
+    globals_stride: u64,
     bind_group: wgpu::BindGroup,
     cylinder: Mesh,
     cube: Mesh,
@@ -139,6 +141,7 @@ pub struct Renderer {
     cloud_vertices: u32,
     // Per-frame scratch, kept to avoid allocating every frame.
     geometry: Geometry,
+    globals_bytes: Vec<u8>,
     attachments: Option<Attachments>,
 }
 
@@ -148,9 +151,12 @@ impl Renderer {
     /// [`supported_sample_count`]).
     pub fn new(device: &wgpu::Device, format: wgpu::TextureFormat, sample_count: u32) -> Renderer {
         let sample_count = if sample_count >= 4 { 4 } else { 1 };
+        let globals_size = std::mem::size_of::<Globals>() as u64;
+        let globals_stride = globals_size
+            .next_multiple_of(device.limits().min_uniform_buffer_offset_alignment as u64);
         let globals = device.create_buffer(&wgpu::BufferDescriptor {
             label: Some("linklab globals"),
-            size: std::mem::size_of::<Globals>() as u64,
+            size: globals_stride * MAX_VIEWS as u64,
             usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
             mapped_at_creation: false,
         });
@@ -161,8 +167,8 @@ impl Renderer {
                 visibility: wgpu::ShaderStages::VERTEX | wgpu::ShaderStages::FRAGMENT,
                 ty: wgpu::BindingType::Buffer {
                     ty: wgpu::BufferBindingType::Uniform,
-                    has_dynamic_offset: false,
-                    min_binding_size: wgpu::BufferSize::new(std::mem::size_of::<Globals>() as u64),
+                    has_dynamic_offset: true,
+                    min_binding_size: wgpu::BufferSize::new(globals_size),
                 },
                 count: None,
             }],
@@ -172,7 +178,11 @@ impl Renderer {
             layout: &layout,
             entries: &[wgpu::BindGroupEntry {
                 binding: 0,
-                resource: globals.as_entire_binding(),
+                resource: wgpu::BindingResource::Buffer(wgpu::BufferBinding {
+                    buffer: &globals,
+                    offset: 0,
+                    size: wgpu::BufferSize::new(globals_size),
+                }),
             }],
         });
         let pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
@@ -247,6 +257,7 @@ impl Renderer {
             mesh_pipeline,
             line_pipeline,
             globals,
+            globals_stride,
             bind_group,
             cylinder: Mesh::new(device, "linklab unit cylinder", mesh::unit_cylinder()),
             cube: Mesh::new(device, "linklab unit cube", mesh::unit_cube()),
@@ -259,6 +270,7 @@ impl Renderer {
                 instances: Vec::with_capacity(128),
                 lines: Vec::with_capacity(512),
             },
+            globals_bytes: vec![0; (globals_stride * MAX_VIEWS as u64) as usize],
             attachments: None,
         }
     }
@@ -273,20 +285,20 @@ impl Renderer {
         self.sample_count
     }
 
-    /// Draws `scene` from `camera` into `target` (a view of a 2-D texture of this renderer's
-    /// format with `RENDER_ATTACHMENT` usage) and submits.
+    /// Draws `scene` into `target` (a view of a 2-D texture of this renderer's format with
+    /// `RENDER_ATTACHMENT` usage), once per pane (at most [`MAX_VIEWS`]), and submits.
     pub fn render(
         &mut self,
         device: &wgpu::Device,
         queue: &wgpu::Queue,
         target: &wgpu::TextureView,
         scene: &Scene,
-        camera: &Camera,
+        panes: &[Pane],
     ) {
         let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor {
             label: Some("linklab frame"),
         });
-        self.encode(device, queue, &mut encoder, target, scene, camera);
+        self.encode(device, queue, &mut encoder, target, scene, panes);
         queue.submit(Some(encoder.finish()));
     }
 
@@ -300,29 +312,38 @@ impl Renderer {
         encoder: &mut wgpu::CommandEncoder,
         target: &wgpu::TextureView,
         scene: &Scene,
-        camera: &Camera,
+        panes: &[Pane],
     ) {
         let tex = target.texture();
         let size = (tex.width().max(1), tex.height().max(1));
         self.ensure_attachments(device, size);
         let encode_srgb = !self.format.is_srgb();
-        let aspect = size.0 as f32 / size.1 as f32;
+        let panes = &panes[..panes.len().min(MAX_VIEWS)];
 
-        let (right, up, _) = camera.basis();
-        let light = (camera.back() * 0.8 + up * 0.6 - right * 0.35).normalize();
-        let globals = Globals {
-            view_proj: camera.view_proj(aspect).into(),
-            light: [light.x, light.y, light.z, AMBIENT],
-            params: [if encode_srgb { 1.0 } else { 0.0 }, 0.0, 0.0, 0.0],
-        };
-        queue.write_buffer(&self.globals, 0, bytemuck::bytes_of(&globals));
+        // Each view's camera and light (a head light, up and to the left of the eye).
+        for (i, pane) in panes.iter().enumerate() {
+            let camera = &pane.camera;
+            let aspect = pane.width_px.max(1) as f32 / pane.height_px.max(1) as f32;
+            let (right, up, _) = camera.basis();
+            let light = (camera.back() * 0.8 + up * 0.6 - right * 0.35).normalize();
+            let globals = Globals {
+                view_proj: camera.view_proj(aspect).into(),
+                light: [light.x, light.y, light.z, AMBIENT],
+                params: [if encode_srgb { 1.0 } else { 0.0 }, 0.0, 0.0, 0.0],
+            };
+            let at = i * self.globals_stride as usize;
+            self.globals_bytes[at..at + std::mem::size_of::<Globals>()]
+                .copy_from_slice(bytemuck::bytes_of(&globals));
+        }
+        let written = panes.len().saturating_sub(1) * self.globals_stride as usize
+            + std::mem::size_of::<Globals>();
+        if !panes.is_empty() {
+            queue.write_buffer(&self.globals, 0, &self.globals_bytes[..written]);
+        }
 
         let (n_cyl, n_cube) = self.geometry.fill(scene);
         let n_sphere = self.geometry.instances.len() as u32 - n_cyl - n_cube;
         let n_lines = self.geometry.lines.len() as u32;
-        let instance_size = std::mem::size_of::<InstanceRaw>() as u64;
-        let cube_offset = n_cyl as u64 * instance_size;
-        let sphere_offset = (n_cyl + n_cube) as u64 * instance_size;
         self.instance_buffer.upload(
             device,
             queue,
@@ -378,7 +399,35 @@ impl Renderer {
             occlusion_query_set: None,
             multiview_mask: None,
         });
-        pass.set_bind_group(0, &self.bind_group, &[]);
+        for (i, pane) in panes.iter().enumerate() {
+            let (x, y) = (pane.x_px.min(size.0 - 1), pane.y_px.min(size.1 - 1));
+            let (w, h) = (
+                pane.width_px.clamp(1, size.0 - x),
+                pane.height_px.clamp(1, size.1 - y),
+            );
+            pass.set_viewport(x as f32, y as f32, w as f32, h as f32, 0.0, 1.0);
+            pass.set_bind_group(
+                0,
+                &self.bind_group,
+                &[(i as u64 * self.globals_stride) as u32],
+            );
+            self.draw_scene(&mut pass, n_cyl, n_cube, n_sphere, n_lines);
+        }
+    }
+
+    /// Records the draws of the scene uploaded by [`Renderer::encode`] into `pass`, for the view
+    /// whose viewport and globals are set.
+    fn draw_scene(
+        &self,
+        pass: &mut wgpu::RenderPass<'_>,
+        n_cyl: u32,
+        n_cube: u32,
+        n_sphere: u32,
+        n_lines: u32,
+    ) {
+        let instance_size = std::mem::size_of::<InstanceRaw>() as u64;
+        let cube_offset = n_cyl as u64 * instance_size;
+        let sphere_offset = (n_cyl + n_cube) as u64 * instance_size;
         if n_cyl + n_cube + n_sphere > 0 {
             pass.set_pipeline(&self.mesh_pipeline);
             // Instance ranges start at 0 and the buffer is bound at an offset: WebGL2 has no

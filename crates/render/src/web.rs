@@ -6,7 +6,7 @@ use std::sync::{Arc, Mutex};
 use linklab_kin::scene::Scene;
 use web_sys::HtmlCanvasElement;
 
-use crate::camera::Camera;
+use crate::layout::Pane;
 use crate::renderer::{preferred_sample_count, Renderer};
 
 /// A canvas with its device and renderer.
@@ -255,7 +255,7 @@ impl CanvasView {
 
     /// Draws one frame. Outdated or lost surfaces are reconfigured (or recreated) and the
     /// frame retried once; a hidden or timed-out canvas skips the frame. Never panics.
-    pub fn draw(&mut self, scene: &Scene, camera: &Camera) -> Result<(), String> {
+    pub fn draw(&mut self, scene: &Scene, panes: &[Pane]) -> Result<(), String> {
         let mut frame = None;
         for attempt in 0..2 {
             match self.surface.get_current_texture() {
@@ -285,7 +285,7 @@ impl CanvasView {
             .texture
             .create_view(&wgpu::TextureViewDescriptor::default());
         self.renderer
-            .render(&self.device, &self.queue, &view, scene, camera);
+            .render(&self.device, &self.queue, &view, scene, panes);
         self.queue.present(frame);
         if suboptimal {
             self.surface.configure(&self.device, &self.config);

@@ -17,7 +17,7 @@ use common::image::{compare, decode_png, difference_image, foreground, write_png
 
 use linklab_kin::scene::{self, Scene, SceneOptions};
 use linklab_kin::{fk, presets, JointType, Link, Model, Pose, Robot};
-use linklab_render::{Camera, Renderer, StandardView};
+use linklab_render::{Camera, Layout, Pane, Renderer, StandardView};
 
 const WIDTH: u32 = 320;
 const HEIGHT: u32 = 240;
@@ -78,6 +78,11 @@ fn gpu() -> &'static Gpu {
 
 /// Renders with a fresh or given renderer and reads back tightly packed RGBA8 rows.
 fn render_with(renderer: &mut Renderer, scene: &Scene, camera: &Camera) -> Vec<u8> {
+    render_panes(renderer, scene, &[Pane::whole(*camera, WIDTH, HEIGHT)])
+}
+
+/// [`render_with`] for several views.
+fn render_panes(renderer: &mut Renderer, scene: &Scene, panes: &[Pane]) -> Vec<u8> {
     let g = gpu();
     let texture = g.device.create_texture(&wgpu::TextureDescriptor {
         label: Some("golden target"),
@@ -104,7 +109,7 @@ fn render_with(renderer: &mut Renderer, scene: &Scene, camera: &Camera) -> Vec<u
         mapped_at_creation: false,
     });
     let mut encoder = g.device.create_command_encoder(&Default::default());
-    renderer.encode(&g.device, &g.queue, &mut encoder, &view, scene, camera);
+    renderer.encode(&g.device, &g.queue, &mut encoder, &view, scene, panes);
     encoder.copy_texture_to_buffer(
         texture.as_image_copy(),
         wgpu::TexelCopyBufferInfo {
@@ -283,6 +288,58 @@ fn golden_case(name: &str, scene: &Scene, view: StandardView) {
     let img = render(scene, &camera(view, scene));
     eprintln!("golden: {name} rendered in {:?}", t.elapsed());
     check_golden(name, &img);
+}
+
+/// The four views of `Layout::Four`, each fitted to its own quarter.
+fn four_views(scene: &Scene, views: [StandardView; 4]) -> Vec<u8> {
+    let cameras = views.map(|v| camera(v, scene));
+    let panes = Layout::Four.panes(&cameras, WIDTH, HEIGHT);
+    let mut renderer = Renderer::new(&gpu().device, FORMAT, gpu().sample_count);
+    render_panes(&mut renderer, scene, &panes)
+}
+
+/// Quarter `index` (row by row) of a WIDTH × HEIGHT image.
+fn quarter(rgba: &[u8], index: usize) -> Vec<u8> {
+    let (w, h) = ((WIDTH / 2) as usize, (HEIGHT / 2) as usize);
+    let (x0, y0) = ((index % 2) * w, (index / 2) * h);
+    (y0..y0 + h)
+        .flat_map(|y| {
+            let at = 4 * (y * WIDTH as usize + x0);
+            rgba[at..at + 4 * w].iter().copied()
+        })
+        .collect()
+}
+
+#[test]
+fn four_views_draw_each_camera_into_its_quarter() {
+    use StandardView::{Front, Iso, Side, Top};
+    let scene = scene_for(preset("puma560"), None, &frames_opts());
+    let img = four_views(&scene, [Iso, Front, Side, Top]);
+    check_golden("puma560_four_views", &img);
+    // The same camera in every view draws the same picture four times …
+    let same = four_views(&scene, [Iso; 4]);
+    let first = quarter(&same, 0);
+    for i in 1..4 {
+        matches(&quarter(&same, i), &first)
+            .unwrap_or_else(|e| panic!("quarter {i} of four Iso views: {e}"));
+    }
+    // … and each view of the layout is its own camera's: the arm shows in every quarter, and
+    // no two quarters are alike.
+    for i in 0..4 {
+        let q = quarter(&img, i);
+        let drawn = foreground(&q, CHANNEL_TOLERANCE);
+        assert!(
+            drawn.fraction() > 0.02,
+            "quarter {i}: only {} pixels drawn",
+            drawn.differing
+        );
+        for j in 0..i {
+            assert!(
+                matches(&q, &quarter(&img, j)).is_err(),
+                "quarters {i} and {j} are alike"
+            );
+        }
+    }
 }
 
 #[test]

@@ -106,11 +106,12 @@ async fn draw_puma(force_webgl2: bool) -> (&'static str, u32, Vec<u8>) {
     let scene = puma_scene();
     let mut cam = Camera::standard(StandardView::Iso);
     cam.fit_scene(&scene, W as f32 / H as f32);
-    view.draw(&scene, &cam).expect("draw");
+    let panes = [linklab_render::Pane::whole(cam, W, H)];
+    view.draw(&scene, &panes).expect("draw");
     // A second frame after a resize round trip exercises reconfiguration.
     view.resize(W / 2, H / 2);
     view.resize(W, H);
-    view.draw(&scene, &cam).expect("draw after resize");
+    view.draw(&scene, &panes).expect("draw after resize");
     (view.backend(), view.sample_count(), pixels(&canvas))
 }
 

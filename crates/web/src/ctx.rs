@@ -118,4 +118,16 @@ impl Ctx {
         self.error
             .with(|e| e.as_ref().is_some_and(|e| names_field(e, path)))
     }
+
+    /// Marks the inputs under `root` (a template's) whose `data-path` the current error names:
+    /// class `invalid` and `aria-invalid`.
+    pub fn mark_fields(&self, root: &web_sys::Element) {
+        for input in crate::browser::select_all(root, "[data-path]") {
+            let bad = input
+                .get_attribute("data-path")
+                .is_some_and(|p| self.marks(&p));
+            let _ = input.class_list().toggle_with_force("invalid", bad);
+            let _ = input.set_attribute("aria-invalid", if bad { "true" } else { "false" });
+        }
+    }
 }

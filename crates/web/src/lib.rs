@@ -3,6 +3,7 @@
 //! (`components`, wasm only) render them and hold no maths. Components share [`ctx::Ctx`]
 //! (wasm only); `app` assembles them.
 
+pub mod grab;
 pub mod handle;
 pub mod labels;
 pub mod plan;

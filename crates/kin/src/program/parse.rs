@@ -378,7 +378,7 @@ mod tests {
 
     #[test]
     fn every_statement_reads_with_its_units() {
-        let text = "# a comment\n\n  MoveJ 0 45deg 3.14159 0 0.5rad -10deg  # trailing\nmovel 450mm -15cm 0.1\nMoveL 0.4 0 0.2 0 180deg 90deg\nMoveJ P2\nMoveL P1\nSpeed 50%\nspeed 25\nWait 500ms\nWait 2\nHome\nGrip\nRelease\n";
+        let text = "# a comment\n\n  MoveJ 0 45deg 2.5 0 0.5rad -10deg  # trailing\nmovel 450mm -15cm 0.1\nMoveL 0.4 0 0.2 0 180deg 90deg\nMoveJ P2\nMoveL P1\nSpeed 50%\nspeed 25\nWait 500ms\nWait 2\nHome\nGrip\nRelease\n";
         let p = parse(text, &puma()).unwrap();
         let lines: Vec<usize> = p.statements.iter().map(|s| s.line).collect();
         assert_eq!(lines, [3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14]);
@@ -389,7 +389,7 @@ mod tests {
             Command::MoveJ(JointTarget::Joints(vec![
                 0.0,
                 45.0 * d,
-                3.14159,
+                2.5,
                 0.0,
                 0.5,
                 -10.0 * d

@@ -167,13 +167,7 @@ pub fn LinkTable() -> impl IntoView {
             let _ = tr.class_list().toggle_with_force("selected", here);
             let _ = tr.set_attribute("aria-selected", if here { "true" } else { "false" });
         }
-        for input in browser::select_all(&tbody, "[data-path]") {
-            let bad = input
-                .get_attribute("data-path")
-                .is_some_and(|p| ctx.marks(&p));
-            let _ = input.class_list().toggle_with_force("invalid", bad);
-            let _ = input.set_attribute("aria-invalid", if bad { "true" } else { "false" });
-        }
+        ctx.mark_fields(&tbody);
     });
     view
 }

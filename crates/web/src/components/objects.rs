@@ -200,7 +200,9 @@ fn release(ctx: Ctx) {
     ctx.act(|s| s.place_object(hold.object, t.translation.vector.into(), [roll, pitch, yaw]));
 }
 
-fn drawn_poses_untracked(ctx: Ctx) -> Vec<Pose> {
+/// Where the objects are drawn now, grips aside (a program run's poses, else the design's),
+/// without tracking.
+pub fn drawn_poses_untracked(ctx: Ctx) -> Vec<Pose> {
     ctx.object_poses.get_untracked().unwrap_or_else(|| {
         ctx.store.with_untracked(|s| {
             s.robot()

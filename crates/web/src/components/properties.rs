@@ -1,74 +1,150 @@
 //! The link-properties panel: the selected link's joint value (number field) and its dynamics
-//! and display properties.
+//! and display properties. One HTML template rebuilt when the design, the selection or the units
+//! change, with delegated events (told apart by data-field); the joint value and the error marks
+//! are set in place.
 
 use leptos::prelude::*;
-use linklab_kin::robot::JointType;
+use linklab_kin::robot::{JointType, Link};
 
+use crate::browser;
 use crate::ctx::Ctx;
+use crate::plot::escape;
 use crate::state::Prop;
-use crate::units::Quantity;
+use crate::units::{Quantity, Units};
+
+/// The joint value's quantity for link `l`.
+fn joint_quantity(l: &Link) -> Quantity {
+    if l.joint == JointType::Revolute {
+        Quantity::Angle
+    } else {
+        Quantity::Length
+    }
+}
+
+/// The fields of link `i`: the joint value (`data-field="q"`), each [`Prop`] (its index in
+/// [`Prop::ALL`], with the design-file path errors name) and the colour.
+fn fields_html(i: usize, l: &Link, units: Units) -> String {
+    let name = escape(&l.name);
+    let field = |label: &str, unit: &str, attrs: String| {
+        format!(
+            r#"<label class="prop"><span>{label} <span class="unit">{unit}</span></span><input type="text" inputmode="decimal" {attrs}></label>"#
+        )
+    };
+    let mut out = String::from(r#"<div class="props">"#);
+    out.push_str(&field(
+        "joint value",
+        units.symbol(joint_quantity(l)),
+        format!(r#"aria-label="{name} joint value" data-field="q""#),
+    ));
+    for (k, p) in Prop::ALL.into_iter().enumerate() {
+        let unit = if p.quantity() == Quantity::Plain {
+            p.si_unit()
+        } else {
+            units.symbol(p.quantity())
+        };
+        let unset = p.unset(l);
+        let value = match unset {
+            Some(_) => String::new(),
+            None => units.show(p.quantity(), p.get(l)),
+        };
+        let label = p.label();
+        out.push_str(&field(
+            &label,
+            unit,
+            format!(
+                r#"aria-label="{name} {label}" data-field="{k}" data-path="{}" value="{value}" placeholder="{}""#,
+                p.path(i),
+                unset.unwrap_or("")
+            ),
+        ));
+    }
+    let palette = linklab_kin::scene::PALETTE;
+    let color = l.color.as_deref().unwrap_or(palette[i % palette.len()]);
+    out.push_str(&format!(
+        r#"<label class="prop"><span>colour</span><input type="color" aria-label="{name} colour" data-field="color" value="{}"></label></div>"#,
+        escape(color)
+    ));
+    out
+}
 
 #[component]
 pub fn LinkProperties() -> impl IntoView {
     let ctx = expect_context::<Ctx>();
-    let panel = move || {
+    let sel = move || ctx.store.with(|s| s.selected());
+    let html = move || {
         let units = ctx.units.get();
-        let i = ctx.store.with(|s| s.selected());
+        let i = sel();
         ctx.with_robot(|r| {
-            let Some(l) = r.links.get(i) else { return ().into_any() };
-            let jq = if l.joint == JointType::Revolute { Quantity::Angle } else { Quantity::Length };
-            let name = l.name.clone();
-            let joint_value = move || ctx.store.with(|s| units.show(jq, s.q().get(i).copied().unwrap_or(0.0)));
-            let fields = Prop::ALL
-                .into_iter()
-                .map(|p| {
-                    let unit = if p.quantity() == Quantity::Plain { p.si_unit().to_string() } else { units.symbol(p.quantity()).to_string() };
-                    let unset = p.unset(l);
-                    let value = if unset.is_some() { String::new() } else { units.show(p.quantity(), p.get(l)) };
-                    let label = format!("{} {}", name, p.label());
-                    let path = p.path(i);
-                    let bad = move || ctx.marks(&path);
-                    view! {
-                        <label class="prop">
-                            <span>{format!("{} ", p.label())} <span class="unit">{unit}</span></span>
-                            <input type="text" inputmode="decimal" aria-label=label prop:value=value
-                                class:invalid=bad.clone() aria-invalid=move || bad().to_string()
-                                placeholder=unset.unwrap_or("")
-                                on:change=move |ev| {
-                                    let text = event_target_value(&ev);
-                                    ctx.act(|s| s.set_property(i, p, &text, units));
-                                } />
-                        </label>
-                    }
-                })
-                .collect_view();
-            let color = l.color.clone().unwrap_or_else(|| linklab_kin::scene::PALETTE[i % linklab_kin::scene::PALETTE.len()].to_string());
-            view! {
-                <div class="props">
-                    <label class="prop">
-                        <span>"joint value " <span class="unit">{units.symbol(jq)}</span></span>
-                        <input type="text" inputmode="decimal" aria-label=format!("{name} joint value") prop:value=joint_value
-                            on:change=move |ev| {
-                                let text = event_target_value(&ev);
-                                match units.parse(jq, &text) {
-                                    Ok(v) => { ctx.store.update(|s| s.set_joint(i, v)); ctx.error.set(None); }
-                                    Err(e) => ctx.error.set(Some(linklab_kin::ValidationError::single(format!("links[{i}]"), format!("joint value: {e}")))),
-                                }
-                            } />
-                    </label>
-                    {fields}
-                    <label class="prop">
-                        <span>"colour"</span>
-                        <input type="color" aria-label=format!("{name} colour") prop:value=color
-                            on:change=move |ev| { let c = event_target_value(&ev); ctx.act(|s| s.set_color(i, &c)); } />
-                    </label>
-                </div>
-            }
-            .into_any()
+            r.links
+                .get(i)
+                .map(|l| fields_html(i, l, units))
+                .unwrap_or_default()
         })
     };
+    let on_change = move |ev: web_sys::Event| {
+        let Some((el, field)) = browser::target_with(&ev, "data-field") else {
+            return;
+        };
+        let text = browser::property(&el, "value")
+            .as_string()
+            .unwrap_or_default();
+        let units = ctx.units.get_untracked();
+        let i = ctx.store.with_untracked(|s| s.selected());
+        match field.as_str() {
+            "q" => {
+                let Some(jq) = ctx
+                    .store
+                    .with_untracked(|s| s.robot().links.get(i).map(joint_quantity))
+                else {
+                    return;
+                };
+                match units.parse(jq, &text) {
+                    Ok(v) => {
+                        ctx.store.update(|s| s.set_joint(i, v));
+                        ctx.error.set(None);
+                    }
+                    Err(e) => ctx.error.set(Some(linklab_kin::ValidationError::single(
+                        format!("links[{i}]"),
+                        format!("joint value: {e}"),
+                    ))),
+                }
+            }
+            "color" => ctx.act(|s| s.set_color(i, &text)),
+            k => {
+                if let Some(p) = k.parse::<usize>().ok().and_then(|k| Prop::ALL.get(k)) {
+                    ctx.act(|s| s.set_property(i, *p, &text, units));
+                }
+            }
+        }
+    };
+    let root = NodeRef::<leptos::html::Div>::new();
+    // The joint value follows the sliders.
+    Effect::new(move |_| {
+        let units = ctx.units.get();
+        let i = sel();
+        ctx.revision.track();
+        let shown = ctx.store.with(|s| {
+            let jq = s.robot().links.get(i).map(joint_quantity)?;
+            Some(units.show(jq, s.q().get(i).copied().unwrap_or(0.0)))
+        });
+        if let (Some(root), Some(text)) = (root.get(), shown) {
+            for input in browser::select_all(&root, "[data-field=q]") {
+                let _ = js_sys::Reflect::set(&input, &"value".into(), &text.as_str().into());
+            }
+        }
+    });
+    // The fields the current error names are marked (after the template is rebuilt: this runs
+    // after the render effects).
+    Effect::new(move |_| {
+        ctx.units.track();
+        sel();
+        ctx.revision.track();
+        if let Some(root) = root.get() {
+            ctx.mark_fields(&root);
+        }
+    });
     view! {
-        <h2>"Link properties " <small>"(link " {move || ctx.store.with(|s| s.selected()) + 1} ")"</small></h2>
-        {panel}
+        <h2>"Link properties " <small>"(link " {move || sel() + 1} ")"</small></h2>
+        <div node_ref=root on:change=on_change inner_html=html></div>
     }
 }

@@ -1,5 +1,6 @@
-//! The 3D viewport: a canvas drawn by linklab-render (WebGPU, else WebGL2), orbit / pan / zoom,
-//! standard views, picking. Redraws only when something changed, at most once per frame.
+//! The 3D viewport: a canvas drawn by linklab-render (WebGPU, else WebGL2) as one, two or four
+//! views (`linklab_render::Layout`), each with its own orbit / pan / zoom and standard view;
+//! picking. Redraws only when something changed, at most once per frame.
 
 use std::cell::RefCell;
 use std::rc::Rc;
@@ -10,13 +11,15 @@ use linklab_kin::scene::{self, Scene, SceneOptions, LINE_VERTEX_FLOATS};
 use linklab_render::camera::{wheel_zoom_factor, Camera, StandardView};
 use linklab_render::pick;
 use linklab_render::web::{CanvasView, HAS_WEBGL2};
-use linklab_render::Grid;
+use linklab_render::{Grid, Layout, MAX_VIEWS};
 use wasm_bindgen::prelude::Closure;
 use wasm_bindgen::JsCast;
 use web_sys::{HtmlCanvasElement, HtmlElement};
 
 use crate::browser;
+use crate::components::objects::drawn_poses_untracked;
 use crate::ctx::Ctx;
+use crate::grab;
 use crate::handle;
 use crate::labels::{axis_label_at, grid_label};
 
@@ -29,23 +32,50 @@ const CLICK_SLOP_PX: f64 = 4.0;
 struct ViewState {
     canvas: Option<HtmlCanvasElement>,
     view: Option<CanvasView>,
-    camera: Camera,
+    layout: Layout,
+    /// Each view's camera (the first [`Layout::count`] are drawn).
+    cameras: [Camera; MAX_VIEWS],
+    /// The view the last press or wheel was over: the one the view buttons turn.
+    active: usize,
+    /// The standard view each view looks from, until it is orbited (its label).
+    looks: [Option<StandardView>; MAX_VIEWS],
     scene: Scene,
     /// Design revision the camera was last fitted to.
     fitted: Option<u64>,
     frames_drawn: u64,
     frame_pending: bool,
-    /// Pointer down: start and last position, pan instead of orbit.
-    drag: Option<(CssPoint, CssPoint, bool)>,
+    /// Pointer down: start and last position, pan instead of orbit, the view.
+    drag: Option<(CssPoint, CssPoint, bool, usize)>,
     /// Active touch pointers for pinch zoom: (id, x, y).
     touches: Vec<(i32, f64, f64)>,
-    /// A drag of the tool handle: the tool pose and joint values when it began, and the press.
-    handle: Option<(linklab_kin::Pose, Vec<f64>, CssPoint)>,
+    /// A drag of the tool handle: the tool pose and joint values when it began, the press, the
+    /// view.
+    handle: Option<(linklab_kin::Pose, Vec<f64>, CssPoint, usize)>,
+    /// A drag of an object.
+    moving: Option<Moving>,
     /// The tool's origin (world, m): where the handle is.
     tool: [f32; 3],
+    /// The objects' centres as drawn (world, m).
+    object_centers: Vec<[f32; 3]>,
     overlay: Option<Overlay>,
+    /// The outlines drawn over the views (`Layout` with more than one), as last written.
+    outlines: String,
     /// Run once, after the first drawn frame (see `Ctx::first_frame_shown`).
     on_first_frame: Option<Box<dyn FnOnce()>>,
+}
+
+/// An object being dragged in the view.
+struct Moving {
+    object: usize,
+    /// The point grabbed on it (world, m) and where it was when the press came.
+    anchor: [f32; 3],
+    start: linklab_kin::Pose,
+    /// The objects' drawn poses before the drag (a program run's, or none: the design's).
+    poses_before: Option<Vec<linklab_kin::Pose>>,
+    press: CssPoint,
+    view: usize,
+    /// Its centre now (world, m), once the pointer has moved.
+    center: Option<[f64; 3]>,
 }
 
 /// Labels over the canvas: the ends of the grid's x and y axes, and the grid's cell size.
@@ -53,15 +83,16 @@ struct Overlay {
     x_axis: HtmlElement,
     y_axis: HtmlElement,
     grid_scale: HtmlElement,
+    outlines: HtmlElement,
 }
 
 impl Overlay {
     /// Puts each axis label at the farthest point of its axis line that shows on the canvas
     /// (hidden when the origin does not) and writes the cell size.
-    fn update(&self, camera: &Camera, scene: &Scene, canvas: &HtmlCanvasElement) {
+    /// The labels are those of the first view, `w` × `h` css px at the canvas's top left.
+    fn update(&self, camera: &Camera, scene: &Scene, (w, h): (f32, f32)) {
         let grid = Grid::of(scene);
         let half = grid.half_m();
-        let (w, h) = css_size(canvas);
         let origin = [0.0, 0.0, grid.z_m];
         for (label, end) in [
             (&self.x_axis, [half, 0.0, grid.z_m]),
@@ -93,9 +124,37 @@ fn css_size(canvas: &HtmlCanvasElement) -> (f32, f32) {
     (canvas.client_width() as f32, canvas.client_height() as f32)
 }
 
-fn aspect(canvas: &HtmlCanvasElement) -> f32 {
-    let (w, h) = (canvas.width().max(1), canvas.height().max(1));
-    w as f32 / h as f32
+impl ViewState {
+    /// View `index`'s rectangle on the canvas, `[x, y, width, height]` css px.
+    fn rect(&self, index: usize) -> [f32; 4] {
+        let (w, h) = self.canvas.as_ref().map_or((1.0, 1.0), css_size);
+        self.layout.rect(index, w, h)
+    }
+
+    /// The view under `p` (css px on the canvas).
+    fn view_at(&self, p: CssPoint) -> usize {
+        let (w, h) = self.canvas.as_ref().map_or((1.0, 1.0), css_size);
+        self.layout.hit(p.0 as f32, p.1 as f32, w, h).0
+    }
+
+    /// `p` in view `index`'s own coordinates, and that view's size (css px).
+    fn local(&self, index: usize, p: CssPoint) -> (f32, f32, f32, f32) {
+        let [x0, y0, w, h] = self.rect(index);
+        (p.0 as f32 - x0, p.1 as f32 - y0, w.max(1.0), h.max(1.0))
+    }
+
+    /// View `index`'s width / height.
+    fn aspect(&self, index: usize) -> f32 {
+        let [.., w, h] = self.rect(index);
+        w.max(1.0) / h.max(1.0)
+    }
+
+    /// Fits view `index` to the scene, keeping its viewing direction.
+    fn fit(&mut self, index: usize) {
+        let a = self.aspect(index);
+        let ViewState { cameras, scene, .. } = self;
+        cameras[index].fit_scene(scene, a);
+    }
 }
 
 /// Matches the canvas's pixel size to its CSS size × devicePixelRatio.
@@ -121,15 +180,21 @@ fn draw_now(shared: &Shared) {
     let mut st = shared.borrow_mut();
     st.frame_pending = false;
     sync_size(&mut st);
+    let first_view = st.rect(0);
+    let outlines = outline_html(&st);
     let ViewState {
         view,
-        camera,
+        layout,
+        cameras,
+        active,
         scene,
         canvas,
         frames_drawn,
         overlay,
         tool,
+        object_centers,
         on_first_frame,
+        outlines: outlines_shown,
         ..
     } = &mut *st;
     let (Some(view), Some(canvas)) = (view.as_mut(), canvas.as_ref()) else {
@@ -137,17 +202,37 @@ fn draw_now(shared: &Shared) {
     };
     let performance = web_sys::window().and_then(|w| w.performance());
     let t0 = performance.as_ref().map(|p| p.now());
-    match view.draw(scene, camera) {
+    let (width_px, height_px) = view.size();
+    let panes = layout.panes(cameras, width_px, height_px);
+    match view.draw(scene, &panes[..layout.count()]) {
         Ok(()) => {
+            let camera = &cameras[0];
+            let (w, h) = (first_view[2], first_view[3]);
             if let Some(overlay) = overlay {
-                overlay.update(camera, scene, canvas);
+                overlay.update(camera, scene, (w, h));
+                let (class, html) = outlines;
+                if *outlines_shown != html {
+                    overlay.outlines.set_class_name(class);
+                    overlay.outlines.set_inner_html(&html);
+                    *outlines_shown = html;
+                }
             }
-            // Where the tool handle shows (css px), for assistive tools and the e2e specs.
-            let (w, h) = css_size(canvas);
+            // Where the tool handle shows in the first view (css px), for assistive tools and
+            // the e2e specs.
             if let Some((x, y)) = camera.project(*tool, w, h) {
                 let _ = canvas.set_attribute("data-tool-x", &format!("{x:.1}"));
                 let _ = canvas.set_attribute("data-tool-y", &format!("{y:.1}"));
             }
+            // And where each object's centre shows, `x,y` separated by `;` (empty when behind).
+            let centers: Vec<String> = object_centers
+                .iter()
+                .map(|c| {
+                    camera
+                        .project(*c, w, h)
+                        .map_or(String::new(), |(x, y)| format!("{x:.1},{y:.1}"))
+                })
+                .collect();
+            let _ = canvas.set_attribute("data-objects", &centers.join(";"));
             *frames_drawn += 1;
             // Main-thread time of this frame (scene upload, encoding, submit, labels), for the
             // e2e frame-time measurement, and a mark at the first frame for time-to-first-draw.
@@ -161,14 +246,41 @@ fn draw_now(shared: &Shared) {
                 f();
             }
             let _ = canvas.set_attribute("data-frames", &frames_drawn.to_string());
-            // The eye's distance from the target (m), for the specs of zooming.
-            let _ =
-                canvas.set_attribute("data-camera-distance", &format!("{:.5}", camera.distance));
+            // The active view's eye distance from its target (m), for the specs of zooming.
+            let _ = canvas.set_attribute(
+                "data-camera-distance",
+                &format!("{:.5}", cameras[*active].distance),
+            );
         }
         Err(e) => {
             let _ = canvas.set_attribute("data-error", &e);
         }
     }
+}
+
+/// The outline of each view over the canvas when there are several, the active one marked,
+/// laid out by the CSS grid of the class it returns for the outlines' box (the page's CSP
+/// allows no inline styles).
+fn outline_html(st: &ViewState) -> (&'static str, String) {
+    let n = st.layout.count();
+    let (w, h) = st.canvas.as_ref().map_or((1.0, 1.0), css_size);
+    let class = match st.layout {
+        Layout::One => return ("view-outlines", String::new()),
+        Layout::Two if w >= h => "view-outlines cols-2",
+        Layout::Two => "view-outlines rows-2",
+        Layout::Four => "view-outlines cols-2 rows-2",
+    };
+    let html = (0..n)
+        .map(|i| {
+            let active = if i == st.active { " active" } else { "" };
+            let look = st.looks[i].map_or("", StandardView::key);
+            format!(
+                "<div class=\"view-outline{active}\" data-testid=\"view-{}\"><span>{look}</span></div>",
+                i + 1
+            )
+        })
+        .collect();
+    (class, html)
 }
 
 /// Asks for a redraw on the next animation frame (coalescing repeated requests).
@@ -196,6 +308,7 @@ pub fn Viewport() -> impl IntoView {
     let x_axis_ref = NodeRef::<leptos::html::Span>::new();
     let y_axis_ref = NodeRef::<leptos::html::Span>::new();
     let grid_scale_ref = NodeRef::<leptos::html::P>::new();
+    let outlines_ref = NodeRef::<leptos::html::Div>::new();
     let shared: Shared = Rc::new(RefCell::new(ViewState::default()));
     // After the first frame, the rest of the page is built: from a task after the next animation
     // frame, so that the drawn frame reaches the screen first.
@@ -237,23 +350,19 @@ pub fn Viewport() -> impl IntoView {
             ctx.kin.with(|(_, frames, tool)| {
                 let mut st = shared.borrow_mut();
                 st.tool = tool.translation.vector.map(|c| c as f32).into();
+                st.object_centers = drawn_poses_untracked(ctx)
+                    .iter()
+                    .map(|p| p.translation.vector.map(|c| c as f32).into())
+                    .collect();
                 st.scene = ctx
                     .store
                     .with_untracked(|s| scene::build(s.model(), frames, tool, &opts));
-                if st.fitted != Some(revision) {
-                    if let Some(a) = st.canvas.as_ref().map(aspect) {
-                        let first = st.fitted.is_none();
-                        let ViewState { camera, scene, .. } = &mut *st;
-                        let (yaw, pitch) = (camera.yaw, camera.pitch);
-                        camera.fit_scene(scene, a);
-                        if !first {
-                            // Keep the user's viewing direction across edits.
-                            camera.yaw = yaw;
-                            camera.pitch = pitch;
-                            camera.fit_scene(scene, a);
-                        }
-                        st.fitted = Some(revision);
+                if st.fitted != Some(revision) && st.canvas.is_some() {
+                    // Every view, keeping its viewing direction across edits.
+                    for i in 0..MAX_VIEWS {
+                        st.fit(i);
                     }
+                    st.fitted = Some(revision);
                 }
             });
             schedule(&shared);
@@ -313,15 +422,17 @@ pub fn Viewport() -> impl IntoView {
             };
             let canvas: HtmlCanvasElement = canvas.unchecked_into();
             shared.borrow_mut().canvas = Some(canvas.clone());
-            if let (Some(x_axis), Some(y_axis), Some(grid_scale)) = (
+            if let (Some(x_axis), Some(y_axis), Some(grid_scale), Some(outlines)) = (
                 x_axis_ref.get_untracked(),
                 y_axis_ref.get_untracked(),
                 grid_scale_ref.get_untracked(),
+                outlines_ref.get_untracked(),
             ) {
                 shared.borrow_mut().overlay = Some(Overlay {
                     x_axis: x_axis.unchecked_into(),
                     y_axis: y_axis.unchecked_into(),
                     grid_scale: grid_scale.unchecked_into(),
+                    outlines: outlines.unchecked_into(),
                 });
             }
             // Redraw (at the new size) whenever the canvas's box changes, not only the window.
@@ -390,21 +501,53 @@ pub fn Viewport() -> impl IntoView {
             if ev.pointer_type() == "touch" {
                 st.touches.push((ev.pointer_id(), p.0, p.1));
             }
+            let view = st.view_at(p);
+            if st.active != view {
+                st.active = view;
+                drop(st);
+                schedule(&shared);
+                st = shared.borrow_mut();
+            }
             // A press on the tool grabs its handle: the drag moves the tool by IK.
             let tool = ctx.kin.with_untracked(|(_, _, t)| *t);
             let origin = tool.translation.vector.map(|c| c as f32);
-            let grabbed = st.canvas.as_ref().is_some_and(|c| {
-                let (w, h) = css_size(c);
-                handle::grabs(&st.camera, origin.into(), p.0 as f32, p.1 as f32, w, h)
-            });
+            let (x, y, w, h) = st.local(view, p);
+            let grabbed = handle::grabs(&st.cameras[view], origin.into(), x, y, w, h);
             if grabbed && ev.button() == 0 {
-                st.handle = Some((tool, ctx.store.with_untracked(|s| s.q().to_vec()), p));
+                st.handle = Some((tool, ctx.store.with_untracked(|s| s.q().to_vec()), p, view));
                 if let Some(c) = st.canvas.as_ref() {
                     let _ = c.set_pointer_capture(ev.pointer_id());
                 }
                 return;
             }
-            st.drag = Some((p, p, ev.button() == 2 || ev.shift_key()));
+            // A press on an object (with nothing in front of it) takes hold of it.
+            if ev.button() == 0 && !ev.shift_key() {
+                let ray = st.cameras[view].ray(x, y, w, h);
+                let poses = drawn_poses_untracked(ctx);
+                let held = ctx.gripped.get_untracked().map(|h| h.object);
+                let found = ctx
+                    .store
+                    .with_untracked(|s| grab::object_under(&s.robot().objects, &poses, &ray, held));
+                if let Some((object, t)) = found {
+                    let hidden = pick::nearest_hit(&st.scene, &ray).is_some_and(|h| h.t < t - 1e-4);
+                    if !hidden {
+                        st.moving = Some(Moving {
+                            object,
+                            anchor: (ray.origin + ray.dir * t).into(),
+                            start: poses[object],
+                            poses_before: ctx.object_poses.get_untracked(),
+                            press: p,
+                            view,
+                            center: None,
+                        });
+                        if let Some(c) = st.canvas.as_ref() {
+                            let _ = c.set_pointer_capture(ev.pointer_id());
+                        }
+                        return;
+                    }
+                }
+            }
+            st.drag = Some((p, p, ev.button() == 2 || ev.shift_key(), view));
             if let Some(c) = st.canvas.as_ref() {
                 let _ = c.set_pointer_capture(ev.pointer_id());
             }
@@ -414,14 +557,39 @@ pub fn Viewport() -> impl IntoView {
         let shared = shared.clone();
         move |ev: web_sys::PointerEvent| {
             let p = (ev.offset_x() as f64, ev.offset_y() as f64);
+            let moved = {
+                let mut st = shared.borrow_mut();
+                let grabbed = st
+                    .moving
+                    .as_ref()
+                    .map(|m| (m.object, m.view, m.anchor, m.start));
+                grabbed.map(|(object, view, anchor, start)| {
+                    let from = start.translation.vector.into();
+                    let local = st.local(view, p);
+                    let center = grab::dragged_center(&st.cameras[view], anchor, from, local);
+                    if let (Some(m), Some(c)) = (st.moving.as_mut(), center) {
+                        m.center = Some(c);
+                    }
+                    (object, center)
+                })
+            };
+            if let Some((object, center)) = moved {
+                if let Some(c) = center {
+                    let mut poses = drawn_poses_untracked(ctx);
+                    if let Some(pose) = poses.get_mut(object) {
+                        pose.translation.vector = c.into();
+                    }
+                    ctx.object_poses.set(Some(poses));
+                }
+                return;
+            }
             let dragged = {
                 let st = shared.borrow();
                 st.handle
                     .clone()
-                    .zip(st.canvas.as_ref().map(css_size))
-                    .map(|(h, size)| (h, size, st.camera))
+                    .map(|h| (st.local(h.3, p), st.cameras[h.3], h))
             };
-            if let Some(((start, _, press), (w, h), camera)) = dragged {
+            if let Some(((x, y, w, h), camera, (start, _, press, _))) = dragged {
                 let performance = web_sys::window().and_then(|w| w.performance());
                 let t0 = performance.as_ref().map(|p| p.now());
                 // Position in the view plane; with Alt or Ctrl held, a turn about the view axis.
@@ -430,7 +598,7 @@ pub fn Viewport() -> impl IntoView {
                 let position = if turn {
                     None
                 } else {
-                    handle::drag_point(&camera, anchor, p.0 as f32, p.1 as f32, w, h)
+                    handle::drag_point(&camera, anchor, x, y, w, h)
                 };
                 let angle = if turn {
                     (p.0 - press.0) * handle::TURN_RAD_PER_PX
@@ -479,27 +647,26 @@ pub fn Viewport() -> impl IntoView {
                     let after = spread(&st.touches);
                     if before > 1.0 && after > 1.0 {
                         // Fingers apart: closer, towards the point between them.
-                        let (mx, my) = (
-                            0.5 * (st.touches[0].1 + st.touches[1].1) as f32,
-                            0.5 * (st.touches[0].2 + st.touches[1].2) as f32,
+                        let mid = (
+                            0.5 * (st.touches[0].1 + st.touches[1].1),
+                            0.5 * (st.touches[0].2 + st.touches[1].2),
                         );
-                        let (w, h) = st.canvas.as_ref().map_or((1.0, 1.0), css_size);
-                        st.camera.zoom_at((after / before) as f32, mx, my, w, h);
+                        let view = st.view_at(mid);
+                        let (mx, my, w, h) = st.local(view, mid);
+                        st.active = view;
+                        st.cameras[view].zoom_at((after / before) as f32, mx, my, w, h);
                     }
                     st.drag = None;
-                } else if let Some((start, last, pan)) = st.drag {
+                } else if let Some((start, last, pan, view)) = st.drag {
                     let (dx, dy) = ((p.0 - last.0) as f32, (p.1 - last.1) as f32);
-                    let h = st
-                        .canvas
-                        .as_ref()
-                        .map(|c| c.client_height() as f32)
-                        .unwrap_or(1.0);
+                    let h = st.local(view, p).3;
                     if pan {
-                        st.camera.pan(dx, dy, h);
+                        st.cameras[view].pan(dx, dy, h);
                     } else {
-                        st.camera.orbit(dx, dy);
+                        st.cameras[view].orbit(dx, dy);
+                        st.looks[view] = None;
                     }
-                    st.drag = Some((start, p, pan));
+                    st.drag = Some((start, p, pan, view));
                 } else {
                     return;
                 }
@@ -512,25 +679,35 @@ pub fn Viewport() -> impl IntoView {
         move |ev: web_sys::PointerEvent| {
             let mut st = shared.borrow_mut();
             st.touches.retain(|t| t.0 != ev.pointer_id());
+            // Putting an object down is one Undo step; a click on it changes nothing.
+            if let Some(m) = st.moving.take() {
+                drop(st);
+                let p = (ev.offset_x() as f64, ev.offset_y() as f64);
+                let travel = ((p.0 - m.press.0).powi(2) + (p.1 - m.press.1).powi(2)).sqrt();
+                match m.center.filter(|_| travel >= CLICK_SLOP_PX) {
+                    Some(center) => {
+                        let (roll, pitch, yaw) = m.start.rotation.euler_angles();
+                        ctx.act(|s| s.place_object(m.object, center, [roll, pitch, yaw]));
+                    }
+                    None => ctx.object_poses.set(m.poses_before),
+                }
+                return;
+            }
             // Releasing the handle is one Undo step.
-            if let Some((_, q_before, _)) = st.handle.take() {
+            if let Some((_, q_before, ..)) = st.handle.take() {
                 drop(st);
                 ctx.store.update(|s| s.record_pose(q_before));
                 return;
             }
-            let Some((start, _, _)) = st.drag.take() else {
+            let Some((start, _, _, view)) = st.drag.take() else {
                 return;
             };
             let p = (ev.offset_x() as f64, ev.offset_y() as f64);
             if ((p.0 - start.0).powi(2) + (p.1 - start.1).powi(2)).sqrt() < CLICK_SLOP_PX {
-                if let Some(c) = st.canvas.as_ref() {
-                    let (w, h) = css_size(c);
-                    if let Some(link) =
-                        pick::pick(&st.scene, &st.camera, p.0 as f32, p.1 as f32, w, h)
-                    {
-                        drop(st);
-                        ctx.store.update(|s| s.select(link as usize));
-                    }
+                let (x, y, w, h) = st.local(view, p);
+                if let Some(link) = pick::pick(&st.scene, &st.cameras[view], x, y, w, h) {
+                    drop(st);
+                    ctx.store.update(|s| s.select(link as usize));
                 }
             }
         }
@@ -541,12 +718,16 @@ pub fn Viewport() -> impl IntoView {
             ev.prevent_default();
             {
                 let mut st = shared.borrow_mut();
-                let Some((w, h)) = st.canvas.as_ref().map(css_size) else {
+                let Some(page_h) = st.canvas.as_ref().map(|c| css_size(c).1) else {
                     return;
                 };
-                let factor = wheel_zoom_factor(ev.delta_y(), ev.delta_mode(), ev.ctrl_key(), h);
-                let (x, y) = (ev.offset_x() as f32, ev.offset_y() as f32);
-                st.camera.zoom_at(factor, x, y, w, h);
+                let factor =
+                    wheel_zoom_factor(ev.delta_y(), ev.delta_mode(), ev.ctrl_key(), page_h);
+                let p = (ev.offset_x() as f64, ev.offset_y() as f64);
+                let view = st.view_at(p);
+                let (x, y, w, h) = st.local(view, p);
+                st.active = view;
+                st.cameras[view].zoom_at(factor, x, y, w, h);
             }
             schedule(&shared);
         }
@@ -556,53 +737,86 @@ pub fn Viewport() -> impl IntoView {
         move |v: Option<StandardView>| {
             {
                 let mut st = shared.borrow_mut();
-                let a = st.canvas.as_ref().map(aspect).unwrap_or(1.0);
+                let view = st.active;
                 if let Some(v) = v {
-                    st.camera.set_view(v);
+                    st.cameras[view].set_view(v);
+                    st.looks[view] = Some(v);
                 }
-                let ViewState { camera, scene, .. } = &mut *st;
-                camera.fit_scene(scene, a);
+                st.fit(view);
             }
             schedule(&shared);
         }
     };
-    let view_button = move |label: &'static str, v: Option<StandardView>| {
-        let set_view = set_view.clone();
-        view! { <button on:click=move |_| set_view(v)>{label}</button> }
+    // A layout of several views opens each in its standard view; one view keeps its camera.
+    let set_layout = {
+        let shared = shared.clone();
+        move |layout: Layout| {
+            {
+                let mut st = shared.borrow_mut();
+                st.layout = layout;
+                st.active = 0;
+                for (i, v) in layout.standard_views().iter().enumerate() {
+                    st.cameras[i].set_view(*v);
+                    st.looks[i] = Some(*v);
+                }
+                for i in 0..layout.count() {
+                    st.fit(i);
+                }
+                if let Some(c) = st.canvas.as_ref() {
+                    let _ = c.set_attribute("data-views", &layout.count().to_string());
+                }
+            }
+            schedule(&shared);
+        }
     };
+    // The toolbar's events, told apart by their data-view and data-field.
+    let on_click = move |ev: web_sys::MouseEvent| {
+        let view = match browser::target_with(&ev, "data-view").map(|(_, v)| v) {
+            Some(v) if v == "fit" => None,
+            Some(v) => StandardView::ALL.into_iter().find(|s| s.key() == v),
+            None => return,
+        };
+        set_view(view);
+    };
+    let on_change = move |ev: web_sys::Event| {
+        let Some((el, field)) = browser::target_with(&ev, "data-field") else {
+            return;
+        };
+        let prop = |key: &str| browser::property(&el, key);
+        let value = prop("value").as_string().unwrap_or_default();
+        let checked = prop("checked").as_bool().unwrap_or(false);
+        match field.as_str() {
+            "views" => {
+                if let Some(l) = value.parse().ok().and_then(Layout::of_count) {
+                    set_layout(l);
+                }
+            }
+            "background" => ctx.act(|s| s.set_view_colors(Some(&value), None)),
+            "grid" => ctx.act(|s| s.set_view_colors(None, Some(&value))),
+            "frames" => show_frames.set(checked),
+            "ellipsoid" => show_ellipsoid.set(checked),
+            _ => {}
+        }
+    };
+    // The colour inputs show the design's colours (after undo, import, a shared link).
+    let tools_ref = NodeRef::<leptos::html::Div>::new();
+    Effect::new(move |_| {
+        let colors = ctx.with_robot(|r| r.view.clone().unwrap_or_default());
+        let Some(tools) = tools_ref.get() else {
+            return;
+        };
+        for (field, value) in [("background", &colors.background), ("grid", &colors.grid)] {
+            for el in browser::select_all(&tools, &format!("[data-field={field}]")) {
+                let _ = js_sys::Reflect::set(&el, &"value".into(), &value.into());
+            }
+        }
+    });
 
     view! {
-        <div class="view-tools" role="toolbar" aria-label="View">
-            {view_button("Fit arm", None)}
-            {view_button("Front", Some(StandardView::Front))}
-            {view_button("Side", Some(StandardView::Side))}
-            {view_button("Top", Some(StandardView::Top))}
-            {view_button("Iso", Some(StandardView::Iso))}
-            <label>
-                "Background "
-                <input type="color" aria-label="Background colour"
-                    prop:value=move || ctx.with_robot(|r| r.view.clone().unwrap_or_default().background)
-                    on:change=move |ev| { let c = event_target_value(&ev); ctx.act(|s| s.set_view_colors(Some(&c), None)); } />
-            </label>
-            <label>
-                "Grid "
-                <input type="color" aria-label="Grid colour"
-                    prop:value=move || ctx.with_robot(|r| r.view.clone().unwrap_or_default().grid)
-                    on:change=move |ev| { let c = event_target_value(&ev); ctx.act(|s| s.set_view_colors(None, Some(&c))); } />
-            </label>
-            <label>
-                <input type="checkbox" prop:checked=move || show_frames.get()
-                    on:change=move |ev| show_frames.set(event_target_checked(&ev)) />
-                " Show frames"
-            </label>
-            <label>
-                <input type="checkbox" prop:checked=move || show_ellipsoid.get()
-                    on:change=move |ev| show_ellipsoid.set(event_target_checked(&ev)) />
-                " Manipulability ellipsoid"
-            </label>
-        </div>
+        <div class="view-tools" role="toolbar" aria-label="View" node_ref=tools_ref
+            on:click=on_click on:change=on_change inner_html=VIEW_TOOLS_HTML></div>
         <div class="canvas-wrap">
-            <canvas node_ref=canvas_ref data-testid="viewport" data-backend="pending" data-frames="0"
+            <canvas node_ref=canvas_ref data-testid="viewport" data-backend="pending" data-frames="0" data-views="1"
                 aria-label="3D view of the arm (drag to orbit, shift-drag to pan, wheel to zoom, click a link to select it, drag the tool to move it by IK, with Alt or Ctrl to turn it)"
                 role="img" tabindex="0"
                 on:pointerdown=pointer_down on:pointermove=pointer_move on:pointerup=pointer_up
@@ -610,8 +824,14 @@ pub fn Viewport() -> impl IntoView {
             <span class="axis-label" data-testid="x-axis-label" node_ref=x_axis_ref hidden=true>"x"</span>
             <span class="axis-label" data-testid="y-axis-label" node_ref=y_axis_ref hidden=true>"y"</span>
             <p class="grid-scale" data-testid="grid-scale" node_ref=grid_scale_ref></p>
+            <div class="view-outlines" node_ref=outlines_ref></div>
             <p class="canvas-status" hidden=move || status.with(String::is_empty)>{move || status.get()}</p>
             <p class="canvas-status" data-testid="handle-status" hidden=move || handle_status.with(String::is_empty)>{move || handle_status.get()}</p>
         </div>
     }
 }
+
+/// The view toolbar: "Views", the standard view buttons (acting on the active view), the
+/// background and grid colours, "Show frames" and "Manipulability ellipsoid" (events delegated
+/// by data-view and data-field).
+const VIEW_TOOLS_HTML: &str = r#"<label>Views <select aria-label="Views" data-field="views"><option value="1" selected>1</option><option value="2">2 (iso + top)</option><option value="4">4 (iso, front, side, top)</option></select></label> <button data-view="fit">Fit arm</button> <button data-view="front">Front</button> <button data-view="side">Side</button> <button data-view="top">Top</button> <button data-view="iso">Iso</button> <label>Background <input type="color" aria-label="Background colour" data-field="background"></label> <label>Grid <input type="color" aria-label="Grid colour" data-field="grid"></label> <label><input type="checkbox" data-field="frames" checked> Show frames</label> <label><input type="checkbox" data-field="ellipsoid"> Manipulability ellipsoid</label>"#;
