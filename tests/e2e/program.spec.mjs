@@ -3,9 +3,9 @@
 // MoveL up, MoveJ to a second place, Release) runs and plays, and the box ends where the program
 // put it; the program's samples equal `linklab program --csv` on the exported design to 1e-9; a
 // program with an error names its line and column and changes nothing; an unreachable target
-// names its line (the WebGPU build; the WebGL2 build says it has no program panel yet). In both
-// builds the "Grip" and "Release" buttons carry a box with the sliders, undoably, and the
-// keyboard jogs a joint (stopping at its limit, a burst one Undo step) and the tool.
+// names its line. The "Grip" and "Release" buttons carry a box with the sliders, undoably; a box
+// dragged in the 3D view follows the pointer; and the keyboard jogs a joint (stopping at its
+// limit, a burst one Undo step) and the tool. All of it in both builds.
 
 import { describe, before, after } from 'node:test';
 import assert from 'node:assert/strict';
@@ -20,8 +20,7 @@ const ROOT = join(dirname(fileURLToPath(import.meta.url)), '..', '..');
 /** Half the edge of the box the panel adds (m). */
 const HALF = 0.025;
 
-describe('programs (webgpu)', { timeout: 10 * WAIT_MS }, () => {
-  const mode = 'webgpu';
+for (const mode of ['webgpu', 'webgl2']) describe(`programs (${mode})`, { timeout: 10 * WAIT_MS }, () => {
   let browser;
   let context;
   let page;
@@ -190,12 +189,6 @@ for (const mode of ['webgpu', 'webgl2']) describe(`objects and jogging (${mode})
   }
 
   const step = story('objects by hand, and jogging');
-
-  if (mode === 'webgl2') {
-    step('the WebGL2 build says it has no program panel yet', async () => {
-      assert.match(await page.getByTestId('program-unavailable').textContent(), /WebGPU build/);
-    });
-  }
 
   step('a box added under the tool is gripped, carried by joint 1, released, and Undo puts it back', async () => {
     const [tx, ty, tz] = await readEe(page);

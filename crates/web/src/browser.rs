@@ -231,6 +231,34 @@ pub fn target_with(ev: &web_sys::Event, attr: &str) -> Option<(web_sys::Element,
     Some((el, value))
 }
 
+/// The element at or around an event's target that carries the index attribute `attr`
+/// (`data-link`, `data-wp`: a template row's), and that index.
+pub fn indexed_target(ev: &web_sys::Event, attr: &str) -> Option<(web_sys::Element, usize)> {
+    let target: web_sys::Element = ev.target()?.dyn_into().ok()?;
+    let el = target.closest(&format!("[{attr}]")).ok()??;
+    let i = el.get_attribute(attr)?.parse().ok()?;
+    Some((el, i))
+}
+
+/// An edit in a template's row: the row's index (attribute `attr`), the edited control's
+/// `data-field` and its value.
+pub fn row_edit(ev: &web_sys::Event, attr: &str) -> Option<(usize, String, String)> {
+    let (el, i) = indexed_target(ev, attr)?;
+    let field = el.get_attribute("data-field").unwrap_or_default();
+    let value = property(&el, "value").as_string().unwrap_or_default();
+    Some((i, field, value))
+}
+
+/// Marks the rows under `root` (a template's `tr`s) whose index attribute `attr` is `selected`:
+/// class `selected` and `aria-selected`.
+pub fn mark_selected_rows(root: &web_sys::Element, attr: &str, selected: usize) {
+    for tr in select_all(root, "tr") {
+        let here = tr.get_attribute(attr).and_then(|v| v.parse::<usize>().ok()) == Some(selected);
+        let _ = tr.class_list().toggle_with_force("selected", here);
+        let _ = tr.set_attribute("aria-selected", if here { "true" } else { "false" });
+    }
+}
+
 /// A property of a DOM object (`value`, `checked`); undefined when it has none.
 pub fn property(obj: &JsValue, key: &str) -> JsValue {
     js_sys::Reflect::get(obj, &JsValue::from_str(key)).unwrap_or_default()

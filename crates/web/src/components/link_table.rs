@@ -44,15 +44,6 @@ fn rows_html(links: &[Link], units: Units) -> String {
     out
 }
 
-/// The element of an event's target (or around it) that names a link, and the link's index.
-fn link_of(ev: &web_sys::Event) -> Option<(web_sys::Element, usize)> {
-    use wasm_bindgen::JsCast;
-    let target: web_sys::Element = ev.target()?.dyn_into().ok()?;
-    let el = target.closest("[data-link]").ok()??;
-    let i = el.get_attribute("data-link")?.parse().ok()?;
-    Some((el, i))
-}
-
 #[component]
 pub fn LinkTable() -> impl IntoView {
     let ctx = expect_context::<Ctx>();
@@ -80,18 +71,14 @@ pub fn LinkTable() -> impl IntoView {
         view! { <th scope="col">{f.label()}<span class="unit">{unit}</span></th> }
     };
     let select = move |ev: web_sys::Event| {
-        if let Some((_, i)) = link_of(&ev) {
+        if let Some((_, i)) = browser::indexed_target(&ev, "data-link") {
             ctx.store.update(|s| s.select(i));
         }
     };
     let on_change = move |ev: web_sys::Event| {
-        let Some((el, i)) = link_of(&ev) else {
+        let Some((i, field, text)) = browser::row_edit(&ev, "data-link") else {
             return;
         };
-        let field = el.get_attribute("data-field").unwrap_or_default();
-        let text = browser::property(&el, "value")
-            .as_string()
-            .unwrap_or_default();
         let units = ctx.units.get_untracked();
         match field.as_str() {
             "name" => ctx.act(|s| s.set_name(i, &text)),
@@ -159,14 +146,7 @@ pub fn LinkTable() -> impl IntoView {
         let Some(tbody) = body.get() else {
             return;
         };
-        for tr in browser::select_all(&tbody, "tr") {
-            let here = tr
-                .get_attribute("data-link")
-                .and_then(|v| v.parse::<usize>().ok())
-                == Some(selected);
-            let _ = tr.class_list().toggle_with_force("selected", here);
-            let _ = tr.set_attribute("aria-selected", if here { "true" } else { "false" });
-        }
+        browser::mark_selected_rows(&tbody, "data-link", selected);
         ctx.mark_fields(&tbody);
     });
     view

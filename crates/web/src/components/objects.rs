@@ -13,12 +13,12 @@ use crate::browser;
 use crate::ctx::{Ctx, Held};
 use crate::plot::escape;
 use crate::state::ObjectField;
-use crate::units::Units;
+use crate::units::{Quantity, Units};
 
 /// The rows of the objects table, each input named for assistive technology ("box 1 x (mm)") and
 /// tagged with `data-object` (its index) and `data-field` (its field's index in
 /// [`ObjectField::all`], or `name`, `color`).
-fn rows_html(objects: &[SceneObject], units: Units, now: Option<&[Pose]>) -> String {
+fn rows_html(objects: &[SceneObject], units: Units) -> String {
     let mut out = String::new();
     for (i, o) in objects.iter().enumerate() {
         let name = escape(&o.name);
@@ -43,19 +43,8 @@ fn rows_html(objects: &[SceneObject], units: Units, now: Option<&[Pose]>) -> Str
             .color
             .as_deref()
             .unwrap_or(linklab_kin::scene::OBJECT_COLOR);
-        let at = now.and_then(|p| p.get(i)).map_or(String::new(), |p| {
-            let v = p.translation.vector;
-            let f = units.factor(crate::units::Quantity::Length);
-            let unit = units.symbol(crate::units::Quantity::Length);
-            format!(
-                "now at {}, {}, {} {unit}",
-                human::number(v.x * f),
-                human::number(v.y * f),
-                human::number(v.z * f)
-            )
-        });
         out.push_str(&format!(
-            r#"<input type="color" aria-label="{name} colour" data-object="{i}" data-field="color" value="{color}"></td><td data-testid="object-now-{i}">{at}</td><td><button data-object="{i}" data-action="delete">Delete</button></td></tr>"#
+            r#"<input type="color" aria-label="{name} colour" data-object="{i}" data-field="color" value="{color}"></td><td data-testid="object-now-{i}" data-now="{i}"></td><td><button data-object="{i}" data-action="delete">Delete</button></td></tr>"#
         ));
     }
     out
@@ -92,9 +81,38 @@ pub fn Objects() -> impl IntoView {
     });
     let html = move || {
         let units = ctx.units.get();
-        let now = ctx.object_poses.get();
-        ctx.with_robot(|r| rows_html(&r.objects, units, now.as_deref()))
+        ctx.with_robot(|r| rows_html(&r.objects, units))
     };
+    // Where a program run (or a drag in the view) has the objects now, written into the rows in
+    // place: the table is not rebuilt every frame of a playback.
+    let body = NodeRef::<leptos::html::Tbody>::new();
+    Effect::new(move |_| {
+        let units = ctx.units.get();
+        ctx.revision.track();
+        let now = ctx.object_poses.get();
+        let Some(tbody) = body.get() else {
+            return;
+        };
+        let (f, unit) = (
+            units.factor(Quantity::Length),
+            units.symbol(Quantity::Length),
+        );
+        for td in browser::select_all(&tbody, "[data-now]") {
+            let i = td
+                .get_attribute("data-now")
+                .and_then(|v| v.parse::<usize>().ok());
+            let text = now.as_ref().zip(i).and_then(|(p, i)| p.get(i)).map(|p| {
+                let v = p.translation.vector;
+                format!(
+                    "now at {}, {}, {} {unit}",
+                    human::number(v.x * f),
+                    human::number(v.y * f),
+                    human::number(v.z * f)
+                )
+            });
+            td.set_text_content(text.as_deref());
+        }
+    });
     let on_change = move |ev: web_sys::Event| {
         let Some((el, field)) = browser::target_with(&ev, "data-field") else {
             return;
@@ -162,7 +180,7 @@ pub fn Objects() -> impl IntoView {
         </div>
         <div class="table-scroll">
             <table aria-label="Objects" class="objects">
-                <tbody on:change=on_change on:click=on_click inner_html=html></tbody>
+                <tbody node_ref=body on:change=on_change on:click=on_click inner_html=html></tbody>
             </table>
         </div>
     }

@@ -4,13 +4,9 @@
 //! playback and plots, the objects it grips moving with the tool; "Export program CSV" writes
 //! its samples as `linklab program --csv` does. An error names its line and column under the
 //! editor, marks the line and runs nothing.
-//!
-//! In the WebGPU build only, for now: the WebGL2 build has no room for it in its size budget yet
-//! (README, "Size"), and says so.
 
 use leptos::prelude::*;
 
-#[cfg(feature = "webgpu")]
 use {
     crate::components::plan_view::plan_view,
     crate::components::player,
@@ -26,7 +22,6 @@ use {
 };
 
 /// The program's playback controls.
-#[cfg(feature = "webgpu")]
 static PLAYBACK: player::BarLabels = player::BarLabels {
     group: "Program playback",
     play: "Play program",
@@ -38,7 +33,6 @@ static PLAYBACK: player::BarLabels = player::BarLabels {
 };
 
 /// A planned program and the design revision it ran on.
-#[cfg(feature = "webgpu")]
 #[derive(Clone)]
 struct Ran {
     plan: Arc<PlannedTrajectory>,
@@ -47,7 +41,6 @@ struct Ran {
 }
 
 /// Where a program error is: 1-based line and column, and the message.
-#[cfg(feature = "webgpu")]
 #[derive(Clone, Debug, PartialEq)]
 struct Mistake {
     line: usize,
@@ -55,7 +48,6 @@ struct Mistake {
     message: String,
 }
 
-#[cfg(feature = "webgpu")]
 #[component]
 pub fn Program() -> impl IntoView {
     let ctx = expect_context::<Ctx>();
@@ -228,7 +220,6 @@ pub fn Program() -> impl IntoView {
 }
 
 /// Puts the editor's caret at 1-based `line`, `column` of `text` and focuses it.
-#[cfg(feature = "webgpu")]
 fn select_at(editor: NodeRef<leptos::html::Textarea>, text: &str, line: usize, column: usize) {
     let Some(area) = editor.get_untracked() else {
         return;
@@ -241,15 +232,4 @@ fn select_at(editor: NodeRef<leptos::html::Textarea>, text: &str, line: usize, c
         + column.saturating_sub(1);
     let _ = area.focus();
     let _ = area.set_selection_range(offset as u32, offset as u32);
-}
-
-#[cfg(not(feature = "webgpu"))]
-#[component]
-pub fn Program() -> impl IntoView {
-    view! {
-        <h2 id="program-heading">"Program"</h2>
-        <p class="notice" data-testid="program-unavailable">
-            "Robot programs are in the WebGPU build of LinkLab; this browser runs the WebGL2 build, which has no room for them yet."
-        </p>
-    }
 }

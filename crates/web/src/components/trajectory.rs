@@ -20,6 +20,7 @@ use crate::components::player;
 use crate::components::time_plot::{span, Series, MAX_POINTS};
 use crate::ctx::{Computed, Ctx};
 use crate::playback::Playhead;
+use crate::plot::escape;
 use crate::state::{xyz_rpy, WaypointCell, POSE_CELLS};
 use crate::units::{format_number, Quantity, Units};
 use crate::worker;
@@ -217,14 +218,59 @@ pub fn Trajectory() -> impl IntoView {
         let units = ctx.units.get();
         let plan = current();
         ctx.with_robot(|r| {
-            r.trajectory
-                .iter()
-                .flat_map(|t| t.waypoints.iter())
-                .enumerate()
-                .map(|(i, w)| waypoint_row(ctx, selected, i, w, &r.links, units, plan.as_deref()))
-                .collect_view()
+            let waypoints = r.trajectory.as_ref().map_or(&[][..], |t| &t.waypoints[..]);
+            rows_html(waypoints, &r.links, units, plan.as_deref())
         })
     };
+    let body = NodeRef::<leptos::html::Tbody>::new();
+    let select = move |ev: web_sys::Event| {
+        if let Some((_, i)) = browser::indexed_target(&ev, "data-wp") {
+            selected.set(i);
+        }
+    };
+    // The cells' changes, told apart by their data-field.
+    let on_change = move |ev: web_sys::Event| {
+        let Some((i, field, text)) = browser::row_edit(&ev, "data-wp") else {
+            return;
+        };
+        let units = ctx.units.get_untracked();
+        let cell = match field.as_str() {
+            "target" => return ctx.act(|s| s.set_waypoint_joints(i, text == "joints")),
+            "interp" => {
+                if let Some(v) = Interp::parse(&text) {
+                    ctx.act(|s| s.set_waypoint_interp(i, v));
+                }
+                return;
+            }
+            "t" => Some(WaypointCell::Time),
+            f => f
+                .strip_prefix("pose")
+                .and_then(|k| k.parse().ok())
+                .map(WaypointCell::Pose)
+                .or_else(|| {
+                    f.strip_prefix('q')
+                        .and_then(|j| j.parse().ok())
+                        .map(WaypointCell::Joint)
+                }),
+        };
+        if let Some(c) = cell {
+            ctx.act(|s| s.set_waypoint_cell(i, c, &text, units));
+        }
+    };
+    // The selected row and the cells the current error names, marked in place (after the rows
+    // are rebuilt: this runs after the render effects).
+    Effect::new(move |_| {
+        let chosen = selected.get();
+        ctx.error.track();
+        ctx.revision.track();
+        ctx.units.track();
+        ctx.plan.track();
+        let Some(tbody) = body.get() else {
+            return;
+        };
+        browser::mark_selected_rows(&tbody, "data-wp", chosen);
+        ctx.mark_fields(&tbody);
+    });
     let problems = move || {
         current().map(|p| {
             p.segments
@@ -264,7 +310,8 @@ pub fn Trajectory() -> impl IntoView {
                     <th scope="col">"#"</th><th scope="col">"t (s)"</th><th scope="col">"target"</th>
                     <th scope="col">"values"</th><th scope="col">"interpolation"</th><th scope="col">"status"</th>
                 </tr></thead>
-                <tbody>{rows}</tbody>
+                <tbody node_ref=body inner_html=rows on:focusin=move |ev: web_sys::FocusEvent| select(ev.into())
+                    on:click=move |ev: web_sys::MouseEvent| select(ev.into()) on:change=on_change></tbody>
             </table>
         </div>
         <details class="paste">
@@ -288,99 +335,84 @@ pub fn Trajectory() -> impl IntoView {
     }
 }
 
-fn waypoint_row(
-    ctx: Ctx,
-    selected: RwSignal<usize>,
-    i: usize,
-    w: &linklab_kin::robot::Waypoint,
+/// The way-point rows: cells tagged with `data-wp` (the way-point's index), `data-field` (`t`,
+/// `target`, `pose0`…`pose5`, `q0`…, `interp`) and `data-path` (the design-file path errors
+/// name); each row's status from `plan`.
+fn rows_html(
+    waypoints: &[linklab_kin::robot::Waypoint],
     links: &[Link],
     units: Units,
     plan: Option<&PlannedTrajectory>,
-) -> impl IntoView {
-    let path = move |f: &str| format!("trajectory.waypoints[{i}].{f}");
-    let cell = move |label: String, value: String, c: WaypointCell, field: String| {
-        let bad = move || ctx.marks(&path(&field));
-        view! {
-            <input class="num" type="text" inputmode="decimal" aria-label=label prop:value=value
-                class:invalid=bad.clone() aria-invalid=move || bad().to_string()
-                on:focus=move |_| selected.set(i)
-                on:change=move |ev| { let t = event_target_value(&ev); ctx.act(|s| s.set_waypoint_cell(i, c, &t, units)); } />
-        }
-    };
-    let is_joints = matches!(w.goal, Goal::Joints { .. });
-    let values = match xyz_rpy(&w.goal) {
-        Some((xyz, rpy)) => POSE_CELLS
-            .iter()
-            .enumerate()
-            .map(|(k, name)| {
-                let (q, v, field) = if k < 3 {
-                    (Quantity::Length, xyz[k], format!("xyz[{k}]"))
-                } else {
-                    (Quantity::Angle, rpy[k - 3], format!("rpy[{}]", k - 3))
-                };
-                cell(
-                    format!("Way-point {} {name} ({})", i + 1, units.symbol(q)),
-                    units.show(q, v),
-                    WaypointCell::Pose(k),
-                    field,
-                )
-                .into_any()
-            })
-            .collect::<Vec<_>>(),
-        None => {
-            let Goal::Joints { q } = &w.goal else {
-                unreachable!("xyz_rpy covers poses")
-            };
-            q.iter()
-                .enumerate()
-                .map(|(j, v)| {
+) -> String {
+    let mut out = String::new();
+    for (i, w) in waypoints.iter().enumerate() {
+        let n = i + 1;
+        let path = |f: &str| format!("trajectory.waypoints[{i}].{f}");
+        let cell = |label: String, field: String, path: String, value: String| {
+            format!(
+                r#"<input class="num" type="text" inputmode="decimal" aria-label="{label}" data-wp="{i}" data-field="{field}" data-path="{path}" value="{value}">"#
+            )
+        };
+        let report = plan.and_then(|p| p.waypoints.get(i));
+        let failed = report.is_some_and(|r| !r.status.reached());
+        let status = report.map_or_else(|| "not computed".to_string(), |r| status_text(r, units));
+        let is_joints = matches!(w.goal, Goal::Joints { .. });
+        let chosen = |yes: bool| if yes { " selected" } else { "" };
+        out.push_str(&format!(
+            r#"<tr data-wp="{i}"{}><th scope="row">{n}</th><td>{}</td><td><select aria-label="Way-point {n} target" data-wp="{i}" data-field="target"><option value="pose"{}>pose</option><option value="joints"{}>joints</option></select></td><td class="values">"#,
+            if failed { r#" class="failed""# } else { "" },
+            cell(format!("Way-point {n} t (s)"), "t".into(), path("t"), format_number(w.t)),
+            chosen(!is_joints),
+            chosen(is_joints),
+        ));
+        match (xyz_rpy(&w.goal), &w.goal) {
+            (Some((xyz, rpy)), _) => {
+                for (k, name) in POSE_CELLS.iter().enumerate() {
+                    let (q, v, field) = if k < 3 {
+                        (Quantity::Length, xyz[k], format!("xyz[{k}]"))
+                    } else {
+                        (Quantity::Angle, rpy[k - 3], format!("rpy[{}]", k - 3))
+                    };
+                    out.push_str(&cell(
+                        format!("Way-point {n} {name} ({})", units.symbol(q)),
+                        format!("pose{k}"),
+                        path(&field),
+                        units.show(q, v),
+                    ));
+                }
+            }
+            (None, Goal::Joints { q }) => {
+                for (j, v) in q.iter().enumerate() {
                     let quantity = if links.get(j).map(|l| l.joint) == Some(JointType::Prismatic) {
                         Quantity::Length
                     } else {
                         Quantity::Angle
                     };
-                    cell(
-                        format!(
-                            "Way-point {} q{} ({})",
-                            i + 1,
-                            j + 1,
-                            units.symbol(quantity)
-                        ),
+                    out.push_str(&cell(
+                        format!("Way-point {n} q{} ({})", j + 1, units.symbol(quantity)),
+                        format!("q{j}"),
+                        path(&format!("q[{j}]")),
                         units.show(quantity, *v),
-                        WaypointCell::Joint(j),
-                        format!("q[{j}]"),
-                    )
-                    .into_any()
-                })
-                .collect::<Vec<_>>()
+                    ));
+                }
+            }
+            (None, _) => {}
         }
-    };
-    let report = plan.and_then(|p| p.waypoints.get(i).cloned());
-    let failed = report.as_ref().is_some_and(|r| !r.status.reached());
-    let status = report.map_or_else(|| "not computed".to_string(), |r| status_text(&r, units));
-    let interp = w.interp;
-    let t_bad = move || ctx.marks(&path("t"));
-    view! {
-        <tr class:selected=move || selected.get() == i aria-selected=move || (selected.get() == i).to_string()
-            class:failed=failed on:click=move |_| selected.set(i)>
-            <th scope="row">{i + 1}</th>
-            <td><input class="num" type="text" inputmode="decimal" aria-label=format!("Way-point {} t (s)", i + 1)
-                prop:value=format_number(w.t) class:invalid=t_bad aria-invalid=move || t_bad().to_string()
-                on:focus=move |_| selected.set(i)
-                on:change=move |ev| { let t = event_target_value(&ev); ctx.act(|s| s.set_waypoint_cell(i, WaypointCell::Time, &t, units)); } /></td>
-            <td><select aria-label=format!("Way-point {} target", i + 1)
-                on:change=move |ev| { let joints = event_target_value(&ev) == "joints"; ctx.act(|s| s.set_waypoint_joints(i, joints)); }>
-                <option value="pose" selected=!is_joints>"pose"</option>
-                <option value="joints" selected=is_joints>"joints"</option>
-            </select></td>
-            <td class="values">{values}</td>
-            <td><select aria-label="Interpolation"
-                on:change=move |ev| {
-                    if let Some(v) = Interp::parse(&event_target_value(&ev)) { ctx.act(|s| s.set_waypoint_interp(i, v)); }
-                }>
-                {Interp::ALL.map(|v| view! { <option value=v.key() selected=v == interp>{v.label()}</option> }).into_iter().collect_view()}
-            </select></td>
-            <td class="status" data-testid=format!("waypoint-status-{}", i + 1)>{status}</td>
-        </tr>
+        out.push_str(&format!(
+            r#"</td><td><select aria-label="Interpolation" data-wp="{i}" data-field="interp">"#
+        ));
+        for v in Interp::ALL {
+            out.push_str(&format!(
+                r#"<option value="{}"{}>{}</option>"#,
+                v.key(),
+                chosen(v == w.interp),
+                v.label()
+            ));
+        }
+        out.push_str(&format!(
+            r#"</select></td><td class="status" data-testid="waypoint-status-{n}">{}</td></tr>"#,
+            escape(&status)
+        ));
     }
+    out
 }
