@@ -71,10 +71,8 @@ type Gpu = (
 /// A WebGPU device on `canvas`, when `navigator.gpu` gives an adapter and a device.
 #[cfg(feature = "webgpu")]
 async fn webgpu(canvas: &HtmlCanvasElement) -> Result<Gpu, String> {
-    let instance = wgpu::util::new_instance_with_webgpu_detection(instance_descriptor(
-        wgpu::Backends::BROWSER_WEBGPU,
-    ))
-    .await;
+    // Without detection (which asks for an adapter of its own): the page's loader has found one.
+    let instance = wgpu::Instance::new(instance_descriptor(wgpu::Backends::BROWSER_WEBGPU));
     // Without a surface, only a WebGPU instance yields an adapter; the canvas gets its context
     // only once a device exists, so a failure here leaves it free for WebGL2.
     let adapter = match instance.request_adapter(&adapter_options(None)).await {
