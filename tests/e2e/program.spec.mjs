@@ -160,6 +160,16 @@ for (const mode of ['webgpu', 'webgl2']) describe(`programs (${mode})`, { timeou
     const problems = await page.getByTestId('program-problems').textContent();
     assert.match(problems, /line 2: the target is unreachable/);
   });
+
+  step('Export Python writes the Toolbox script that linklab export rtb writes for the same design', async () => {
+    const design = await download('Export JSON', 'for-python.json');
+    const script = readFileSync(await download('Export Python', 'design.py'), 'utf8');
+    const cli = execFileSync('cargo', ['run', '--quiet', '-p', 'linklab-cli', '--', 'export', 'rtb', '--robot', design], {
+      cwd: ROOT, encoding: 'utf8',
+    });
+    assert.equal(script, cli);
+    assert.equal(script.match(/rtb\.RevoluteDH\(/g).length, 6, 'the six Puma links');
+  });
 });
 
 for (const mode of ['webgpu', 'webgl2']) describe(`objects and jogging (${mode})`, { timeout: 10 * WAIT_MS }, () => {

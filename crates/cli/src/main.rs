@@ -39,6 +39,10 @@ usage:
                                           coulomb_smoothing}, all optional; tracks the design's
                                           trajectory (or holds q0); a JSON line per sample
                                           {t,q,qd,tau,saturated}
+  linklab export rtb --robot FILE|preset:NAME
+                                          a Robotics Toolbox for Python script defining the
+                                          design as a `DHRobot` named `robot` (same kinematics,
+                                          limits, gravity and dynamics)
   linklab bench --robot FILE|preset:NAME [--json]
   linklab presets                         list the built-in robots";
 
@@ -96,6 +100,14 @@ fn run(args: &[String]) -> Result<(), Failure> {
         "simulate" => Ok(simulate::run(
             &load_model(&robot_arg(&args[1..])?)?.robot().clone(),
         )?),
+        "export" => match args.get(1).map(String::as_str) {
+            Some("rtb") => {
+                let model = load_model(&robot_arg(&args[2..])?)?;
+                print!("{}", linklab_kin::toolbox::script(&model));
+                Ok(())
+            }
+            _ => Err("usage: linklab export rtb --robot FILE|preset:NAME".into()),
+        },
         "bench" => {
             let model = load_model(&robot_arg(&args[1..])?)?;
             bench::run(&model, args.iter().any(|a| a == "--json"));

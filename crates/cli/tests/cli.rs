@@ -414,3 +414,24 @@ fn program_plans_a_robot_program_and_names_the_line_of_an_error() {
     assert_eq!(statuses.last().map(String::as_str), Some("unreachable"));
     std::fs::remove_dir_all(&dir).ok();
 }
+
+#[test]
+fn export_rtb_writes_a_toolbox_script_of_the_design() {
+    let out = linklab(&["export", "rtb", "--robot", "preset:panda"], "");
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let script = String::from_utf8(out.stdout).unwrap();
+    assert!(script.contains("import roboticstoolbox as rtb"));
+    // The Panda is modified DH, seven revolute joints.
+    assert_eq!(script.matches("rtb.RevoluteMDH(").count(), 7);
+    assert!(script.contains("robot = rtb.DHRobot(\n    links,\n    name=\"Franka Panda\""));
+    let missing = linklab(&["export", "rtb"], "");
+    assert!(!missing.status.success());
+    assert!(String::from_utf8_lossy(&missing.stderr).contains("missing --robot"));
+    let unknown = linklab(&["export", "matlab", "--robot", "preset:panda"], "");
+    assert!(!unknown.status.success());
+    assert!(String::from_utf8_lossy(&unknown.stderr).contains("usage: linklab export rtb"));
+}

@@ -46,6 +46,7 @@ pub mod scene;
 pub mod share;
 pub mod sim;
 pub mod spatial;
+pub mod toolbox;
 pub mod trajectory;
 pub mod trig;
 pub mod twist;

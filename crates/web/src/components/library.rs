@@ -72,18 +72,28 @@ pub fn Library() -> impl IntoView {
             Err(e) => ctx.fail(e),
         }
     };
+    // The design's file name: its name, or "design".
+    let file_name = move |extension: &str| {
+        let name = ctx
+            .store
+            .with_untracked(|s| s.robot().name.trim().to_string());
+        let stem = if name.is_empty() { "design" } else { &name };
+        format!("{stem}.{extension}")
+    };
     let export = move |_| {
-        let robot = ctx.store.with_untracked(|s| s.robot().clone());
-        let file = format!(
-            "{}.json",
-            if robot.name.trim().is_empty() {
-                "design"
-            } else {
-                robot.name.trim()
-            }
-        );
-        if let Err(e) = browser::download(&file, &codec::robot_to_json(&robot), "application/json")
-        {
+        let text = ctx
+            .store
+            .with_untracked(|s| codec::robot_to_json(s.robot()));
+        if let Err(e) = browser::download(&file_name("json"), &text, "application/json") {
+            ctx.fail(e);
+        }
+    };
+    // A Robotics Toolbox for Python script (`linklab export rtb`).
+    let export_python = move |_| {
+        let text = ctx
+            .store
+            .with_untracked(|s| linklab_kin::toolbox::script(s.model()));
+        if let Err(e) = browser::download(&file_name("py"), &text, "text/x-python") {
             ctx.fail(e);
         }
     };
@@ -186,6 +196,7 @@ pub fn Library() -> impl IntoView {
                 prop:value=move || save_name.get() on:input=move |ev| save_name.set(event_target_value(&ev)) />
             <button on:click=save>"Save design"</button>
             <button on:click=export>"Export JSON"</button>
+            <button on:click=export_python>"Export Python"</button>
             <button on:click=move |_| { if let Some(i) = file_input.get() { i.click(); } }>"Import JSON"</button>
             <input type="file" accept=".json,application/json" hidden node_ref=file_input aria-hidden="true" tabindex="-1"
                 on:change=move |ev| {

@@ -1,0 +1,175 @@
+//! The design as a script for the Robotics Toolbox for Python (roboticstoolbox-python): a
+//! `DHRobot` of `RevoluteDH` / `PrismaticDH` links (`…MDH` for modified DH) with the same
+//! kinematics (DH parameters, offsets, base and tool), joint limits, gravity and dynamics (mass,
+//! centre of mass, inertia, motor inertia, gear ratio, viscous and Coulomb friction), so that its
+//! `fkine`, `jacob0` and `rne` are LinkLab's. A payload is merged into the last link, as LinkLab
+//! merges it. The Toolbox's conventions are LinkLab's (see `tests/fixtures/rtb-cases.json`,
+//! `conventions`), so every number is copied, not converted.
+
+use std::fmt::Write;
+
+use crate::model::Model;
+use crate::robot::{Convention, JointType};
+
+/// `v` as a Python float literal: Rust's shortest round-trip decimal (never an exponent, so
+/// never a Rust-only spelling).
+fn num(v: f64) -> String {
+    format!("{}", v + 0.0)
+}
+
+/// `[a, b, …]` of Python floats.
+fn list(values: impl IntoIterator<Item = f64>) -> String {
+    let items: Vec<String> = values.into_iter().map(num).collect();
+    format!("[{}]", items.join(", "))
+}
+
+/// A row-major 4×4 transform as `SE3(np.array([...]), check=False)`.
+fn se3(rows: &[[f64; 4]; 4]) -> String {
+    let rows: Vec<String> = rows.iter().map(|r| list(r.iter().copied())).collect();
+    format!("SE3(np.array([{}]), check=False)", rows.join(", "))
+}
+
+/// `s` as a Python string literal (double quotes; backslashes, quotes and control characters
+/// escaped).
+fn py_str(s: &str) -> String {
+    let mut out = String::from("\"");
+    for c in s.chars() {
+        match c {
+            '\\' => out.push_str("\\\\"),
+            '"' => out.push_str("\\\""),
+            c if (c as u32) < 0x20 || c == '\u{7f}' => {
+                let _ = write!(out, "\\x{:02x}", c as u32);
+            }
+            c => out.push(c),
+        }
+    }
+    out.push('"');
+    out
+}
+
+/// The Python script defining `robot` for `model`'s design (see the module docs).
+pub fn script(model: &Model) -> String {
+    let robot = model.robot();
+    let modified = robot.convention == Convention::Modified;
+    let mut out = String::new();
+    let _ = writeln!(
+        out,
+        "# LinkLab design {} for the Robotics Toolbox for Python (roboticstoolbox-python),\n\
+         # written by `linklab export rtb`. SI units: m, kg, s, rad. The DH parameters, joint\n\
+         # limits, gravity and dynamics are the design's (a payload is merged into the last link).\n\
+         import numpy as np\n\
+         import roboticstoolbox as rtb\n\
+         from spatialmath import SE3\n\n\
+         links = [",
+        py_str(&robot.name)
+    );
+    for (l, c) in robot.links.iter().zip(model.links()) {
+        let kind = match (l.joint, modified) {
+            (JointType::Revolute, false) => "RevoluteDH",
+            (JointType::Revolute, true) => "RevoluteMDH",
+            (JointType::Prismatic, false) => "PrismaticDH",
+            (JointType::Prismatic, true) => "PrismaticMDH",
+        };
+        // The joint variable's fixed partner: d for a revolute joint, θ for a prismatic one.
+        let fixed = match l.joint {
+            JointType::Revolute => format!("d={}", num(l.d)),
+            JointType::Prismatic => format!("theta={}", num(l.theta)),
+        };
+        let inertia: Vec<String> = (0..3)
+            .map(|r| list((0..3).map(|k| c.inertia[(r, k)])))
+            .collect();
+        let _ = writeln!(
+            out,
+            "    rtb.{kind}(\n        name={}, {fixed}, a={}, alpha={}, offset={}, qlim={},\n        m={}, r={}, I=[{}],\n        Jm={}, G={}, B={}, Tc={},\n    ),",
+            py_str(&l.name),
+            num(l.a),
+            num(l.alpha),
+            num(l.offset),
+            list(l.qlim),
+            num(c.mass),
+            list(c.com.iter().copied()),
+            inertia.join(", "),
+            num(l.motor_inertia),
+            num(l.gear_ratio),
+            num(l.viscous),
+            list(l.coulomb),
+        );
+    }
+    let identity = [
+        [1.0, 0.0, 0.0, 0.0],
+        [0.0, 1.0, 0.0, 0.0],
+        [0.0, 0.0, 1.0, 0.0],
+        [0.0, 0.0, 0.0, 1.0],
+    ];
+    let _ = writeln!(
+        out,
+        "]\n\nrobot = rtb.DHRobot(\n    links,\n    name={},\n    base={},\n    tool={},\n    gravity={},\n)\n\n\
+         if __name__ == \"__main__\":\n    print(robot)",
+        py_str(&robot.name),
+        se3(robot.base.as_ref().unwrap_or(&identity)),
+        se3(robot.tool.as_ref().unwrap_or(&identity)),
+        list(robot.gravity),
+    );
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::presets;
+
+    #[test]
+    fn numbers_round_trip_and_never_use_an_exponent() {
+        for v in [
+            0.0,
+            -0.0,
+            1.0,
+            -2.5,
+            1e-20,
+            6.02e23,
+            std::f64::consts::PI,
+            0.1 + 0.2,
+        ] {
+            let text = num(v);
+            assert!(!text.contains('e'), "{text}");
+            assert_eq!(text.parse::<f64>().unwrap(), v);
+        }
+        assert_eq!(num(-0.0), "0");
+    }
+
+    #[test]
+    fn names_are_python_string_literals() {
+        assert_eq!(py_str(r#"a "b" \c"#), r#""a \"b\" \\c""#);
+        assert_eq!(py_str("x\ny"), r#""x\x0ay""#);
+    }
+
+    #[test]
+    fn every_link_and_parameter_is_written() {
+        let model = Model::new(presets::robot("puma560").unwrap()).unwrap();
+        let text = script(&model);
+        assert_eq!(text.matches("rtb.RevoluteDH(").count(), 6);
+        let l2 = &model.robot().links[1];
+        assert!(text.contains(&format!("a={}", num(l2.a))));
+        assert!(text.contains(&format!("m={}", num(l2.mass))));
+        assert!(text.contains(&format!("G={}", num(l2.gear_ratio))));
+        assert!(text.contains(&format!("gravity={}", list(model.robot().gravity))));
+        assert!(text.ends_with("print(robot)\n"));
+        let mut modified = presets::robot("puma560").unwrap();
+        modified.convention = Convention::Modified;
+        modified.links[2].joint = JointType::Prismatic;
+        let text = script(&Model::new(modified).unwrap());
+        assert_eq!(text.matches("rtb.RevoluteMDH(").count(), 5);
+        assert_eq!(text.matches("rtb.PrismaticMDH(").count(), 1);
+    }
+
+    #[test]
+    fn a_payload_is_merged_into_the_last_link() {
+        let mut robot = presets::robot("puma560").unwrap();
+        let bare = Model::new(robot.clone()).unwrap();
+        robot.payload = Some(crate::robot::Payload::point(2.0, [0.0, 0.0, 0.1]));
+        let loaded = Model::new(robot).unwrap();
+        let last = |m: &Model| m.links().last().unwrap().mass;
+        assert!((last(&loaded) - last(&bare) - 2.0).abs() < 1e-12);
+        assert!(script(&loaded).contains(&format!("m={}", num(last(&loaded)))));
+    }
+}
