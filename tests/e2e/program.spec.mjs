@@ -161,14 +161,17 @@ for (const mode of ['webgpu', 'webgl2']) describe(`programs (${mode})`, { timeou
     assert.match(problems, /line 2: the target is unreachable/);
   });
 
-  step('Export Python writes the Toolbox script that linklab export rtb writes for the same design', async () => {
-    const design = await download('Export JSON', 'for-python.json');
-    const script = readFileSync(await download('Export Python', 'design.py'), 'utf8');
-    const cli = execFileSync('cargo', ['run', '--quiet', '-p', 'linklab-cli', '--', 'export', 'rtb', '--robot', design], {
+  step('Export Python and Export URDF write what linklab export rtb and linklab urdf export write for the same design', async () => {
+    const design = await download('Export JSON', 'for-export.json');
+    const cli = (...args) => execFileSync('cargo', ['run', '--quiet', '-p', 'linklab-cli', '--', ...args, '--robot', design], {
       cwd: ROOT, encoding: 'utf8',
     });
-    assert.equal(script, cli);
+    const script = readFileSync(await download('Export Python', 'design.py'), 'utf8');
+    assert.equal(script, cli('export', 'rtb'));
     assert.equal(script.match(/rtb\.RevoluteDH\(/g).length, 6, 'the six Puma links');
+    const urdf = readFileSync(await download('Export URDF', 'design.urdf'), 'utf8');
+    assert.equal(urdf, cli('urdf', 'export'));
+    assert.equal(urdf.match(/type="revolute"/g).length, 6, 'six revolute joints');
   });
 });
 

@@ -43,6 +43,9 @@ usage:
                                           a Robotics Toolbox for Python script defining the
                                           design as a `DHRobot` named `robot` (same kinematics,
                                           limits, gravity and dynamics)
+  linklab urdf export --robot FILE|preset:NAME
+                                          the design as a URDF (world → base → link1 … linkN →
+                                          tool; joint limits, inertials; a payload merged)
   linklab bench --robot FILE|preset:NAME [--json]
   linklab presets                         list the built-in robots";
 
@@ -107,6 +110,14 @@ fn run(args: &[String]) -> Result<(), Failure> {
                 Ok(())
             }
             _ => Err("usage: linklab export rtb --robot FILE|preset:NAME".into()),
+        },
+        "urdf" => match args.get(1).map(String::as_str) {
+            Some("export") => {
+                let model = load_model(&robot_arg(&args[2..])?)?;
+                print!("{}", linklab_kin::urdf::export(&model));
+                Ok(())
+            }
+            _ => Err("usage: linklab urdf export --robot FILE|preset:NAME".into()),
         },
         "bench" => {
             let model = load_model(&robot_arg(&args[1..])?)?;

@@ -435,3 +435,23 @@ fn export_rtb_writes_a_toolbox_script_of_the_design() {
     assert!(!unknown.status.success());
     assert!(String::from_utf8_lossy(&unknown.stderr).contains("usage: linklab export rtb"));
 }
+
+#[test]
+fn urdf_export_writes_the_chain_of_the_design() {
+    let out = linklab(&["urdf", "export", "--robot", "preset:scara"], "");
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let urdf = String::from_utf8(out.stdout).unwrap();
+    assert!(urdf.starts_with("<?xml version=\"1.0\"?>"));
+    assert!(urdf.trim_end().ends_with("</robot>"));
+    // The SCARA: three revolute joints and one prismatic, between base and tool.
+    assert_eq!(urdf.matches("type=\"revolute\"").count(), 3);
+    assert_eq!(urdf.matches("type=\"prismatic\"").count(), 1);
+    assert_eq!(urdf.matches("type=\"fixed\"").count(), 2);
+    let bad = linklab(&["urdf", "import", "x.urdf"], "");
+    assert!(!bad.status.success());
+    assert!(String::from_utf8_lossy(&bad.stderr).contains("usage: linklab urdf export"));
+}

@@ -27,6 +27,12 @@ pub fn number(v: f64) -> String {
     trim_zeros(&format!("{v:.decimals$}")).to_string()
 }
 
+/// `v` exactly, for files other programs read (scripts, URDF): Rust's shortest decimal that
+/// reads back as `v`, never with an exponent (so a literal in any language), `-0` as `0`.
+pub fn exact(v: f64) -> String {
+    format!("{}", v + 0.0)
+}
+
 /// `v` and its unit: `4.13 m`, `0.5 rad`, `12.5°` (no space before a degree sign).
 pub fn quantity(v: f64, unit: &str) -> String {
     if unit == "°" {

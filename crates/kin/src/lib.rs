@@ -50,6 +50,7 @@ pub mod toolbox;
 pub mod trajectory;
 pub mod trig;
 pub mod twist;
+pub mod urdf;
 pub mod validate;
 pub mod workspace;
 

@@ -8,14 +8,9 @@
 
 use std::fmt::Write;
 
+use crate::human::exact as num;
 use crate::model::Model;
 use crate::robot::{Convention, JointType};
-
-/// `v` as a Python float literal: Rust's shortest round-trip decimal (never an exponent, so
-/// never a Rust-only spelling).
-fn num(v: f64) -> String {
-    format!("{}", v + 0.0)
-}
 
 /// `[a, b, …]` of Python floats.
 fn list(values: impl IntoIterator<Item = f64>) -> String {

@@ -49,7 +49,7 @@ pub fn Library() -> impl IntoView {
         })
     };
 
-    let save = move |_| {
+    let save = move || {
         let name = save_name.get_untracked();
         let name = if name.trim().is_empty() {
             ctx.store.with_untracked(|s| s.robot().name.clone())
@@ -80,24 +80,19 @@ pub fn Library() -> impl IntoView {
         let stem = if name.is_empty() { "design" } else { &name };
         format!("{stem}.{extension}")
     };
-    let export = move |_| {
-        let text = ctx
-            .store
-            .with_untracked(|s| codec::robot_to_json(s.robot()));
-        if let Err(e) = browser::download(&file_name("json"), &text, "application/json") {
+    // The design as a file: LinkLab's own, a Robotics Toolbox for Python script (`linklab export
+    // rtb`) or a URDF (`linklab urdf export`).
+    let export_as = move |extension: &str| {
+        let text = ctx.store.with_untracked(|s| match extension {
+            "py" => linklab_kin::toolbox::script(s.model()),
+            "urdf" => linklab_kin::urdf::export(s.model()),
+            _ => codec::robot_to_json(s.robot()),
+        });
+        if let Err(e) = browser::download(&file_name(extension), &text, "text/plain") {
             ctx.fail(e);
         }
     };
-    // A Robotics Toolbox for Python script (`linklab export rtb`).
-    let export_python = move |_| {
-        let text = ctx
-            .store
-            .with_untracked(|s| linklab_kin::toolbox::script(s.model()));
-        if let Err(e) = browser::download(&file_name("py"), &text, "text/x-python") {
-            ctx.fail(e);
-        }
-    };
-    let copy_link = move |_| {
+    let copy_link = move || {
         let s = stored();
         let args = js_sys::Array::of2(
             &codec::robot_to_json(&s.robot).into(),
@@ -189,15 +184,33 @@ pub fn Library() -> impl IntoView {
         }
     };
 
+    // The file actions' buttons, told apart by their data-action.
+    let on_click = move |ev: web_sys::MouseEvent| {
+        let Some((_, action)) = browser::target_with(&ev, "data-action") else {
+            return;
+        };
+        match action.as_str() {
+            "save" => save(),
+            "import" => {
+                if let Some(i) = file_input.get() {
+                    i.click();
+                }
+            }
+            "link" => copy_link(),
+            extension => export_as(extension),
+        }
+    };
+
     view! {
         <h2>"Designs"</h2>
-        <div class="file-actions">
+        <div class="file-actions" on:click=on_click>
             <input type="text" aria-label="Design name" placeholder="name (optional)"
                 prop:value=move || save_name.get() on:input=move |ev| save_name.set(event_target_value(&ev)) />
-            <button on:click=save>"Save design"</button>
-            <button on:click=export>"Export JSON"</button>
-            <button on:click=export_python>"Export Python"</button>
-            <button on:click=move |_| { if let Some(i) = file_input.get() { i.click(); } }>"Import JSON"</button>
+            <button data-action="save">"Save design"</button>
+            <button data-action="json">"Export JSON"</button>
+            <button data-action="py">"Export Python"</button>
+            <button data-action="urdf">"Export URDF"</button>
+            <button data-action="import">"Import JSON"</button>
             <input type="file" accept=".json,application/json" hidden node_ref=file_input aria-hidden="true" tabindex="-1"
                 on:change=move |ev| {
                     let input: web_sys::HtmlInputElement = event_target(&ev);
@@ -206,7 +219,7 @@ pub fn Library() -> impl IntoView {
                     }
                     input.set_value("");
                 } />
-            <button on:click=copy_link>"Copy link"</button>
+            <button data-action="link">"Copy link"</button>
         </div>
         {move || share_url.get().map(|url| view! {
             <label class="share-field">"Share link " <input type="text" readonly aria-label="Share link" prop:value=url
