@@ -188,7 +188,7 @@ mod tests {
             .filter_map(|l| l.trim().strip_prefix("<origin xyz=\""))
             .map(|rest| {
                 let nums: Vec<f64> = rest
-                    .split(|c: char| c == '"' || c == ' ')
+                    .split(['"', ' '])
                     .filter_map(|t| t.parse().ok())
                     .collect();
                 crate::pose::pose_from_xyz_rpy(
