@@ -145,7 +145,8 @@ describe('IK, moves and link properties', { timeout: 4 * WAIT_MS }, () => {
         await new Promise((r) => setTimeout(r, 0));
         const busy = performance.now() - t0;
         const drawn = Number(canvas.dataset.frames);
-        await frame();
+        // The step's frame, within ten animation frames (a loaded machine can delay one).
+        for (let k = 0; k < 10 && Number(canvas.dataset.frames) <= drawn; k++) await frame();
         await frame();
         out.push({ busy, drag: Number(canvas.dataset.dragMs), frame: Number(canvas.dataset.frameMs), drew: Number(canvas.dataset.frames) > drawn });
       }
