@@ -140,14 +140,14 @@ describe('IK, moves and link properties', { timeout: 4 * WAIT_MS }, () => {
       const out = [];
       for (let i = 1; i <= n; i++) {
         await frame();
+        // Frames drawn before the step: its own frame may come while its tasks still run.
+        const drawn = Number(canvas.dataset.frames);
         const t0 = performance.now();
         canvas.dispatchEvent(new PointerEvent('pointermove', { clientX: x0 + i, clientY: y0 + (i % 2), buttons: 1, bubbles: true, pointerId: 1 }));
         await new Promise((r) => setTimeout(r, 0));
         const busy = performance.now() - t0;
-        const drawn = Number(canvas.dataset.frames);
         // The step's frame, within ten animation frames (a loaded machine can delay one).
         for (let k = 0; k < 10 && Number(canvas.dataset.frames) <= drawn; k++) await frame();
-        await frame();
         out.push({ busy, drag: Number(canvas.dataset.dragMs), frame: Number(canvas.dataset.frameMs), drew: Number(canvas.dataset.frames) > drawn });
       }
       return out;
@@ -163,7 +163,8 @@ describe('IK, moves and link properties', { timeout: 4 * WAIT_MS }, () => {
       total_p90: total[Math.floor(0.9 * (total.length - 1))],
     });
     t.diagnostic(`7-DOF handle drag: median ${med(total).toFixed(2)} ms main-thread per step (IK ${med(steps.map((s) => s.drag)).toFixed(2)} ms, frame ${med(steps.map((s) => s.frame)).toFixed(2)} ms); 60 fps needs ≤ 16.7 ms`);
-    assert.ok(steps.every((s) => s.drew), 'every drag step is drawn');
+    const undrawn = steps.flatMap((s, i) => (s.drew ? [] : [i + 1]));
+    assert.deepEqual(undrawn, [], `every drag step is drawn (steps not drawn: ${undrawn}; ${JSON.stringify(steps.filter((s) => !s.drew))})`);
     assert.ok(med(total) < 100, `median ${med(total)} ms per drag step: the handle is stuck`);
     // Far outside the workspace: the view says so and the arm stays at the closest pose.
     await page.mouse.move(tx + 600, ty - 400, { steps: 4 });

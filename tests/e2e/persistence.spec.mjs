@@ -189,6 +189,19 @@ describe('persistence: files, share links and storage', { timeout: 10 * WAIT_MS 
     }
   });
 
+  step('a saved design is renamed, deleted, and Undo delete brings it back', async () => {
+    const list = page.getByRole('list', { name: 'Saved designs' });
+    page.once('dialog', (d) => d.accept('Renamed arm'));
+    await page.getByRole('button', { name: 'Rename Library arm', exact: true }).click();
+    await list.getByText('Renamed arm').waitFor({ timeout: 5_000 });
+    assert.deepEqual((await readLibrary(page)).map((e) => e.name), ['Renamed arm']);
+    await page.getByRole('button', { name: 'Delete Renamed arm', exact: true }).click();
+    await list.getByText('No saved designs yet.').waitFor({ timeout: 5_000 });
+    await page.getByRole('button', { name: 'Undo delete', exact: true }).click();
+    await list.getByText('Renamed arm').waitFor({ timeout: 5_000 });
+    assert.deepEqual((await readLibrary(page)).map((e) => e.name), ['Renamed arm']);
+  });
+
   step('share URL length of the default Puma 560', async (t) => {
     const ctx = await browser.newContext({ viewport: { width: 1280, height: 900 } });
     try {

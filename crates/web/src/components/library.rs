@@ -7,6 +7,7 @@ use linklab_kin::codec;
 
 use crate::browser::{self, LocalStorage};
 use crate::ctx::Ctx;
+use crate::plot::escape;
 use crate::storage::{self, Stored};
 use crate::worker;
 
@@ -125,62 +126,45 @@ pub fn Library() -> impl IntoView {
         });
     };
 
-    let entry_row = move |e: storage::Entry| {
-        let id = e.id.clone();
-        let name = e.name.clone();
-        let (status, readable) = match &e.content {
-            Ok(s) => (
-                format!(
-                    "{} links · {}",
-                    s.robot.links.len(),
-                    browser::local_date(e.modified_ms)
-                ),
-                true,
-            ),
-            Err(msg) => (format!("corrupted, left untouched: {msg}"), false),
+    // The saved designs' buttons, told apart by data-action, their entry by data-entry.
+    let on_entry = move |ev: web_sys::MouseEvent| {
+        let Some((el, action)) = browser::target_with(&ev, "data-action") else {
+            return;
         };
-        let content = e.content.clone();
-        let open = move |_| {
-            if let Ok(s) = content.clone() {
-                ctx.act(|st| st.replace(s.robot, Some(s.q)));
+        let Some(e) = el
+            .get_attribute("data-entry")
+            .and_then(|k| k.parse::<usize>().ok())
+            .and_then(|k| entries.with_untracked(|list| list.get(k).cloned()))
+        else {
+            return;
+        };
+        match action.as_str() {
+            "open" => {
+                if let Ok(s) = e.content {
+                    ctx.act(|st| st.replace(s.robot, Some(s.q)));
+                }
             }
-        };
-        let rename = {
-            let id = id.clone();
-            let name = name.clone();
-            move |_| {
+            "rename" => {
                 let Some(w) = web_sys::window() else { return };
-                if let Ok(Some(new_name)) = w.prompt_with_message_and_default("New name", &name) {
+                if let Ok(Some(new_name)) = w.prompt_with_message_and_default("New name", &e.name) {
                     match storage::rename(
                         &mut LocalStorage::open(),
-                        &id,
+                        &e.id,
                         &new_name,
                         browser::now_ms(),
                     ) {
                         Ok(()) => refresh(),
-                        Err(e) => ctx.fail(e),
+                        Err(err) => ctx.fail(err),
                     }
                 }
             }
-        };
-        let delete = {
-            let id = id.clone();
-            let name = name.clone();
-            move |_| {
-                if let Some(raw) = storage::delete(&mut LocalStorage::open(), &id) {
-                    deleted.set(Some((id.clone(), name.clone(), raw)));
+            "delete" => {
+                if let Some(raw) = storage::delete(&mut LocalStorage::open(), &e.id) {
+                    deleted.set(Some((e.id, e.name, raw)));
                     refresh();
                 }
             }
-        };
-        view! {
-            <li class:corrupted=!readable>
-                <span class="entry-name">{name.clone()}</span>
-                <span class="entry-meta">{status}</span>
-                <button on:click=open disabled=!readable aria-label=format!("Open {name}")>"Open"</button>
-                <button on:click=rename disabled=!readable aria-label=format!("Rename {name}")>"Rename"</button>
-                <button on:click=delete aria-label=format!("Delete {name}")>"Delete"</button>
-            </li>
+            _ => {}
         }
     };
 
@@ -235,16 +219,8 @@ pub fn Library() -> impl IntoView {
                 }>"Undo delete"</button>
             </p>
         })}
-        <ul class="library" aria-label="Saved designs">
-            {move || {
-                let list = entries.get();
-                if list.is_empty() {
-                    view! { <li class="empty">"No saved designs yet."</li> }.into_any()
-                } else {
-                    list.into_iter().map(entry_row).collect_view().into_any()
-                }
-            }}
-        </ul>
+        <ul class="library" aria-label="Saved designs" on:click=on_entry
+            inner_html=move || entries.with(|list| entries_html(list))></ul>
     }
 }
 
@@ -265,4 +241,34 @@ pub fn install_drop_target(ctx: Ctx) {
         over.remove();
         drop.remove();
     });
+}
+
+/// The saved designs as list items (text escaped): name, links and date (or why the entry cannot
+/// be read), and "Open", "Rename" and "Delete" tagged with `data-action` and `data-entry` (its
+/// index in `list`).
+fn entries_html(list: &[storage::Entry]) -> String {
+    if list.is_empty() {
+        return r#"<li class="empty">No saved designs yet.</li>"#.into();
+    }
+    let mut out = String::new();
+    for (k, e) in list.iter().enumerate() {
+        let name = escape(&e.name);
+        let (status, off) = match &e.content {
+            Ok(s) => (
+                format!(
+                    "{} links · {}",
+                    s.robot.links.len(),
+                    browser::local_date(e.modified_ms)
+                ),
+                "",
+            ),
+            Err(msg) => (format!("corrupted, left untouched: {msg}"), " disabled"),
+        };
+        out.push_str(&format!(
+            r#"<li{}><span class="entry-name">{name}</span><span class="entry-meta">{}</span><button data-action="open" data-entry="{k}" aria-label="Open {name}"{off}>Open</button><button data-action="rename" data-entry="{k}" aria-label="Rename {name}"{off}>Rename</button><button data-action="delete" data-entry="{k}" aria-label="Delete {name}">Delete</button></li>"#,
+            if off.is_empty() { "" } else { r#" class="corrupted""# },
+            escape(&status),
+        ));
+    }
+    out
 }
