@@ -181,7 +181,8 @@ pub fn Library() -> impl IntoView {
                 }
             }
             "link" => copy_link(),
-            extension => export_as(extension),
+            extension @ ("json" | "py" | "urdf") => export_as(extension),
+            _ => {}
         }
     };
 
