@@ -9,14 +9,48 @@ and a release build of the CLI (`cargo build --release -p linklab-cli`):
     /path/to/venv/bin/python scripts/check_rtb_export.py
 """
 import json
+import os
+import subprocess
 import sys
+import tempfile
 
 import numpy as np
 
-from export_designs import designs, design_file, linklab
-
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+LINKLAB = os.path.join(ROOT, "target", "release", "linklab")
 TOL = 1e-9
 CASES = 10
+
+
+def linklab(*args, stdin=""):
+    out = subprocess.run([LINKLAB, *args], input=stdin, capture_output=True, text=True)
+    if out.returncode != 0:
+        sys.exit(f"linklab {' '.join(args)} failed: {out.stderr}")
+    return out.stdout
+
+
+def designs():
+    """(label, robot argument) for every preset, and variants of the Puma 560: with a payload,
+    with a base and a tool transform, and read as modified DH."""
+    keys = [line.split()[0] for line in linklab("presets").splitlines()]
+    for key in keys:
+        yield key, key
+    with open(os.path.join(ROOT, "crates", "kin", "presets", "puma560.json")) as f:
+        puma = json.load(f)
+    variants = {
+        "puma560 + payload": dict(puma, payload={"mass": 2.5, "com": [0.01, -0.02, 0.08],
+            "inertia": [[0.01, 0.001, 0], [0.001, 0.02, 0], [0, 0, 0.015]]}),
+        "puma560 + base + tool": dict(puma,
+            base=[[0, -1, 0, 0.1], [1, 0, 0, 0.2], [0, 0, 1, 0.3], [0, 0, 0, 1]],
+            tool=[[1, 0, 0, 0], [0, 0, -1, 0.05], [0, 1, 0, 0.1], [0, 0, 0, 1]]),
+        "puma560 as modified DH": dict(puma, convention="modified"),
+    }
+    tmp = tempfile.mkdtemp(prefix="linklab-rtb-")
+    for label, design in variants.items():
+        path = os.path.join(tmp, label.replace(" ", "_").replace("+", "") + ".json")
+        with open(path, "w") as f:
+            json.dump(design, f)
+        yield label, path
 
 
 def main():
@@ -24,8 +58,8 @@ def main():
 
     rng = np.random.default_rng(7)
     worst = 0.0
-    for label, design in designs():
-        arg = design_file(design)
+    for label, robot in designs():
+        arg = robot
         script = linklab("export", "rtb", "--robot", arg)
         scope = {}
         exec(compile(script, f"<{label}>", "exec"), scope)

@@ -11,25 +11,54 @@ venv that has `pip install pin`, and a release build of the CLI
     /path/to/venv/bin/python scripts/check_urdf_export.py
 """
 import json
+import os
+import subprocess
 import sys
+import tempfile
 
 import numpy as np
 import pinocchio as pin
 
-from export_designs import designs, design_file, linklab
-
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+LINKLAB = os.path.join(ROOT, "target", "release", "linklab")
+PRESETS = os.path.join(ROOT, "crates", "kin", "presets")
 TOL = 1e-9
 CASES = 10
 
 
+def linklab(*args, stdin=""):
+    out = subprocess.run([LINKLAB, *args], input=stdin, capture_output=True, text=True)
+    if out.returncode != 0:
+        sys.exit(f"linklab {' '.join(args)} failed: {out.stderr}")
+    return out.stdout
+
+
+def designs():
+    """(label, design) for every preset and variants of the Puma 560."""
+    for name in sorted(os.listdir(PRESETS)):
+        with open(os.path.join(PRESETS, name)) as f:
+            yield name[:-5], json.load(f)
+    with open(os.path.join(PRESETS, "puma560.json")) as f:
+        puma = json.load(f)
+    yield "puma560 + payload", dict(puma, payload={"mass": 2.5, "com": [0.01, -0.02, 0.08],
+        "inertia": [[0.01, 0.001, 0], [0.001, 0.02, 0], [0, 0, 0.015]]})
+    yield "puma560 + base + tool", dict(puma,
+        base=[[0, -1, 0, 0.1], [1, 0, 0, 0.2], [0, 0, 1, 0.3], [0, 0, 0, 1]],
+        tool=[[1, 0, 0, 0], [0, 0, -1, 0.05], [0, 1, 0, 0.1], [0, 0, 0, 1]])
+    yield "puma560 as modified DH", dict(puma, convention="modified")
+
+
 def main():
     rng = np.random.default_rng(5)
+    tmp = tempfile.mkdtemp(prefix="linklab-urdf-")
     worst = 0.0
     for label, design in designs():
         rigid = json.loads(json.dumps(design))
         for link in rigid["links"]:
             link.update(motor_inertia=0.0, viscous=0.0, coulomb=[0.0, 0.0])
-        path = design_file(rigid)
+        path = os.path.join(tmp, "design.json")
+        with open(path, "w") as f:
+            json.dump(rigid, f)
         model = pin.buildModelFromXML(linklab("urdf", "export", "--robot", path))
         model.gravity.linear = np.array(design.get("gravity", [0, 0, -9.81]), dtype=float)
         data = model.createData()

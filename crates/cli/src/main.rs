@@ -104,11 +104,19 @@ fn run(args: &[String]) -> Result<(), Failure> {
             &load_model(&robot_arg(&args[1..])?)?.robot().clone(),
         )?),
         "export" => match args.get(1).map(String::as_str) {
-            Some("rtb") => print_design_as(&args[2..], linklab_kin::toolbox::script),
+            Some("rtb") => {
+                let model = load_model(&robot_arg(&args[2..])?)?;
+                print!("{}", linklab_kin::toolbox::script(&model));
+                Ok(())
+            }
             _ => Err("usage: linklab export rtb --robot FILE|preset:NAME".into()),
         },
         "urdf" => match args.get(1).map(String::as_str) {
-            Some("export") => print_design_as(&args[2..], linklab_kin::urdf::export),
+            Some("export") => {
+                let model = load_model(&robot_arg(&args[2..])?)?;
+                print!("{}", linklab_kin::urdf::export(&model));
+                Ok(())
+            }
             _ => Err("usage: linklab urdf export --robot FILE|preset:NAME".into()),
         },
         "bench" => {
@@ -122,12 +130,6 @@ fn run(args: &[String]) -> Result<(), Failure> {
         }
         other => Err(format!("unknown command {other:?}\n{USAGE}").into()),
     }
-}
-
-/// Prints the design of `--robot` in another tool's format (`write`).
-fn print_design_as(args: &[String], write: fn(&Model) -> String) -> Result<(), Failure> {
-    print!("{}", write(&load_model(&robot_arg(args)?)?));
-    Ok(())
 }
 
 /// The value after the option `name`, if given.

@@ -10,7 +10,6 @@ use std::fmt::Write;
 
 use crate::human::exact as num;
 use crate::model::Model;
-use crate::pose::pose_to_rows;
 use crate::robot::{Convention, JointType};
 
 /// `[a, b, …]` of Python floats.
@@ -91,13 +90,19 @@ pub fn script(model: &Model) -> String {
             list(l.coulomb),
         );
     }
+    let identity = [
+        [1.0, 0.0, 0.0, 0.0],
+        [0.0, 1.0, 0.0, 0.0],
+        [0.0, 0.0, 1.0, 0.0],
+        [0.0, 0.0, 0.0, 1.0],
+    ];
     let _ = writeln!(
         out,
         "]\n\nrobot = rtb.DHRobot(\n    links,\n    name={},\n    base={},\n    tool={},\n    gravity={},\n)\n\n\
          if __name__ == \"__main__\":\n    print(robot)",
         py_str(&robot.name),
-        se3(&pose_to_rows(model.t_world_base())),
-        se3(&pose_to_rows(model.t_flange_tool())),
+        se3(robot.base.as_ref().unwrap_or(&identity)),
+        se3(robot.tool.as_ref().unwrap_or(&identity)),
         list(robot.gravity),
     );
     out

@@ -19,27 +19,32 @@
 
 use std::fmt::Write;
 
-use nalgebra::Point3;
+use nalgebra::{Rotation3, Translation3, Vector3};
 
 use crate::human::exact;
 use crate::model::Model;
-use crate::pose::{pose_from_xyz_rpy, Pose};
+use crate::pose::{pose_from_rows, Pose};
 use crate::robot::{Convention, JointType, Link};
 
 /// The `effort` and `velocity` written where the design gives no limit.
 const NO_LIMIT: f64 = 1e6;
 
-/// A turn about z, a turn about x, and a shift along x and z: the steps of a DH transform.
 fn rz(angle: f64) -> Pose {
-    pose_from_xyz_rpy([0.0; 3], [0.0, 0.0, angle])
+    Pose::from_parts(
+        Translation3::identity(),
+        Rotation3::from_axis_angle(&Vector3::z_axis(), angle),
+    )
 }
 
 fn rx(angle: f64) -> Pose {
-    pose_from_xyz_rpy([0.0; 3], [angle, 0.0, 0.0])
+    Pose::from_parts(
+        Translation3::identity(),
+        Rotation3::from_axis_angle(&Vector3::x_axis(), angle),
+    )
 }
 
 fn shift(x: f64, z: f64) -> Pose {
-    pose_from_xyz_rpy([x, 0.0, z], [0.0; 3])
+    Pose::from_parts(Translation3::new(x, 0.0, z), Rotation3::identity())
 }
 
 /// `(pre, post)` of link `l` (see the module docs).
@@ -113,7 +118,7 @@ pub fn export(model: &Model) -> String {
         out,
         "<?xml version=\"1.0\"?>\n<!-- LinkLab design, written by `linklab urdf export`. SI units: m, kg, s, rad. -->\n<robot name=\"{}\">\n  <link name=\"world\"/>\n  <joint name=\"base_joint\" type=\"fixed\">\n    <parent link=\"world\"/>\n    <child link=\"base\"/>\n    {}\n  </joint>\n  <link name=\"base\"/>",
         attr(&robot.name),
-        origin(model.t_world_base()),
+        origin(&robot.base.as_ref().map(pose_from_rows).unwrap_or_else(Pose::identity)),
     );
     let names = joint_names(&robot.links);
     let mut post_before = Pose::identity();
@@ -139,7 +144,7 @@ pub fn export(model: &Model) -> String {
             exact(g.abs() * 0.5 * (l.coulomb[0] - l.coulomb[1])),
         );
         // Link i's dynamics, given in DH frame i = this link's frame · post.
-        let com = post * Point3::from(c.com);
+        let com = post * nalgebra::Point3::from(c.com);
         let inertial = Pose::from_parts(com.coords.into(), post.rotation);
         let m = c.inertia;
         let _ = writeln!(
@@ -157,10 +162,15 @@ pub fn export(model: &Model) -> String {
         post_before = post;
         parent = child;
     }
+    let tool = robot
+        .tool
+        .as_ref()
+        .map(pose_from_rows)
+        .unwrap_or_else(Pose::identity);
     let _ = writeln!(
         out,
         "  <joint name=\"tool_joint\" type=\"fixed\">\n    <parent link=\"{parent}\"/>\n    <child link=\"tool\"/>\n    {}\n  </joint>\n  <link name=\"tool\"/>\n</robot>",
-        origin(&(post_before * model.t_flange_tool())),
+        origin(&(post_before * tool)),
     );
     out
 }
@@ -225,9 +235,13 @@ mod tests {
             let model = Model::new(robot).unwrap();
             let text = export(&model);
             let joints: Vec<JointType> = model.robot().links.iter().map(|l| l.joint).collect();
-            let mut q = vec![0.0; model.dof()];
             for _ in 0..20 {
-                rng.config_within_limits(&model, &mut q);
+                let q: Vec<f64> = model
+                    .robot()
+                    .links
+                    .iter()
+                    .map(|l| l.qlim[0] + (l.qlim[1] - l.qlim[0]) * rng.next_f64())
+                    .collect();
                 let want = fk::end_effector(&model, &q);
                 let got = fk_of_text(&text, &joints, &q);
                 let err = (want.to_homogeneous() - got.to_homogeneous()).abs().max();

@@ -181,8 +181,7 @@ pub fn Library() -> impl IntoView {
                 }
             }
             "link" => copy_link(),
-            extension @ ("json" | "py" | "urdf") => export_as(extension),
-            _ => {}
+            extension => export_as(extension),
         }
     };
 
