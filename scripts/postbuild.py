@@ -12,9 +12,12 @@
    inline. It allows what the app needs and no more: its own scripts and wasm
    ('wasm-unsafe-eval' for WebAssembly compilation), its own styles, fetching its own files,
    and blob: downloads for "Export JSON".
+4. Writes the service worker's facts into sw.js (see www/sw.js): the build's hash and its files,
+   the shell (everything but the app builds) and each app build's JS and wasm.
 """
 import base64
 import hashlib
+import json
 import os
 import re
 import shutil
@@ -64,6 +67,7 @@ policy = (
     "default-src 'none'; "
     f"script-src 'self' 'wasm-unsafe-eval' {hashes}; "
     "style-src 'self'; img-src 'self' data: blob:; connect-src 'self'; "
+    "manifest-src 'self'; worker-src 'self'; "
     "base-uri 'none'; form-action 'none'; object-src 'none'"
 )
 meta = f'<meta http-equiv="Content-Security-Policy" content="{policy}" />'
@@ -72,4 +76,35 @@ html = html.replace("<meta charset=\"utf-8\" />", "<meta charset=\"utf-8\" />\n 
 if meta not in html:
     fail("could not place the Content-Security-Policy meta tag in index.html")
 open(path, "w", encoding="utf-8").write(html)
-print(f"postbuild.py: build names hashed; policy added ({len(scripts)} inline script(s) allowed by hash)")
+
+# 4. The service worker's facts: every file of the site, the app builds apart.
+sw_path = os.path.join(staging, "sw.js")
+if not os.path.exists(sw_path):
+    fail("the build has no sw.js (index.html copies www/sw.js)")
+builds = {"webgpu": [], "gl": []}
+shell = ["./"]
+digest = hashlib.sha256()
+for root, _dirs, files in os.walk(staging):
+    for file in sorted(files):
+        rel = os.path.relpath(os.path.join(root, file), staging).replace(os.sep, "/")
+        if rel == "sw.js":
+            continue
+        digest.update(rel.encode("utf-8") + b"\0" + open(os.path.join(root, file), "rb").read())
+        if re.fullmatch(r"linklab-web-gl-[0-9a-f]{8,16}(\.js|_bg\.wasm)", rel):
+            builds["gl"].append(rel)
+        elif re.fullmatch(r"linklab-web-[0-9a-f]{8,16}(\.js|_bg\.wasm)", rel):
+            builds["webgpu"].append(rel)
+        elif rel != "index.html":
+            shell.append(rel)
+for name, files in builds.items():
+    if len(files) != 2:
+        fail(f"the {name} build should have one .js and one _bg.wasm, found {files} among {sorted(os.listdir(staging))}")
+sw = open(sw_path, encoding="utf-8").read()
+facts = json.dumps({"shell": sorted(shell), "builds": {k: sorted(v) for k, v in builds.items()}})
+for placeholder, value in (("__LINKLAB_BUILD__", digest.hexdigest()[:16]), ("/* __LINKLAB_FILES__ */ { shell: [], builds: {} }", facts)):
+    if placeholder not in sw:
+        fail(f"sw.js has no {placeholder} to fill")
+    sw = sw.replace(placeholder, value)
+open(sw_path, "w", encoding="utf-8").write(sw)
+print(f"postbuild.py: build names hashed; policy added ({len(scripts)} inline script(s) allowed by hash); "
+      f"sw.js: build {digest.hexdigest()[:16]}, {len(shell)} shell files")

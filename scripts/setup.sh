@@ -7,6 +7,7 @@
 #   - wasm-bindgen-cli (wasm-bindgen + wasm-bindgen-test-runner) at exactly the
 #     wasm-bindgen version in Cargo.lock
 #   - trunk at TRUNK_VERSION below (the one place it is pinned)
+#   - wasm-pack at WASM_PACK_VERSION below (scripts/build-js.sh, the JavaScript API)
 #   - Debian's chromium + chromium-driver and Mesa's lavapipe Vulkan driver (apt)
 #   - tests/e2e npm packages: binaryen (wasm-opt 132), terser (the JS glue), playwright-core, pngjs
 #
@@ -19,6 +20,7 @@ set -euo pipefail
 
 # Trunk 0.22 needs a newer rustc than the machines have (1.95).
 TRUNK_VERSION="0.21.14"
+WASM_PACK_VERSION="0.15.1"
 
 say() { printf 'setup: %s\n' "$*"; }
 die() { printf 'setup: error: %s\n' "$*" >&2; exit 1; }
@@ -82,6 +84,14 @@ if [ "$(tool_version trunk)" = "$TRUNK_VERSION" ]; then
 else
   say "installing trunk $TRUNK_VERSION (takes ~8 minutes)"
   cargo install --locked "trunk@$TRUNK_VERSION"
+fi
+
+# --- wasm-pack (the JavaScript API's build) -------------------------------------
+if [ "$(tool_version wasm-pack)" = "$WASM_PACK_VERSION" ]; then
+  say "wasm-pack $WASM_PACK_VERSION: ok"
+else
+  say "installing wasm-pack $WASM_PACK_VERSION (takes ~3 minutes)"
+  cargo install --locked "wasm-pack@$WASM_PACK_VERSION"
 fi
 
 # --- Debian packages: chromium, chromedriver, lavapipe -------------------------

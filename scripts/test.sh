@@ -4,7 +4,8 @@
 #   1. native   cargo test --workspace
 #   2. wasm     wasm-bindgen tests in headless Chromium, for linklab-kin, linklab-render (with
 #               and without its WebGL2 backend) and linklab-web
-#   3. e2e      trunk build --release (scripts/trunk.sh), the gzip size budgets, then tests/e2e/*.spec.mjs
+#   3. e2e      trunk build --release (scripts/trunk.sh), the gzip size budgets, the JavaScript
+#               API's module (scripts/build-js.sh, pkg/), then tests/e2e/*.spec.mjs
 #               (node:test + playwright-core) against dist/ served on 127.0.0.1
 #
 # Everything runs by default. Knobs (all optional):
@@ -146,6 +147,9 @@ else
   # Trunk's content hashes are hex, so "linklab-web-[0-9a-f]*" excludes "linklab-web-gl-…".
   check_size webgpu "$GZIP_BUDGET" 'linklab-web-[0-9a-f]*'
   check_size webgl2 "$GZIP_BUDGET_GL" 'linklab-web-gl-[0-9a-f]*'
+
+  banner "e2e: the JavaScript API (scripts/build-js.sh: wasm-pack, pkg/)"
+  LINKLAB_SKIP_SETUP=1 bash scripts/build-js.sh
 
   banner "e2e: serving dist/ on 127.0.0.1"
   node "$E2E_DIR/serve.mjs" --dir dist --port 0 --host 127.0.0.1 >"$LOG_DIR/serve.log" 2>&1 &

@@ -3,7 +3,12 @@
 // build that adds wgpu's WebGL2 backend (also when the page is opened with ?backend=gl).
 // Where navigator.gpu gives no adapter, it switches to the WebGL2 build, in place when it learns
 // this before the WebGPU build has started, else by reopening the page with ?backend=gl.
+// Once the app runs, the service worker (LINKLAB_SW, www/sw.js) is asked to keep it for offline use.
 // LINKLAB_WEBGPU and LINKLAB_GL ({ js, wasm } URLs) are defined just before this text.
+
+/** Milliseconds after start-up before the service worker is registered: its downloads wait
+ * until the first frame and the panels are built. */
+const OFFLINE_AFTER_MS = 3000;
 
 /** Compiles the wasm at `url` while it downloads; from the whole file when the server does not
  * say application/wasm (which streaming compilation requires). `signal` stops the download. */
@@ -16,10 +21,33 @@ function compile(url, signal) {
   });
 }
 
-/** Runs `build` from its compiled wasm and its JS glue (both started now unless given). */
+/** Runs `build` from its compiled wasm and its JS glue (both started now unless given), then
+ * has it kept for offline use. */
 async function start(build, compiled = compile(build.wasm), bindings = import(build.js)) {
   const { default: init } = await bindings;
   await init({ module_or_path: compiled });
+  setTimeout(() => keepOffline(build === LINKLAB_GL ? 'gl' : 'webgpu'), OFFLINE_AFTER_MS);
+}
+
+/** Registers the service worker and has it cache the app build `name` ('webgpu' or 'gl').
+ * The page's `data-offline` says how it went: `ready` once the app can open offline, else
+ * `unavailable` (no service worker here, e.g. a private window) with a console warning. */
+async function keepOffline(name) {
+  const root = document.documentElement;
+  try {
+    if (!('serviceWorker' in navigator)) throw new Error('this browser has no service workers');
+    await navigator.serviceWorker.register(LINKLAB_SW);
+    const { active } = await navigator.serviceWorker.ready;
+    const reply = new MessageChannel();
+    const answered = new Promise((resolve) => { reply.port1.onmessage = (event) => resolve(event.data); });
+    active.postMessage({ keep: name }, [reply.port2]);
+    const { ok, error } = await answered;
+    if (!ok) throw new Error(error);
+    root.dataset.offline = 'ready';
+  } catch (error) {
+    root.dataset.offline = 'unavailable';
+    console.warn(`LinkLab will not open offline: ${error?.message ?? error}`);
+  }
 }
 
 /** This page's address with ?backend=gl added (the fragment, a shared design, is kept). */

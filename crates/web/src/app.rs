@@ -1,5 +1,6 @@
 //! The app shell: one store in context, the toolbar, and the panels.
 
+use leptos::either::Either;
 use leptos::prelude::*;
 use linklab_kin::presets::{self, PRESETS};
 use linklab_kin::Convention;
@@ -19,7 +20,7 @@ use crate::components::{
 };
 use crate::ctx::{Ctx, Overlay};
 use crate::readout;
-use crate::startup::{initial_store, Startup};
+use crate::startup::{embedded_store, initial_store, Startup};
 use crate::state::Store;
 use crate::storage::{self, Stored};
 use crate::units::Units;
@@ -37,17 +38,24 @@ pub fn start() {
     browser::mark("linklab-mounted");
 }
 
+/// The whole app; or, embedded (`?embed=1`, see [`browser::embed_requested`]), only the 3D view
+/// and the joint sliders, filling the frame, keeping nothing in storage.
 #[component]
 pub fn App() -> impl IntoView {
+    let embed = browser::embed_requested();
     let Startup {
         store,
         notice,
         error,
-    } = initial_store(
-        &browser::fragment(),
-        &mut LocalStorage::open(),
-        browser::now_ms(),
-    );
+    } = if embed {
+        embedded_store(&browser::fragment())
+    } else {
+        initial_store(
+            &browser::fragment(),
+            &mut LocalStorage::open(),
+            browser::now_ms(),
+        )
+    };
     let store = RwSignal::new(store);
     let revision = Memo::new(move |_| store.with(Store::revision));
     let kin = Memo::new(move |_| store.with(readout::compute));
@@ -79,35 +87,10 @@ pub fn App() -> impl IntoView {
         ctx.fail(e);
     }
     provide_context(ctx);
-    install_drop_target(ctx);
-
-    // Autosave after the first change made in this tab (opening a link alone saves nothing).
-    let pending = StoredValue::new(None::<TimeoutHandle>);
-    Effect::new(move |first: Option<()>| {
-        store.track();
-        if first.is_none() {
-            return;
-        }
-        if let Some(h) = pending.get_value() {
-            h.clear();
-        }
-        let handle = set_timeout_with_handle(
-            move || {
-                let s = store.with_untracked(|s| Stored {
-                    robot: s.robot().clone(),
-                    q: s.q().to_vec(),
-                });
-                if let Err(e) =
-                    storage::save_working(&mut LocalStorage::open(), &s, browser::now_ms())
-                {
-                    ctx.fail(e);
-                }
-            },
-            std::time::Duration::from_millis(AUTOSAVE_DELAY_MS),
-        )
-        .ok();
-        pending.set_value(handle);
-    });
+    if !embed {
+        install_drop_target(ctx);
+        autosave(ctx);
+    }
 
     // The panels around the view, once its first frame is on the screen: mounted into the layout
     // once (so that no code is built to rebuild them), owned by the app, not by the effect that
@@ -126,7 +109,7 @@ pub fn App() -> impl IntoView {
         let mount = move || {
             leptos::mount::mount_to(main, move || {
                 provide_context(ctx);
-                view! { <Panels /> }
+                view! { <Panels embed /> }
             })
             .forget()
         };
@@ -155,7 +138,8 @@ pub fn App() -> impl IntoView {
         ev.prevent_default();
     });
 
-    view! {
+    let toolbar = move || {
+        view! {
         <header class="toolbar">
             <h1>"LinkLab"</h1>
             <label>
@@ -204,13 +188,12 @@ pub fn App() -> impl IntoView {
                 " mm"
             </label>
         </header>
-        <p class="error" role="alert" hidden=move || ctx.error.with(Option::is_none)>
-            {move || ctx.error.with(|e| e.as_ref().map(ToString::to_string).unwrap_or_default())}
-        </p>
-        <p class="notice" role="status" hidden=move || ctx.notice.with(Option::is_none)>
-            {move || ctx.notice.get().unwrap_or_default()}
-        </p>
-        <main class="layout" node_ref=layout>
+        }
+    };
+    view! {
+        {(!embed).then(toolbar)}
+        <Messages />
+        <main class=if embed { "layout embed" } else { "layout" } node_ref=layout>
             <section class="panel view-panel">
                 <Viewport />
             </section>
@@ -218,10 +201,64 @@ pub fn App() -> impl IntoView {
     }
 }
 
-/// The link table and properties, the side panel, the trajectory and simulation panels.
+/// Autosaves the working copy after the first change made in this tab (opening a link alone
+/// saves nothing), once edits pause for [`AUTOSAVE_DELAY_MS`].
+fn autosave(ctx: Ctx) {
+    let store = ctx.store;
+    let pending = StoredValue::new(None::<TimeoutHandle>);
+    Effect::new(move |first: Option<()>| {
+        store.track();
+        if first.is_none() {
+            return;
+        }
+        if let Some(h) = pending.get_value() {
+            h.clear();
+        }
+        let handle = set_timeout_with_handle(
+            move || {
+                let s = store.with_untracked(|s| Stored {
+                    robot: s.robot().clone(),
+                    q: s.q().to_vec(),
+                });
+                if let Err(e) =
+                    storage::save_working(&mut LocalStorage::open(), &s, browser::now_ms())
+                {
+                    ctx.fail(e);
+                }
+            },
+            std::time::Duration::from_millis(AUTOSAVE_DELAY_MS),
+        )
+        .ok();
+        pending.set_value(handle);
+    });
+}
+
+/// The error banner and the notice line under the toolbar (each hidden while empty).
 #[component]
-fn Panels() -> impl IntoView {
+fn Messages() -> impl IntoView {
+    let ctx = expect_context::<Ctx>();
     view! {
+        <p class="error" role="alert" hidden=move || ctx.error.with(Option::is_none)>
+            {move || ctx.error.with(|e| e.as_ref().map(ToString::to_string).unwrap_or_default())}
+        </p>
+        <p class="notice" role="status" hidden=move || ctx.notice.with(Option::is_none)>
+            {move || ctx.notice.get().unwrap_or_default()}
+        </p>
+    }
+}
+
+/// The link table and properties, the side panel, the trajectory and simulation panels; or,
+/// `embed`ded, the joint sliders only.
+#[component]
+fn Panels(embed: bool) -> impl IntoView {
+    if embed {
+        return Either::Left(view! {
+            <section class="panel sliders-panel">
+                <JointSliders />
+            </section>
+        });
+    }
+    Either::Right(view! {
         <section class="panel table-panel">
             <LinkTable />
             <LinkProperties />
@@ -244,5 +281,5 @@ fn Panels() -> impl IntoView {
             <Simulation />
             <Workspace />
         </section>
-    }
+    })
 }

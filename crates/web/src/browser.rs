@@ -167,16 +167,30 @@ pub fn fragment() -> String {
         .unwrap_or_default()
 }
 
+/// Whether `params` (a query or fragment without its `?`/`#`, `k=v` pairs joined by `&`) has
+/// the pair `pair`.
+fn has_pair(params: &str, pair: &str) -> bool {
+    params.split('&').any(|kv| kv == pair)
+}
+
+/// The query without `?` (empty when none).
+fn query() -> String {
+    web_sys::window()
+        .and_then(|w| w.location().search().ok())
+        .map(|q| q.trim_start_matches('?').to_string())
+        .unwrap_or_default()
+}
+
 /// Whether the page was opened with `?backend=gl`: the loader then runs the WebGL2 build and
 /// the viewport goes straight to WebGL2.
 pub fn webgl2_requested() -> bool {
-    web_sys::window()
-        .and_then(|w| w.location().search().ok())
-        .is_some_and(|q| {
-            q.trim_start_matches('?')
-                .split('&')
-                .any(|kv| kv == "backend=gl")
-        })
+    has_pair(&query(), "backend=gl")
+}
+
+/// Whether the page is embedded (`?embed=1`, or `embed=1` among the fragment's `&`-joined
+/// pairs, as in `#d=…&embed=1`): only the 3D view and the joint sliders are shown.
+pub fn embed_requested() -> bool {
+    has_pair(&query(), "embed=1") || has_pair(&fragment(), "embed=1")
 }
 
 /// Reopens this page with `?backend=gl` added (fragment kept), so the loader runs the WebGL2
