@@ -1,6 +1,8 @@
 #!/usr/bin/env python3
 """Checks `linklab export rtb` against the Robotics Toolbox for Python itself: for every preset
-(and the presets with a payload, in modified DH, with a base and tool), the exported script is run
+(and the presets with a payload, in modified DH, with a base and tool; every preset in the
+general link form, an ERobot; and URDFs of example-robot-data imported, when that package is
+installed), the exported script is run
 with roboticstoolbox-python and its robot's fkine, jacob0 and rne (with joint friction) at seeded
 random joint values, velocities and accelerations are compared with `linklab fk`, `jacobian` and
 `rne` on the same design, to 1e-9. Not part of the test suite (it needs the Toolbox): run it
@@ -51,6 +53,25 @@ def designs():
         with open(path, "w") as f:
             json.dump(design, f)
         yield label, path
+    # The general link form (an ERobot): every preset converted, and real URDFs imported when
+    # example-robot-data is installed in this Python.
+    for key in keys:
+        path = os.path.join(tmp, f"{key}-general.json")
+        with open(path, "w") as f:
+            f.write(linklab("convert", "general", "--robot", key))
+        yield f"{key} (general)", path
+    robots = next((os.path.join(p, "cmeel.prefix", "share", "example-robot-data", "robots")
+                   for p in sys.path
+                   if os.path.isdir(os.path.join(p, "cmeel.prefix", "share", "example-robot-data"))), None)
+    for rel, tip in [("ur_description/urdf/ur5_robot.urdf", None), ("panda_description/urdf/panda.urdf", "panda_hand"),
+                     ("xarm_description/urdf/xarm7.urdf", None)]:
+        if robots is None:
+            print(f"{rel}: skipped (pip install example-robot-data to check URDF imports)")
+            continue
+        path = os.path.join(tmp, os.path.basename(rel) + ".json")
+        with open(path, "w") as f:
+            f.write(linklab("urdf", "import", os.path.join(robots, rel), *(["--tip", tip] if tip else [])))
+        yield f"{os.path.basename(rel)} (URDF)", path
 
 
 def main():

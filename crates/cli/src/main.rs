@@ -46,6 +46,14 @@ usage:
   linklab urdf export --robot FILE|preset:NAME
                                           the design as a URDF (world → base → link1 … linkN →
                                           tool; joint limits, inertials; a payload merged)
+  linklab urdf import FILE [--tip LINK]   the serial chain of the URDF FILE from its root to
+                                          LINK (default: the end of the longest chain) as a
+                                          design file in the general link form, on stdout;
+                                          what it leaves out on stderr
+  linklab convert dh|general --robot FILE|preset:NAME
+                                          the same arm as a design in standard DH form (from
+                                          the general link form; says which joints cannot be)
+                                          or in the general link form (origin, axis)
   linklab bench --robot FILE|preset:NAME [--json]
   linklab presets                         list the built-in robots";
 
@@ -117,8 +125,23 @@ fn run(args: &[String]) -> Result<(), Failure> {
                 print!("{}", linklab_kin::urdf::export(&model));
                 Ok(())
             }
-            _ => Err("usage: linklab urdf export --robot FILE|preset:NAME".into()),
+            Some("import") => Ok(urdf_import(&args[2..])?),
+            _ => Err(
+                "usage: linklab urdf export --robot FILE|preset:NAME | linklab urdf import FILE [--tip LINK]"
+                    .into(),
+            ),
         },
+        "convert" => {
+            let usage = "usage: linklab convert dh|general --robot FILE|preset:NAME";
+            let to = args.get(1).map(String::as_str);
+            let model = load_model(&robot_arg(&args[2..])?)?;
+            let robot = match to {
+                Some("dh") => linklab_kin::general::to_dh(model.robot())?,
+                Some("general") => linklab_kin::general::from_dh(model.robot()),
+                _ => return Err(usage.to_string().into()),
+            };
+            Ok(plan::write_stdout(&(codec::robot_to_json(&robot) + "\n"))?)
+        }
         "bench" => {
             let model = load_model(&robot_arg(&args[1..])?)?;
             bench::run(&model, args.iter().any(|a| a == "--json"));
@@ -151,6 +174,34 @@ fn positional(args: &[String], with_value: &[&str]) -> Option<String> {
         }
     }
     None
+}
+
+/// `linklab urdf import FILE [--tip LINK]`.
+fn urdf_import(args: &[String]) -> Result<(), String> {
+    let usage = "usage: linklab urdf import FILE [--tip LINK]";
+    let (mut file, mut tip) = (None, None);
+    let mut rest = args.iter();
+    while let Some(a) = rest.next() {
+        match a.as_str() {
+            "--tip" => tip = Some(rest.next().ok_or(usage)?.as_str()),
+            _ if file.is_none() && !a.starts_with("--") => file = Some(a.as_str()),
+            _ => return Err(usage.into()),
+        }
+    }
+    let file = file.ok_or(usage)?;
+    let text = std::fs::read_to_string(file).map_err(|e| format!("cannot read {file}: {e}"))?;
+    let imported = linklab_kin::urdf::import(&text, tip).map_err(|e| format!("{file}: {e}"))?;
+    Model::new(imported.robot.clone())
+        .map_err(|e| format!("{file}: the chain makes no valid design:\n{e}"))?;
+    eprintln!(
+        "linklab: {file}: the chain {} ({} joints)",
+        imported.chain.join(" → "),
+        imported.robot.links.len()
+    );
+    for w in &imported.warnings {
+        eprintln!("linklab: {file}: {w}");
+    }
+    plan::write_stdout(&(codec::robot_to_json(&imported.robot) + "\n"))
 }
 
 fn robot_arg(args: &[String]) -> Result<String, String> {

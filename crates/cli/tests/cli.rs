@@ -451,7 +451,103 @@ fn urdf_export_writes_the_chain_of_the_design() {
     assert_eq!(urdf.matches("type=\"revolute\"").count(), 3);
     assert_eq!(urdf.matches("type=\"prismatic\"").count(), 1);
     assert_eq!(urdf.matches("type=\"fixed\"").count(), 2);
-    let bad = linklab(&["urdf", "import", "x.urdf"], "");
+    let bad = linklab(&["urdf", "convert", "x.urdf"], "");
     assert!(!bad.status.success());
     assert!(String::from_utf8_lossy(&bad.stderr).contains("usage: linklab urdf export"));
+}
+
+#[test]
+fn urdf_import_reads_back_an_exported_design_with_the_same_fk() {
+    let dir = std::env::temp_dir().join(format!("linklab-cli-urdf-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let urdf = linklab(&["urdf", "export", "--robot", "preset:puma560"], "").stdout;
+    let path = dir.join("puma.urdf");
+    std::fs::write(&path, urdf).unwrap();
+    let out = linklab(&["urdf", "import", path.to_str().unwrap()], "");
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let design = String::from_utf8(out.stdout).unwrap();
+    assert!(design.contains("\"convention\": \"general\""));
+    let imported = dir.join("puma.json");
+    std::fs::write(&imported, &design).unwrap();
+    let q = "{\"q\": [0.1, 0.2, 0.3, 0.4, 0.5, 0.6]}\n";
+    let fk = |robot: &str| {
+        let out = linklab(&["fk", "--robot", robot], q);
+        let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+        v["T"].clone()
+    };
+    let (a, b) = (fk("preset:puma560"), fk(imported.to_str().unwrap()));
+    for r in 0..4 {
+        for c in 0..4 {
+            let (x, y) = (a[r][c].as_f64().unwrap(), b[r][c].as_f64().unwrap());
+            assert!((x - y).abs() < 1e-12, "T[{r}][{c}]: {x} vs {y}");
+        }
+    }
+    // An unknown tip and a broken file are refused, naming them.
+    let tip = linklab(
+        &["urdf", "import", path.to_str().unwrap(), "--tip", "nose"],
+        "",
+    );
+    assert!(String::from_utf8_lossy(&tip.stderr).contains("no link named \"nose\""));
+    std::fs::write(dir.join("bad.urdf"), "<robot name='x'><link name='a'>").unwrap();
+    let bad = linklab(
+        &["urdf", "import", dir.join("bad.urdf").to_str().unwrap()],
+        "",
+    );
+    assert!(!bad.status.success());
+    assert!(String::from_utf8_lossy(&bad.stderr).contains("not a readable URDF"));
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+#[test]
+fn convert_to_general_and_back_to_dh_keeps_the_arm() {
+    let dir = std::env::temp_dir().join(format!("linklab-cli-convert-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let general = linklab(&["convert", "general", "--robot", "preset:stanford"], "");
+    assert!(
+        general.status.success(),
+        "{}",
+        String::from_utf8_lossy(&general.stderr)
+    );
+    let g = dir.join("general.json");
+    std::fs::write(&g, &general.stdout).unwrap();
+    assert!(String::from_utf8_lossy(&general.stdout).contains("\"axis\""));
+    let dh = linklab(&["convert", "dh", "--robot", g.to_str().unwrap()], "");
+    assert!(
+        dh.status.success(),
+        "{}",
+        String::from_utf8_lossy(&dh.stderr)
+    );
+    let d = dir.join("dh.json");
+    std::fs::write(&d, &dh.stdout).unwrap();
+    let q = "{\"q\": [0.1, -0.4, 0.3, 0.4, 0.5, 0.6], \"qd\": [0.1, 0.2, 0.3, 0.1, 0.2, 0.3], \"qdd\": [0, 1, 0, 1, 0, 1]}\n";
+    let run = |op: &str, robot: &str| -> Value {
+        serde_json::from_slice(&linklab(&[op, "--robot", robot], q).stdout).unwrap()
+    };
+    for robot in [g.to_str().unwrap(), d.to_str().unwrap()] {
+        let (a, b) = (run("fk", "preset:stanford"), run("fk", robot));
+        for r in 0..4 {
+            for c in 0..4 {
+                let (x, y) = (
+                    a["T"][r][c].as_f64().unwrap(),
+                    b["T"][r][c].as_f64().unwrap(),
+                );
+                assert!((x - y).abs() < 1e-12, "{robot}: T[{r}][{c}] {x} vs {y}");
+            }
+        }
+        let (a, b) = (run("rne", "preset:stanford"), run("rne", robot));
+        for k in 0..6 {
+            let (x, y) = (a["tau"][k].as_f64().unwrap(), b["tau"][k].as_f64().unwrap());
+            assert!(
+                (x - y).abs() < 1e-10 * x.abs().max(1.0),
+                "{robot}: tau[{k}] {x} vs {y}"
+            );
+        }
+    }
+    let bad = linklab(&["convert", "matlab", "--robot", "preset:stanford"], "");
+    assert!(String::from_utf8_lossy(&bad.stderr).contains("usage: linklab convert dh|general"));
+    std::fs::remove_dir_all(&dir).ok();
 }

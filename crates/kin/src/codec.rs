@@ -7,7 +7,7 @@
 use serde_json::{Map, Value};
 
 use crate::robot::{
-    default_qlim, Convention, Goal, Interp, JointType, Link, LinkField, Payload, Robot,
+    default_qlim, Convention, Goal, Interp, JointType, Link, LinkField, Origin, Payload, Robot,
     SceneObject, Shape, TrajectorySpec, ViewSettings, Waypoint, DEFAULT_GRAVITY, DEFAULT_RATE_HZ,
 };
 use crate::validate::{self, Issues, ValidationError};
@@ -114,10 +114,11 @@ fn read_v1(obj: &Map<String, Value>) -> Result<Robot, ValidationError> {
         None => Convention::Standard,
         Some(Value::String(s)) if s == "standard" => Convention::Standard,
         Some(Value::String(s)) if s == "modified" => Convention::Modified,
+        Some(Value::String(s)) if s == "general" => Convention::General,
         Some(v) => {
             r.0.push(
                 "convention",
-                format!("expected \"standard\" or \"modified\", found {v}"),
+                format!("expected \"standard\", \"modified\" or \"general\", found {v}"),
             );
             Convention::Standard
         }
@@ -629,6 +630,31 @@ impl Reader {
             None | Some(Value::Null) => None,
             Some(_) => self.opt_number(obj, &prefix, LinkField::TauMax.key()),
         };
+        link.origin = match obj.get(LinkField::Origin.key()) {
+            None | Some(Value::Null) => None,
+            Some(Value::Object(o)) => {
+                let path = format!("{prefix}origin.");
+                self.unknown_fields(o, &path, &["xyz", "rpy"]);
+                Some(Origin {
+                    xyz: self.array::<3>(o, &path, "xyz").unwrap_or([0.0; 3]),
+                    rpy: self.array::<3>(o, &path, "rpy").unwrap_or([0.0; 3]),
+                })
+            }
+            Some(v) => {
+                self.0.push(
+                    LinkField::Origin.path(i, &[]),
+                    format!(
+                        "expected an object {{\"xyz\": […], \"rpy\": […]}}, found {}",
+                        kind(v)
+                    ),
+                );
+                None
+            }
+        };
+        link.axis = match obj.get(LinkField::Axis.key()) {
+            None | Some(Value::Null) => None,
+            Some(_) => self.array::<3>(obj, &prefix, LinkField::Axis.key()),
+        };
         Some(link)
     }
 }
@@ -650,6 +676,21 @@ pub fn robot_to_value(robot: &Robot) -> Value {
     let obj = v.as_object_mut().expect("a Robot serialises to an object");
     obj.insert("format".into(), Value::from(FORMAT));
     obj.insert("version".into(), Value::from(VERSION));
+    // A general link has no DH parameters: they are not written.
+    if robot.convention == Convention::General {
+        if let Some(Value::Array(links)) = obj.get_mut("links") {
+            for link in links.iter_mut().filter_map(Value::as_object_mut) {
+                for field in [
+                    LinkField::A,
+                    LinkField::Alpha,
+                    LinkField::D,
+                    LinkField::Theta,
+                ] {
+                    link.remove(field.key());
+                }
+            }
+        }
+    }
     v
 }
 

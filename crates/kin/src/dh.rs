@@ -1,23 +1,33 @@
-//! Standard and modified Denavit–Hartenberg link transforms.
+//! Link transforms: standard and modified Denavit–Hartenberg, and the general form (a fixed
+//! transform, then the joint's motion about z; see [`crate::model::FixedPart`]).
 
 use nalgebra::{Matrix3, Rotation3, Translation3};
 
-use crate::model::{LinkConst, Model};
+use crate::model::{FixedPart, LinkConst, Model};
 use crate::pose::Pose;
 use crate::robot::Convention;
 
-/// `A_i` for joint value `q` (rad or m): the transform from frame i−1 to frame i.
+/// `A_i` of link `i` for joint value `q` (rad or m): the transform from frame i−1 to frame i.
 #[inline(always)]
-pub fn link_transform(convention: Convention, link: &LinkConst, q: f64) -> Pose {
+pub fn link_transform(model: &Model, i: usize, q: f64) -> Pose {
+    let link = &model.links()[i];
     let (theta, d) = joint_theta_d(link, q);
-    link_transform_trig(convention, link, crate::trig::sin_cos(theta), d)
+    link_transform_trig(
+        model.convention(),
+        link,
+        model.fixed(i),
+        crate::trig::sin_cos(theta),
+        d,
+    )
 }
 
-/// `A_i` from `(sin θ, cos θ)` and `d` (m) already computed.
+/// `A_i` from `(sin θ, cos θ)` and `d` (m) already computed; `fixed` is the link's fixed part
+/// (read for a general design only).
 #[inline(always)]
 pub fn link_transform_trig(
     convention: Convention,
     link: &LinkConst,
+    fixed: &FixedPart,
     (st, ct): (f64, f64),
     d: f64,
 ) -> Pose {
@@ -34,6 +44,16 @@ pub fn link_transform_trig(
             Matrix3::new(ct, -st, 0.0, st * ca, ct * ca, -sa, st * sa, ct * sa, ca),
             Translation3::new(a, -sa * d, ca * d),
         ),
+        // Trans(p) · R · Rz(θ) Tz(d)
+        Convention::General => {
+            let f = &fixed.r;
+            let (x, y, z) = (f.column(0), f.column(1), f.column(2));
+            let p = fixed.p + z * d;
+            (
+                Matrix3::from_columns(&[x * ct + y * st, y * ct - x * st, z.into_owned()]),
+                Translation3::new(p.x, p.y, p.z),
+            )
+        }
     };
     Pose::from_parts(p, Rotation3::from_matrix_unchecked(r))
 }
@@ -122,7 +142,8 @@ impl ChainFrame {
                 let (y, z) = twist(&v, c2, link);
                 (comb2(&x, link.a, c2, d), [x, y, z])
             }
-            Convention::Modified => {
+            // (A general link never comes here: see `accumulate_general`.)
+            Convention::Modified | Convention::General => {
                 // R·Rx(α)·Rz(θ); p += R·(a, −sα d, cα d)
                 let (w, z) = twist(c1, c2, link);
                 (
@@ -133,6 +154,22 @@ impl ChainFrame {
         };
         self.p = std::array::from_fn(|l| self.p[l] + dp[l]);
         self.c = c;
+    }
+
+    /// `self ← self · A_i` for a general link with fixed part `fixed`:
+    /// R·F·Rz(θ); p += R·(f_p + F·(0, 0, d)).
+    #[inline(always)]
+    fn accumulate_general(&mut self, fixed: &FixedPart, (st, ct): (f64, f64), d: f64) {
+        let [c0, c1, c2] = &self.c;
+        let (f, fp) = (&fixed.r, &fixed.p);
+        let col = |j: usize| -> Lanes {
+            std::array::from_fn(|l| c0[l] * f[(0, j)] + c1[l] * f[(1, j)] + c2[l] * f[(2, j)])
+        };
+        let (u, v, z) = (col(0), col(1), col(2));
+        self.p = std::array::from_fn(|l| {
+            self.p[l] + c0[l] * fp.x + c1[l] * fp.y + c2[l] * fp.z + z[l] * d
+        });
+        self.c = [comb2(&u, ct, &v, st), comb2(&v, ct, &u, -st), z];
     }
 }
 
@@ -172,11 +209,19 @@ pub fn for_each_joint_trig(
 /// Panics if `q` does not hold one value per joint.
 #[inline(always)]
 pub fn for_each_accumulated(model: &Model, q: &[f64], mut visit: impl FnMut(usize, &Pose)) -> Pose {
+    // General links in their own loop: the DH step below stays exactly as it was.
     let conv = model.convention();
     let mut t = ChainFrame::from_pose(model.t_world_base());
-    for_each_joint_trig(model.links(), q, |i, link, sc, d| {
-        t.accumulate(conv, link, sc, d);
-        visit(i, &t.pose());
-    });
+    if conv == Convention::General {
+        for_each_joint_trig(model.links(), q, |i, _, sc, d| {
+            t.accumulate_general(model.fixed(i), sc, d);
+            visit(i, &t.pose());
+        });
+    } else {
+        for_each_joint_trig(model.links(), q, |i, link, sc, d| {
+            t.accumulate(conv, link, sc, d);
+            visit(i, &t.pose());
+        });
+    }
     t.pose()
 }

@@ -39,7 +39,7 @@ pub fn fill_from_frames(
     let p_ee = t_world_tool.translation.vector;
     let axis_frame = match model.convention() {
         Convention::Standard => 0,
-        Convention::Modified => 1,
+        Convention::Modified | Convention::General => 1,
     };
     for (i, link) in model.links().iter().enumerate() {
         let frame = &t_world_frames[i + axis_frame];

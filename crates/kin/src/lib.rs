@@ -21,7 +21,7 @@
 //!
 //! Module layers, each using only those above it: `pose`, `spatial`, `twist`, `trig`, `human` (no robot);
 //! `robot` (the design types) ← `validate` ← `model` ← `data` ← `rng`, `dh` ← `fk` ← `jacobian`,
-//! `dynamics` ← `ik` ← `trajectory`, `scene`, `workspace` (after `jacobian`), `sim` (after `dynamics`, `trajectory`); `codec`, `share` and `presets` read and write
+//! `dynamics` ← `ik` ← `trajectory`, `general` (designs in the general link form, after `robot`), `scene`, `workspace` (after `jacobian`), `sim` (after `dynamics`, `trajectory`); `codec`, `share` and `presets` read and write
 //! designs.
 
 // `!(x < limit)` is written on purpose throughout: it is true for NaN, which must fail checks.
@@ -32,6 +32,7 @@ pub mod data;
 pub mod dh;
 pub mod dynamics;
 pub mod fk;
+pub mod general;
 pub mod human;
 pub mod ik;
 pub mod jacobian;

@@ -42,11 +42,30 @@ pub struct LinkConst {
     pub qlim: [f64; 2],
 }
 
+/// A general link's fixed part, `A_i = Trans(p) · r · Rz(θ) Tz(d)`: the rotation and the
+/// translation (m) from frame i−1 to joint i's frame, that frame turned so that z is the joint
+/// axis (see [`general_links`]). Kept apart from [`LinkConst`], which the DH hot loops read.
+#[derive(Clone, Copy, Debug)]
+pub struct FixedPart {
+    pub r: Matrix3<f64>,
+    pub p: Vector3<f64>,
+}
+
+impl FixedPart {
+    /// No transform (what a DH link's general part would be).
+    pub const IDENTITY: FixedPart = FixedPart {
+        r: Matrix3::new(1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0),
+        p: Vector3::new(0.0, 0.0, 0.0),
+    };
+}
+
 /// A validated robot with everything the algorithms need precomputed. Read-only.
 #[derive(Clone, Debug)]
 pub struct Model {
     robot: Robot,
     links: Vec<LinkConst>,
+    /// One per link for a general design; empty for DH.
+    fixed: Vec<FixedPart>,
     t_world_base: Pose,
     t_flange_tool: Pose,
     /// `t_flange_tool` is exactly identity: FK skips multiplying by it.
@@ -96,6 +115,11 @@ impl Model {
                 }
             })
             .collect();
+        let (fixed, t_flange_tool) = if robot.convention == Convention::General {
+            general_links(&robot, &mut links, &t_flange_tool)
+        } else {
+            (Vec::new(), t_flange_tool)
+        };
         if let (Some(load), Some(last)) = (&robot.payload, links.last_mut()) {
             carry(last, load, &t_flange_tool);
         }
@@ -108,6 +132,7 @@ impl Model {
             gravity: Vector3::from(robot.gravity),
             robot,
             links,
+            fixed,
             tool_is_identity: t_flange_tool == Pose::identity(),
             t_world_base,
             t_flange_tool,
@@ -120,6 +145,11 @@ impl Model {
     }
     pub fn links(&self) -> &[LinkConst] {
         &self.links
+    }
+    /// Link `i`'s fixed part in a general design (identity for a DH link).
+    #[inline(always)]
+    pub fn fixed(&self, i: usize) -> &FixedPart {
+        self.fixed.get(i).unwrap_or(&FixedPart::IDENTITY)
     }
     /// Number of joints.
     pub fn dof(&self) -> usize {
@@ -172,6 +202,61 @@ impl Model {
         }
         out
     }
+}
+
+/// The rotation that turns z onto the unit vector `axis` (the shortest such turn).
+pub(crate) fn z_onto(axis: &Vector3<f64>) -> Matrix3<f64> {
+    let z = Vector3::z();
+    let c = z.dot(axis);
+    if c > 1.0 - 1e-15 {
+        return Matrix3::identity();
+    }
+    if c < -1.0 + 1e-15 {
+        // Half a turn about x.
+        return Matrix3::new(1.0, 0.0, 0.0, 0.0, -1.0, 0.0, 0.0, 0.0, -1.0);
+    }
+    let k = z.cross(axis).normalize();
+    *nalgebra::Rotation3::from_axis_angle(&nalgebra::Unit::new_unchecked(k), c.acos()).matrix()
+}
+
+/// The fixed parts of a general design's links (see [`FixedPart`]), its links' dynamics turned
+/// to match, and the tool transform to use.
+///
+/// The algorithms move every joint about (or along) z, as in modified DH. So each link frame is
+/// kept turned by `R_i`, which takes z onto the link's joint axis: the frame the algorithms use
+/// is `L_i · R_i`, where `L_i` is the link's own frame (its joint frame moved by the joint). Then
+/// `A_i = R_{i−1}ᵀ · origin_i · R_i · Rz(q)` (or `· Tz(q)` for a prismatic joint), the centre
+/// of mass and inertia are turned by `R_iᵀ`, and the tool transform starts with `R_nᵀ`.
+fn general_links(
+    robot: &Robot,
+    links: &mut [LinkConst],
+    t_flange_tool: &Pose,
+) -> (Vec<FixedPart>, Pose) {
+    let mut r_prev = Matrix3::identity();
+    let mut fixed = Vec::with_capacity(links.len());
+    for (link, design) in links.iter_mut().zip(&robot.links) {
+        let origin = design.origin.unwrap_or_default();
+        let axis = Vector3::from(design.axis.unwrap_or([0.0, 0.0, 1.0])).normalize();
+        let r_align = z_onto(&axis);
+        let t_prev_joint = crate::pose::pose_from_xyz_rpy(origin.xyz, origin.rpy);
+        fixed.push(FixedPart {
+            r: r_prev.transpose() * t_prev_joint.rotation.matrix() * r_align,
+            p: r_prev.transpose() * t_prev_joint.translation.vector,
+        });
+        link.com = r_align.transpose() * link.com;
+        link.inertia = r_align.transpose() * link.inertia * r_align;
+        link.body = SpatialInertia::of_body(
+            link.mass,
+            &[link.com.x, link.com.y, link.com.z],
+            &link.inertia,
+        );
+        r_prev = r_align;
+    }
+    let r_last = Pose::from_parts(
+        nalgebra::Translation3::identity(),
+        nalgebra::Rotation3::from_matrix_unchecked(r_prev.transpose()),
+    );
+    (fixed, r_last * t_flange_tool)
 }
 
 /// Adds a load held at the tool to the last link's mass, centre of mass and inertia (the tool

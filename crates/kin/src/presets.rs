@@ -56,3 +56,35 @@ pub fn robot(key: &str) -> Option<Robot> {
 pub fn keys() -> String {
     PRESETS.iter().map(|p| p.key).collect::<Vec<_>>().join(", ")
 }
+
+/// Every preset and [`puma_variant_for_tests`] with an offset on joint 2: what the exporters'
+/// and converters' tests check.
+#[cfg(test)]
+pub(crate) fn designs_for_tests() -> Vec<Robot> {
+    let mut robots: Vec<Robot> = PRESETS.iter().map(Preset::robot).collect();
+    let mut puma = puma_variant_for_tests();
+    puma.links[1].offset = 0.3;
+    robots.push(puma);
+    robots
+}
+
+/// The Puma 560 read as modified DH, with a base and a tool transform: the design the
+/// exporters' and converters' tests check besides the presets.
+#[cfg(test)]
+pub(crate) fn puma_variant_for_tests() -> Robot {
+    let mut puma = robot("puma560").expect("a preset");
+    puma.convention = crate::robot::Convention::Modified;
+    puma.base = Some([
+        [0.0, -1.0, 0.0, 0.1],
+        [1.0, 0.0, 0.0, 0.2],
+        [0.0, 0.0, 1.0, 0.3],
+        [0.0, 0.0, 0.0, 1.0],
+    ]);
+    puma.tool = Some([
+        [1.0, 0.0, 0.0, 0.0],
+        [0.0, 0.0, -1.0, 0.05],
+        [0.0, 1.0, 0.0, 0.1],
+        [0.0, 0.0, 0.0, 1.0],
+    ]);
+    puma
+}

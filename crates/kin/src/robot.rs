@@ -5,7 +5,8 @@
 
 use serde::Serialize;
 
-/// Which Denavit–Hartenberg form the whole arm uses.
+/// How the whole arm's links are described: one of the two Denavit–Hartenberg forms, or the
+/// general form of URDF, Pinocchio and the Toolbox's ETS.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Default)]
 #[serde(rename_all = "lowercase")]
 pub enum Convention {
@@ -14,6 +15,21 @@ pub enum Convention {
     Standard,
     /// `A_i = Rx(α_{i-1}) Tx(a_{i-1}) Rz(θ) Tz(d)`; joint i moves about/along `z_i`.
     Modified,
+    /// `A_i = origin_i · motion(axis_i, q_i)`: a fixed transform from frame i−1 to joint i's
+    /// frame ([`Link::origin`], xyz and roll-pitch-yaw as in URDF), then a turn about or a slide
+    /// along the unit axis [`Link::axis`] of that frame; frame i moves with the joint. No DH
+    /// fields.
+    General,
+}
+
+/// A general link's fixed transform from the previous link's frame to its joint's frame:
+/// `Trans(xyz) · Rz(yaw) · Ry(pitch) · Rx(roll)`, as URDF's `<origin xyz rpy>`.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Default)]
+pub struct Origin {
+    /// Position of the joint frame (m).
+    pub xyz: [f64; 3],
+    /// Roll, pitch, yaw (rad): turns about the fixed x, y and z axes, in that order.
+    pub rpy: [f64; 3],
 }
 
 /// The kind of joint at the start of a link.
@@ -69,6 +85,12 @@ pub struct Link {
     /// Largest torque (N·m) or force (N) the joint's drive gives, either way; `None` is no limit.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub tau_max: Option<f64>,
+    /// A general link's joint frame in the previous link's frame (`None` for DH links).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub origin: Option<Origin>,
+    /// A general link's joint axis in its joint frame (a unit vector; `None` for DH links).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub axis: Option<[f64; 3]>,
 }
 
 impl Link {
@@ -101,6 +123,23 @@ impl Link {
             color: None,
             radius: None,
             tau_max: None,
+            origin: None,
+            axis: None,
+        }
+    }
+
+    /// A massless general link: joint frame `origin` in the previous link's frame, joint axis
+    /// `axis` (a unit vector) in the joint frame.
+    pub fn general(
+        name: impl Into<String>,
+        joint: JointType,
+        origin: Origin,
+        axis: [f64; 3],
+    ) -> Self {
+        Link {
+            origin: Some(origin),
+            axis: Some(axis),
+            ..Link::new(name, joint, 0.0, 0.0, 0.0, 0.0)
         }
     }
 
@@ -296,11 +335,13 @@ pub enum LinkField {
     Color,
     Radius,
     TauMax,
+    Origin,
+    Axis,
 }
 
 impl LinkField {
     /// Every field, in file order.
-    pub const ALL: [LinkField; 19] = [
+    pub const ALL: [LinkField; 21] = [
         LinkField::Name,
         LinkField::Joint,
         LinkField::A,
@@ -320,6 +361,8 @@ impl LinkField {
         LinkField::Color,
         LinkField::Radius,
         LinkField::TauMax,
+        LinkField::Origin,
+        LinkField::Axis,
     ];
 
     /// The field's name in the design file.
@@ -344,6 +387,8 @@ impl LinkField {
             LinkField::Color => "color",
             LinkField::Radius => "radius",
             LinkField::TauMax => "tau_max",
+            LinkField::Origin => "origin",
+            LinkField::Axis => "axis",
         }
     }
 

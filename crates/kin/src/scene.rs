@@ -202,6 +202,8 @@ fn link_corner<'p>(
             let x_prev: Vector3<f64> = prev.rotation.matrix().column(0).into_owned();
             (o_prev + x_prev * a, o_next, next)
         }
+        // A straight solid from joint origin to joint origin; the joint at the next one.
+        Convention::General => ((o_prev + o_next) * 0.5, o_next, next),
     }
 }
 

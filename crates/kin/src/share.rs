@@ -22,8 +22,8 @@ use base64::Engine;
 use std::f64::consts::PI;
 
 use crate::robot::{
-    default_qlim, Convention, Goal, Interp, JointType, Link, Payload, Robot, SceneObject, Shape,
-    TrajectorySpec, ViewSettings, Waypoint, DEFAULT_GRAVITY, DEFAULT_RATE_HZ,
+    default_qlim, Convention, Goal, Interp, JointType, Link, Origin, Payload, Robot, SceneObject,
+    Shape, TrajectorySpec, ViewSettings, Waypoint, DEFAULT_GRAVITY, DEFAULT_RATE_HZ,
 };
 use crate::validate::{self, ValidationError};
 
@@ -97,8 +97,12 @@ mod slot {
     /// The lower triangle `[yx, zx, zy]`, written only when the inertia is not symmetric.
     pub const INERTIA_LOWER: [usize; 3] = [27, 28, 29];
     pub const TAU_MAX: usize = 30;
+    /// A general link's origin (xyz, rpy) and axis: a record reaching here is a general link's.
+    pub const ORIGIN_XYZ: [usize; 3] = [31, 32, 33];
+    pub const ORIGIN_RPY: [usize; 3] = [34, 35, 36];
+    pub const AXIS: [usize; 3] = [37, 38, 39];
     /// Fields in a full record.
-    pub const COUNT: usize = 31;
+    pub const COUNT: usize = 40;
 }
 
 /// A shared design and the joint values it was shared at.
@@ -124,8 +128,10 @@ pub struct Shared {
 pub fn encode(robot: &Robot, q: Option<&[f64]>) -> String {
     let mut fields: Vec<String> = vec![String::new(); part::LINKS];
     fields[part::NAME] = text(&robot.name);
-    if robot.convention == Convention::Modified {
-        fields[part::CONVENTION] = "m".into();
+    match robot.convention {
+        Convention::Standard => {}
+        Convention::Modified => fields[part::CONVENTION] = "m".into(),
+        Convention::General => fields[part::CONVENTION] = "g".into(),
     }
     if robot.gravity != DEFAULT_GRAVITY {
         fields[part::GRAVITY] = numbers(&robot.gravity);
@@ -232,6 +238,21 @@ fn link_record(i: usize, l: &Link) -> String {
         }
     }
     f[slot::TAU_MAX] = l.tau_max.map(number).unwrap_or_default();
+    if l.origin.is_some() || l.axis.is_some() {
+        let o = l.origin.unwrap_or_default();
+        let axis = l.axis.unwrap_or_default();
+        let general = slot::ORIGIN_XYZ
+            .iter()
+            .zip(o.xyz)
+            .chain(slot::ORIGIN_RPY.iter().zip(o.rpy));
+        for (&k, v) in general.chain(slot::AXIS.iter().zip(axis)) {
+            f[k] = zero(v);
+        }
+        // Kept to its last slot even where that is zero, so the link reads back as general.
+        if f[slot::AXIS[2]].is_empty() {
+            f[slot::AXIS[2]] = "0".into();
+        }
+    }
     while f.last().is_some_and(String::is_empty) {
         f.pop();
     }
@@ -652,6 +673,16 @@ fn read_link(i: usize, record: &str) -> Result<Link, Bad> {
         "" => None,
         t => Some(parse_number(t, &place)?),
     };
+    if f.len() > slot::ORIGIN_XYZ[0] {
+        let three = |ks: [usize; 3]| -> Result<[f64; 3], Bad> {
+            Ok([num(ks[0], 0.0)?, num(ks[1], 0.0)?, num(ks[2], 0.0)?])
+        };
+        l.origin = Some(Origin {
+            xyz: three(slot::ORIGIN_XYZ)?,
+            rpy: three(slot::ORIGIN_RPY)?,
+        });
+        l.axis = Some(three(slot::AXIS)?);
+    }
     Ok(l)
 }
 
@@ -689,6 +720,7 @@ fn read_payload(payload: &str, layout: Layout) -> Result<Shared, Bad> {
     let convention = match fields[part::CONVENTION] {
         "" => Convention::Standard,
         "m" => Convention::Modified,
+        "g" => Convention::General,
         other => {
             return Err(Bad(format!(
                 "convention: unknown value {}",

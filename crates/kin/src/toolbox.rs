@@ -5,6 +5,11 @@
 //! `fkine`, `jacob0` and `rne` are LinkLab's. A payload is merged into the last link, as LinkLab
 //! merges it. The Toolbox's conventions are LinkLab's (see `tests/fixtures/rtb-cases.json`,
 //! `conventions`), so every number is copied, not converted.
+//!
+//! A design in the general link form becomes an `ERobot` instead: each link's elementary
+//! transform sequence is the fixed transform the model uses (`ET.SE3`, its joint offset folded
+//! in), then `ET.Rz()` or `ET.tz()`, with the link frames turned so that z is each joint's axis
+//! (see [`crate::model::Model`]) and the dynamics in those frames.
 
 use std::fmt::Write;
 
@@ -18,10 +23,14 @@ fn list(values: impl IntoIterator<Item = f64>) -> String {
     format!("[{}]", items.join(", "))
 }
 
-/// A row-major 4×4 transform as `SE3(np.array([...]), check=False)`.
+/// A row-major 4×4 transform as `SE3(np.array([...], dtype=float), check=False)` (an array of
+/// integers would lose fractions where the Toolbox stores it).
 fn se3(rows: &[[f64; 4]; 4]) -> String {
     let rows: Vec<String> = rows.iter().map(|r| list(r.iter().copied())).collect();
-    format!("SE3(np.array([{}]), check=False)", rows.join(", "))
+    format!(
+        "SE3(np.array([{}], dtype=float), check=False)",
+        rows.join(", ")
+    )
 }
 
 /// `s` as a Python string literal (double quotes; backslashes, quotes and control characters
@@ -42,9 +51,50 @@ fn py_str(s: &str) -> String {
     out
 }
 
+const IDENTITY: [[f64; 4]; 4] = [
+    [1.0, 0.0, 0.0, 0.0],
+    [0.0, 1.0, 0.0, 0.0],
+    [0.0, 0.0, 1.0, 0.0],
+    [0.0, 0.0, 0.0, 1.0],
+];
+
+/// A link's dynamics arguments, `m=…, r=…, I=[…],{break}Jm=…, G=…, B=…, Tc=…`: the model's
+/// mass, centre of mass and inertia (a payload merged), the design's drive.
+fn dynamics(l: &crate::robot::Link, c: &crate::model::LinkConst, line_break: &str) -> String {
+    let inertia: Vec<String> = (0..3)
+        .map(|r| list((0..3).map(|k| c.inertia[(r, k)])))
+        .collect();
+    format!(
+        "m={}, r={}, I=[{}],{line_break}Jm={}, G={}, B={}, Tc={}",
+        num(c.mass),
+        list(c.com.iter().copied()),
+        inertia.join(", "),
+        num(l.motor_inertia),
+        num(l.gear_ratio),
+        num(l.viscous),
+        list(l.coulomb),
+    )
+}
+
+/// The script's end: `head(links, name, base, tool, gravity)` and a `__main__` that prints it.
+fn footer(out: &mut String, head: &str, robot: &crate::robot::Robot, tool: &[[f64; 4]; 4]) {
+    let _ = writeln!(
+        out,
+        "{head}(\n    links,\n    name={},\n    base={},\n    tool={},\n    gravity={},\n)\n\n\
+         if __name__ == \"__main__\":\n    print(robot)",
+        py_str(&robot.name),
+        se3(robot.base.as_ref().unwrap_or(&IDENTITY)),
+        se3(tool),
+        list(robot.gravity),
+    );
+}
+
 /// The Python script defining `robot` for `model`'s design (see the module docs).
 pub fn script(model: &Model) -> String {
     let robot = model.robot();
+    if robot.convention == Convention::General {
+        return ets_script(model);
+    }
     let modified = robot.convention == Convention::Modified;
     let mut out = String::new();
     let _ = writeln!(
@@ -70,41 +120,71 @@ pub fn script(model: &Model) -> String {
             JointType::Revolute => format!("d={}", num(l.d)),
             JointType::Prismatic => format!("theta={}", num(l.theta)),
         };
-        let inertia: Vec<String> = (0..3)
-            .map(|r| list((0..3).map(|k| c.inertia[(r, k)])))
-            .collect();
         let _ = writeln!(
             out,
-            "    rtb.{kind}(\n        name={}, {fixed}, a={}, alpha={}, offset={}, qlim={},\n        m={}, r={}, I=[{}],\n        Jm={}, G={}, B={}, Tc={},\n    ),",
+            "    rtb.{kind}(\n        name={}, {fixed}, a={}, alpha={}, offset={}, qlim={},\n        {},\n    ),",
             py_str(&l.name),
             num(l.a),
             num(l.alpha),
             num(l.offset),
             list(l.qlim),
-            num(c.mass),
-            list(c.com.iter().copied()),
-            inertia.join(", "),
-            num(l.motor_inertia),
-            num(l.gear_ratio),
-            num(l.viscous),
-            list(l.coulomb),
+            dynamics(l, c, "\n        "),
         );
     }
-    let identity = [
-        [1.0, 0.0, 0.0, 0.0],
-        [0.0, 1.0, 0.0, 0.0],
-        [0.0, 0.0, 1.0, 0.0],
-        [0.0, 0.0, 0.0, 1.0],
-    ];
+    let tool = robot.tool.unwrap_or(IDENTITY);
+    footer(&mut out, "]\n\nrobot = rtb.DHRobot", robot, &tool);
+    out
+}
+
+/// The script of a general design: an `ERobot` (see the module docs).
+fn ets_script(model: &Model) -> String {
+    let robot = model.robot();
+    let mut out = String::new();
     let _ = writeln!(
         out,
-        "]\n\nrobot = rtb.DHRobot(\n    links,\n    name={},\n    base={},\n    tool={},\n    gravity={},\n)\n\n\
-         if __name__ == \"__main__\":\n    print(robot)",
-        py_str(&robot.name),
-        se3(robot.base.as_ref().unwrap_or(&identity)),
-        se3(robot.tool.as_ref().unwrap_or(&identity)),
-        list(robot.gravity),
+        "# LinkLab design {} for the Robotics Toolbox for Python (roboticstoolbox-python),\n\
+         # written by `linklab export rtb`. SI units: m, kg, s, rad. Each link: the fixed\n\
+         # transform to its joint, then the joint about (or along) z; joint limits, gravity and\n\
+         # dynamics are the design's (a payload is merged into the last link).\n\
+         import numpy as np\n\
+         import roboticstoolbox as rtb\n\
+         from roboticstoolbox import ET\n\
+         from spatialmath import SE3\n\n\
+         links = []",
+        py_str(&robot.name)
     );
+    for (i, (l, c)) in robot.links.iter().zip(model.links()).enumerate() {
+        // The fixed part with the joint offset: Trans(p) · R · Rz(offset) (or · Tz(offset)).
+        let (st, ct) = l.offset.sin_cos();
+        let (r, mut p) = (model.fixed(i).r, model.fixed(i).p);
+        let (rot, motion) = match l.joint {
+            JointType::Revolute => {
+                let rz = nalgebra::Matrix3::new(ct, -st, 0.0, st, ct, 0.0, 0.0, 0.0, 1.0);
+                (r * rz, "ET.Rz()")
+            }
+            JointType::Prismatic => {
+                p += r.column(2) * l.offset;
+                (r, "ET.tz()")
+            }
+        };
+        let fixed: [[f64; 4]; 4] = std::array::from_fn(|i| {
+            if i == 3 {
+                [0.0, 0.0, 0.0, 1.0]
+            } else {
+                [rot[(i, 0)], rot[(i, 1)], rot[(i, 2)], p[i]]
+            }
+        });
+        let _ = writeln!(
+            out,
+            "links.append(rtb.Link(\n    ET.SE3({}) * {motion},\n    name={}, parent=links[-1] if links else None, qlim={},\n    {},\n))",
+            se3(&fixed),
+            py_str(&l.name),
+            list(l.qlim),
+            dynamics(l, c, "\n    "),
+        );
+    }
+    let tool = crate::pose::pose_to_rows(model.t_flange_tool());
+    footer(&mut out, "\nrobot = rtb.ERobot", robot, &tool);
     out
 }
 
@@ -155,6 +235,20 @@ mod tests {
         let text = script(&Model::new(modified).unwrap());
         assert_eq!(text.matches("rtb.RevoluteMDH(").count(), 5);
         assert_eq!(text.matches("rtb.PrismaticMDH(").count(), 1);
+    }
+
+    #[test]
+    fn a_general_design_is_an_erobot_of_its_fixed_transforms() {
+        let model = Model::new(crate::general::from_dh(
+            &presets::robot("stanford").unwrap(),
+        ))
+        .unwrap();
+        let text = script(&model);
+        assert_eq!(text.matches("links.append(rtb.Link(").count(), 6);
+        assert_eq!(text.matches("* ET.Rz()").count(), 5);
+        assert_eq!(text.matches("* ET.tz()").count(), 1);
+        assert!(text.contains("robot = rtb.ERobot("));
+        assert!(!text.contains("DH("));
     }
 
     #[test]

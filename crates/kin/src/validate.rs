@@ -3,7 +3,9 @@
 use std::fmt;
 
 use crate::pose::{has_affine_last_row, has_rotation_block, matrix3_from_rows};
-use crate::robot::{Goal, Link, LinkField, Payload, Robot, SceneObject, Shape, TrajectorySpec};
+use crate::robot::{
+    Convention, Goal, Link, LinkField, Payload, Robot, SceneObject, Shape, TrajectorySpec,
+};
 
 /// The most links a design may have; far past any real arm, small enough to stay responsive.
 pub const MAX_LINKS: usize = 10_000;
@@ -141,6 +143,7 @@ pub fn check(robot: &Robot) -> Result<(), ValidationError> {
     } else {
         for (i, link) in robot.links.iter().enumerate() {
             check_link(&mut issues, i, link);
+            check_link_form(&mut issues, robot.convention, i, link);
         }
     }
     if let Some(spec) = &robot.trajectory {
@@ -179,6 +182,75 @@ pub fn check(robot: &Robot) -> Result<(), ValidationError> {
         Ok(())
     } else {
         Err(ValidationError { issues: issues.0 })
+    }
+}
+
+/// A general design's links have an origin and an axis and no DH parameters; a DH design's
+/// links have no origin or axis.
+fn check_link_form(issues: &mut Issues, convention: Convention, i: usize, l: &Link) {
+    let p = |field: LinkField| field.path(i, &[]);
+    if convention != Convention::General {
+        for (field, present) in [
+            (LinkField::Origin, l.origin.is_some()),
+            (LinkField::Axis, l.axis.is_some()),
+        ] {
+            if present {
+                issues.push(
+                    p(field),
+                    "only a \"general\" design's links have an origin and an axis (this one is DH)",
+                );
+            }
+        }
+        return;
+    }
+    for (field, x) in [
+        (LinkField::A, l.a),
+        (LinkField::Alpha, l.alpha),
+        (LinkField::D, l.d),
+        (LinkField::Theta, l.theta),
+    ] {
+        if x != 0.0 {
+            issues.push(
+                p(field),
+                "a general link has no DH parameters: its joint frame is its origin and axis",
+            );
+        }
+    }
+    match &l.origin {
+        None => issues.push(
+            p(LinkField::Origin),
+            "a general link needs an origin {\"xyz\", \"rpy\"}",
+        ),
+        Some(o) => {
+            for k in 0..3 {
+                issues.number(
+                    || format!("{}.xyz[{k}]", p(LinkField::Origin)),
+                    o.xyz[k],
+                    MAX_LENGTH_M,
+                    "m",
+                );
+                issues.number(
+                    || format!("{}.rpy[{k}]", p(LinkField::Origin)),
+                    o.rpy[k],
+                    MAX_ANGLE_RAD,
+                    "rad",
+                );
+            }
+        }
+    }
+    match &l.axis {
+        None => issues.push(
+            p(LinkField::Axis),
+            "a general link needs a joint axis [x, y, z]",
+        ),
+        Some(axis) => {
+            let finite =
+                (0..3).all(|k| issues.number(|| LinkField::Axis.path(i, &[k]), axis[k], 1e3, ""));
+            let norm = axis.iter().map(|x| x * x).sum::<f64>().sqrt();
+            if finite && !(norm > 1e-9) {
+                issues.push(p(LinkField::Axis), "the joint axis must not be zero");
+            }
+        }
     }
 }
 

@@ -130,6 +130,9 @@ fn textbook_dh(convention: Convention, link: &Link, q: f64) -> nalgebra::Matrix4
     match convention {
         Convention::Standard => rz * tz * tx * rx,
         Convention::Modified => rx * tx * rz * tz,
+        Convention::General => {
+            unreachable!("arb_robot makes DH designs (general ones: src/general.rs)")
+        }
     }
 }
 

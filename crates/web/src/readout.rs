@@ -42,7 +42,7 @@ pub fn compute(store: &Store) -> (Readout, Vec<Pose>, Pose) {
     let t_tool = jacobian::jacob0(model, &mut data, store.q());
     let j0 = &data.jacob0;
     let sel = store.selected().min(n - 1);
-    let a_sel = dh::link_transform(model.convention(), &model.links()[sel], store.q()[sel]);
+    let a_sel = dh::link_transform(model, sel, store.q()[sel]);
     let cond = jacobian::conditioning(j0);
     let (roll, pitch, yaw) = t_tool.rotation.euler_angles();
     let p = t_tool.translation.vector;

@@ -9,17 +9,18 @@
 //! The joint frame of joint k is the frame whose z is its axis: frame k in standard DH (joint k
 //! turns body k, whose frame is k + 1), frame k + 1 in modified DH.
 
-use nalgebra::DMatrix;
+use nalgebra::{DMatrix, Matrix3, Vector3};
 
 use crate::data::{Data, JointTrig};
 use crate::dh::for_each_joint_trig;
-use crate::model::{LinkConst, Model};
+use crate::model::{FixedPart, LinkConst, Model};
 use crate::robot::Convention;
 use crate::spatial::{Momentum, SpatialInertia};
 use crate::twist::TwistKind;
 
 /// Axis indices for [`ToParent::shift`].
 const X: usize = 0;
+const Y: usize = 1;
 const Z: usize = 2;
 
 /// `(c u − s v, s u + c v)`: the pair `(u, v)` turned by an angle with cosine c and sine s.
@@ -51,12 +52,21 @@ trait ToParent: Sized {
     fn turn_z(self, sc: (f64, f64)) -> Self;
     /// Turned by the link's twist α about x.
     fn turn_x(self, link: &LinkConst) -> Self;
-    /// With the child origin at `dist` (m) along the parent's axis `A` ([`X`] or [`Z`]).
+    /// With the child origin at `dist` (m) along the parent's axis `A` ([`X`], [`Y`] or [`Z`]).
     fn shift<const A: usize>(self, dist: f64) -> Self;
+    /// Turned by the rotation `r` (a general link's fixed part).
+    fn turn(self, r: &Matrix3<f64>) -> Self;
 
     /// Through link `link`'s whole DH transform at `(sin θ, cos θ)` and `d` (m).
     #[inline(always)]
-    fn to_parent(self, convention: Convention, link: &LinkConst, sc: (f64, f64), d: f64) -> Self {
+    fn to_parent(
+        self,
+        convention: Convention,
+        link: &LinkConst,
+        fixed: &FixedPart,
+        sc: (f64, f64),
+        d: f64,
+    ) -> Self {
         match convention {
             // A = Rz(θ) Tz(d) Tx(a) Rx(α): the innermost step first.
             Convention::Standard => self
@@ -70,6 +80,16 @@ trait ToParent: Sized {
                 .turn_z(sc)
                 .shift::<X>(link.a)
                 .turn_x(link),
+            // A = Trans(p) · R · Rz(θ) Tz(d).
+            Convention::General => {
+                let p = &fixed.p;
+                self.shift::<Z>(d)
+                    .turn_z(sc)
+                    .turn(&fixed.r)
+                    .shift::<X>(p.x)
+                    .shift::<Y>(p.y)
+                    .shift::<Z>(p.z)
+            }
         }
     }
 }
@@ -103,6 +123,14 @@ impl ToParent for Momentum {
         self.angular[b] -= dist * f[c];
         self.angular[c] += dist * f[b];
         self
+    }
+
+    fn turn(self, r: &Matrix3<f64>) -> Self {
+        let turned = |v: [f64; 3]| (r * Vector3::from(v)).into();
+        Momentum {
+            angular: turned(self.angular),
+            linear: turned(self.linear),
+        }
     }
 }
 
@@ -157,6 +185,25 @@ impl ToParent for SpatialInertia {
         self.first[A] += self.mass * dist;
         self
     }
+
+    /// h ← R·h, I ← R·I·Rᵀ.
+    fn turn(self, r: &Matrix3<f64>) -> Self {
+        let [xx, yy, zz, xy, xz, yz] = self.rot;
+        let i = Matrix3::new(xx, xy, xz, xy, yy, yz, xz, yz, zz);
+        let t = r * i * r.transpose();
+        SpatialInertia {
+            mass: self.mass,
+            first: (r * Vector3::from(self.first)).into(),
+            rot: [
+                t[(0, 0)],
+                t[(1, 1)],
+                t[(2, 2)],
+                t[(0, 1)],
+                t[(0, 2)],
+                t[(1, 2)],
+            ],
+        }
+    }
 }
 
 /// Fills the n×n matrix `m` with M(q) (kg·m², kg·m or kg per entry) for joint values `q`
@@ -183,6 +230,7 @@ pub fn inertia_matrix(model: &Model, s: &mut Data, q: &[f64], m: &mut DMatrix<f6
     match model.convention() {
         Convention::Standard => fill(Convention::Standard, model, s, q, m.as_mut_slice()),
         Convention::Modified => fill(Convention::Modified, model, s, q, m.as_mut_slice()),
+        Convention::General => fill(Convention::General, model, s, q, m.as_mut_slice()),
     }
 }
 
@@ -199,10 +247,10 @@ fn fill(conv: Convention, model: &Model, s: &mut Data, q: &[f64], data: &mut [f6
     // their components along joint j are M's row j.
     let mut composite = SpatialInertia::ZERO;
     for j in (1..n).rev() {
-        level(conv, links, trig, momentum, data, &mut composite, j, false);
+        level(conv, model, trig, momentum, data, &mut composite, j, false);
     }
     if n > 0 {
-        level(conv, links, trig, momentum, data, &mut composite, 0, true);
+        level(conv, model, trig, momentum, data, &mut composite, 0, true);
     }
 }
 
@@ -213,7 +261,7 @@ fn fill(conv: Convention, model: &Model, s: &mut Data, q: &[f64], data: &mut [f6
 #[inline(always)]
 fn level(
     conv: Convention,
-    links: &[LinkConst],
+    model: &Model,
     trig: &[JointTrig],
     momentum: &mut [Momentum],
     data: &mut [f64],
@@ -221,20 +269,21 @@ fn level(
     j: usize,
     last: bool,
 ) {
+    let links = model.links();
     let n = links.len();
     let link = &links[j];
     if j + 1 < n {
         // The link whose DH transform takes joint frame j + 1 to joint frame j.
         let l = match conv {
             Convention::Standard => j,
-            Convention::Modified => j + 1,
+            Convention::Modified | Convention::General => j + 1,
         };
-        let (link_l, (sc_l, d_l)) = (&links[l], trig[l]);
-        if conv == Convention::Modified {
-            *composite = composite.to_parent(conv, link_l, sc_l, d_l);
+        let (link_l, fixed_l, (sc_l, d_l)) = (&links[l], model.fixed(l), trig[l]);
+        if conv != Convention::Standard {
+            *composite = composite.to_parent(conv, link_l, fixed_l, sc_l, d_l);
         }
         for (k, f) in momentum.iter_mut().enumerate().skip(j + 1) {
-            let carried = f.to_parent(conv, link_l, sc_l, d_l);
+            let carried = f.to_parent(conv, link_l, fixed_l, sc_l, d_l);
             if !last {
                 *f = carried;
             }
@@ -245,8 +294,12 @@ fn level(
     }
     let (sc, d) = trig[j];
     *composite = match conv {
-        Convention::Standard => link.body.plus(composite).to_parent(conv, link, sc, d),
-        Convention::Modified => link.body.plus(composite),
+        Convention::Standard => {
+            link.body
+                .plus(composite)
+                .to_parent(conv, link, &FixedPart::IDENTITY, sc, d)
+        }
+        Convention::Modified | Convention::General => link.body.plus(composite),
     };
     let f = composite.momentum(link.revolute);
     if !last {

@@ -56,7 +56,7 @@ pub fn rne(
     for i in 0..n {
         let link = &links[i];
         let (sc, d) = data.trig[i];
-        let a = link_transform_trig(conv, link, sc, d);
+        let a = link_transform_trig(conv, link, model.fixed(i), sc, d);
         let r = *a.rotation.matrix();
         let rt = r.transpose();
         let p_prev_i = a.translation.vector; // origin i in frame i−1
@@ -80,7 +80,7 @@ pub fn rne(
                 }
                 s.p[i] = pstar;
             }
-            Convention::Modified => {
+            Convention::Modified | Convention::General => {
                 // Joint i turns/slides about z_i at origin i, located at p in frame i−1.
                 let p = p_prev_i;
                 let vd_origin = rt * (wd.cross(&p) + w.cross(&w.cross(&p)) + vd);
@@ -132,7 +132,7 @@ pub fn rne(
                 };
                 (t, f_new, n_new)
             }
-            Convention::Modified => {
+            Convention::Modified | Convention::General => {
                 // Child joint origin is at p_{i+1} in this frame; our axis point is our origin.
                 let p_child = if i + 1 < n {
                     s.p[i + 1]

@@ -4,13 +4,9 @@
 //! transform), with each joint's limits and each link's mass, centre of mass and inertia (a
 //! payload merged into the last link, as LinkLab merges it).
 //!
-//! Every DH link is split into a fixed part before its joint's motion, the motion (a turn about
-//! or a slide along z) and a fixed part after it: frame i = frame i−1 · pre_i · M(q_i) · post_i.
-//! Standard DH: pre = Rz(offset) (prismatic: Rz(θ) Tz(offset)), post = Tz(d) Tx(a) Rx(α)
-//! (prismatic: Tx(a) Rx(α)); modified DH: pre = Rx(α) Tx(a) Rz(offset) Tz(d) (prismatic:
-//! Rx(α) Tx(a) Rz(θ) Tz(offset)), post = identity. A URDF link's frame is its joint's frame
-//! after the motion, so joint i's origin is post_{i−1} · pre_i and link i's inertial origin is
-//! post_i applied to its centre of mass, with post_i's axes for its inertia.
+//! The links are written in the general form ([`crate::general::from_dh`] for a DH design),
+//! which is URDF's: joint i's origin is the link's origin followed by its joint offset (URDF
+//! has none), its axis the link's axis, and link i's frame the link's own frame.
 //!
 //! URDF has no gear ratio or motor inertia: joint `<dynamics>` carries the joint-side viscous
 //! damping G²·B and the mean Coulomb friction |G|·(Tc+ − Tc−)/2. Limits: `lower`/`upper` from
@@ -24,51 +20,10 @@ use nalgebra::{Rotation3, Translation3, Vector3};
 use crate::human::exact;
 use crate::model::Model;
 use crate::pose::{pose_from_rows, Pose};
-use crate::robot::{Convention, JointType, Link};
+use crate::robot::{JointType, Link};
 
 /// The `effort` and `velocity` written where the design gives no limit.
 const NO_LIMIT: f64 = 1e6;
-
-fn rz(angle: f64) -> Pose {
-    Pose::from_parts(
-        Translation3::identity(),
-        Rotation3::from_axis_angle(&Vector3::z_axis(), angle),
-    )
-}
-
-fn rx(angle: f64) -> Pose {
-    Pose::from_parts(
-        Translation3::identity(),
-        Rotation3::from_axis_angle(&Vector3::x_axis(), angle),
-    )
-}
-
-fn shift(x: f64, z: f64) -> Pose {
-    Pose::from_parts(Translation3::new(x, 0.0, z), Rotation3::identity())
-}
-
-/// `(pre, post)` of link `l` (see the module docs).
-fn split(convention: Convention, l: &Link) -> (Pose, Pose) {
-    let revolute = l.joint == JointType::Revolute;
-    match (convention, revolute) {
-        (Convention::Standard, true) => (
-            rz(l.offset),
-            shift(0.0, l.d) * shift(l.a, 0.0) * rx(l.alpha),
-        ),
-        (Convention::Standard, false) => (
-            rz(l.theta) * shift(0.0, l.offset),
-            shift(l.a, 0.0) * rx(l.alpha),
-        ),
-        (Convention::Modified, true) => (
-            rx(l.alpha) * shift(l.a, 0.0) * rz(l.offset) * shift(0.0, l.d),
-            Pose::identity(),
-        ),
-        (Convention::Modified, false) => (
-            rx(l.alpha) * shift(l.a, 0.0) * rz(l.theta) * shift(0.0, l.offset),
-            Pose::identity(),
-        ),
-    }
-}
 
 /// `<origin xyz="…" rpy="…"/>` of `t` (rpy: R = Rz(yaw) Ry(pitch) Rx(roll), as URDF reads it).
 fn origin(t: &Pose) -> String {
@@ -121,21 +76,37 @@ pub fn export(model: &Model) -> String {
         origin(&robot.base.as_ref().map(pose_from_rows).unwrap_or_else(Pose::identity)),
     );
     let names = joint_names(&robot.links);
-    let mut post_before = Pose::identity();
+    // The same arm in the general form, and its model (for a payload merged into the last link).
+    let general = crate::general::from_dh(robot);
+    let twin = Model::new(general.clone()).expect("the general form of a valid design is valid");
     let mut parent = String::from("base");
-    for (i, (l, c)) in robot.links.iter().zip(model.links()).enumerate() {
-        let (pre, post) = split(robot.convention, l);
+    for (i, (l, c)) in general.links.iter().zip(twin.links()).enumerate() {
         let child = format!("link{}", i + 1);
-        let kind = match l.joint {
-            JointType::Revolute => "revolute",
-            JointType::Prismatic => "prismatic",
+        let axis = Vector3::from(l.axis.unwrap_or([0.0, 0.0, 1.0]));
+        let (kind, at_offset) = match l.joint {
+            JointType::Revolute => (
+                "revolute",
+                Pose::from_parts(
+                    Translation3::identity(),
+                    Rotation3::from_axis_angle(&nalgebra::Unit::new_normalize(axis), l.offset),
+                ),
+            ),
+            JointType::Prismatic => (
+                "prismatic",
+                Pose::from_parts((axis.normalize() * l.offset).into(), Rotation3::identity()),
+            ),
         };
+        let o = l.origin.unwrap_or_default();
+        let joint_origin = crate::pose::pose_from_xyz_rpy(o.xyz, o.rpy) * at_offset;
         let g = l.gear_ratio;
         let _ = writeln!(
             out,
-            "  <joint name=\"{}\" type=\"{kind}\">\n    <parent link=\"{parent}\"/>\n    <child link=\"{child}\"/>\n    {}\n    <axis xyz=\"0 0 1\"/>\n    <limit lower=\"{}\" upper=\"{}\" effort=\"{}\" velocity=\"{}\"/>\n    <dynamics damping=\"{}\" friction=\"{}\"/>\n  </joint>",
+            "  <joint name=\"{}\" type=\"{kind}\">\n    <parent link=\"{parent}\"/>\n    <child link=\"{child}\"/>\n    {}\n    <axis xyz=\"{} {} {}\"/>\n    <limit lower=\"{}\" upper=\"{}\" effort=\"{}\" velocity=\"{}\"/>\n    <dynamics damping=\"{}\" friction=\"{}\"/>\n  </joint>",
             attr(&names[i]),
-            origin(&(post_before * pre)),
+            origin(&joint_origin),
+            exact(axis.x),
+            exact(axis.y),
+            exact(axis.z),
             exact(l.qlim[0]),
             exact(l.qlim[1]),
             exact(l.tau_max.unwrap_or(NO_LIMIT)),
@@ -143,9 +114,10 @@ pub fn export(model: &Model) -> String {
             exact(g * g * l.viscous),
             exact(g.abs() * 0.5 * (l.coulomb[0] - l.coulomb[1])),
         );
-        // Link i's dynamics, given in DH frame i = this link's frame · post.
-        let com = post * nalgebra::Point3::from(c.com);
-        let inertial = Pose::from_parts(com.coords.into(), post.rotation);
+        // The model keeps the link's dynamics in its frame turned so that z is the joint axis.
+        let r = Rotation3::from_matrix_unchecked(crate::model::z_onto(&axis.normalize()));
+        let com = r * c.com;
+        let inertial = Pose::from_parts(com.into(), r);
         let m = c.inertia;
         let _ = writeln!(
             out,
@@ -159,10 +131,9 @@ pub fn export(model: &Model) -> String {
             exact(m[(1, 2)]),
             exact(m[(2, 2)]),
         );
-        post_before = post;
         parent = child;
     }
-    let tool = robot
+    let tool = general
         .tool
         .as_ref()
         .map(pose_from_rows)
@@ -170,7 +141,7 @@ pub fn export(model: &Model) -> String {
     let _ = writeln!(
         out,
         "  <joint name=\"tool_joint\" type=\"fixed\">\n    <parent link=\"{parent}\"/>\n    <child link=\"tool\"/>\n    {}\n  </joint>\n  <link name=\"tool\"/>\n</robot>",
-        origin(&(post_before * tool)),
+        origin(&tool),
     );
     out
 }
@@ -180,29 +151,36 @@ mod tests {
     use super::*;
     use crate::{fk, presets};
 
-    /// FK through the exported chain's own transforms: base · Π (origin_i · M(q_i)) · tool
-    /// origin, from the numbers as written (parsed back from the text).
+    /// FK through the exported chain's own transforms: base · Π (origin_i · M(axis_i, q_i)) ·
+    /// tool origin, from the numbers as written (parsed back from the text).
     fn fk_of_text(text: &str, joints: &[JointType], q: &[f64]) -> Pose {
-        let origins: Vec<Pose> = text
-            .lines()
-            .filter_map(|l| l.trim().strip_prefix("<origin xyz=\""))
-            .map(|rest| {
-                let nums: Vec<f64> = rest
-                    .split(['"', ' '])
-                    .filter_map(|t| t.parse().ok())
-                    .collect();
-                crate::pose::pose_from_xyz_rpy(
-                    [nums[0], nums[1], nums[2]],
-                    [nums[3], nums[4], nums[5]],
-                )
-            })
+        let numbers = |prefix: &str| -> Vec<Vec<f64>> {
+            text.lines()
+                .filter_map(|l| l.trim().strip_prefix(prefix))
+                .map(|rest| {
+                    rest.split(['"', ' '])
+                        .filter_map(|t| t.parse().ok())
+                        .collect()
+                })
+                .collect()
+        };
+        let origins: Vec<Pose> = numbers("<origin xyz=\"")
+            .iter()
+            .map(|n| crate::pose::pose_from_xyz_rpy([n[0], n[1], n[2]], [n[3], n[4], n[5]]))
             .collect();
+        let axes = numbers("<axis xyz=\"");
         // Origins in order: base, then per joint its origin and its link's inertial, then tool.
         let mut t = origins[0];
         for (i, j) in joints.iter().enumerate() {
+            let axis = Vector3::new(axes[i][0], axes[i][1], axes[i][2]);
             let motion = match j {
-                JointType::Revolute => rz(q[i]),
-                JointType::Prismatic => shift(0.0, q[i]),
+                JointType::Revolute => Pose::from_parts(
+                    Translation3::identity(),
+                    Rotation3::from_axis_angle(&nalgebra::Unit::new_normalize(axis), q[i]),
+                ),
+                JointType::Prismatic => {
+                    Pose::from_parts((axis * q[i]).into(), Rotation3::identity())
+                }
             };
             t = t * origins[1 + 2 * i] * motion;
         }
@@ -215,20 +193,9 @@ mod tests {
             .iter()
             .map(|p| presets::robot(p.key).unwrap())
             .collect();
-        let mut puma = presets::robot("puma560").unwrap();
-        puma.convention = Convention::Modified;
-        puma.base = Some([
-            [0.0, -1.0, 0.0, 0.1],
-            [1.0, 0.0, 0.0, 0.2],
-            [0.0, 0.0, 1.0, 0.3],
-            [0.0, 0.0, 0.0, 1.0],
-        ]);
-        puma.tool = Some([
-            [1.0, 0.0, 0.0, 0.0],
-            [0.0, 0.0, -1.0, 0.05],
-            [0.0, 1.0, 0.0, 0.1],
-            [0.0, 0.0, 0.0, 1.0],
-        ]);
+        let mut puma = presets::puma_variant_for_tests();
+        puma.links[2].offset = 0.2;
+        robots.push(crate::general::from_dh(&puma));
         robots.push(puma);
         let mut rng = crate::rng::SplitMix64::new(11);
         for robot in robots {
@@ -236,12 +203,8 @@ mod tests {
             let text = export(&model);
             let joints: Vec<JointType> = model.robot().links.iter().map(|l| l.joint).collect();
             for _ in 0..20 {
-                let q: Vec<f64> = model
-                    .robot()
-                    .links
-                    .iter()
-                    .map(|l| l.qlim[0] + (l.qlim[1] - l.qlim[0]) * rng.next_f64())
-                    .collect();
+                let mut q = vec![0.0; model.dof()];
+                rng.config_within_limits(&model, &mut q);
                 let want = fk::end_effector(&model, &q);
                 let got = fk_of_text(&text, &joints, &q);
                 let err = (want.to_homogeneous() - got.to_homogeneous()).abs().max();
@@ -252,12 +215,13 @@ mod tests {
 
     #[test]
     fn inertials_are_the_links_in_the_link_frames() {
-        // Standard DH: link 2 of the Puma has a = 0.4318, so its centre of mass moves by post.
+        // Standard DH: link 2 of the Puma has a = 0.4318, so its centre of mass moves by post
+        // (as in the general form).
         let model = Model::new(presets::robot("puma560").unwrap()).unwrap();
         let text = export(&model);
         let l = &model.robot().links[1];
-        let (_, post) = split(Convention::Standard, l);
-        let com = post * nalgebra::Point3::from(model.links()[1].com);
+        let com = crate::general::from_dh(model.robot()).links[1].com;
+        let com = Vector3::from(com);
         assert!(text.contains(&format!(
             "<origin xyz=\"{} {} {}\"",
             exact(com.x),
