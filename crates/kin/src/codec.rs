@@ -676,21 +676,6 @@ pub fn robot_to_value(robot: &Robot) -> Value {
     let obj = v.as_object_mut().expect("a Robot serialises to an object");
     obj.insert("format".into(), Value::from(FORMAT));
     obj.insert("version".into(), Value::from(VERSION));
-    // A general link has no DH parameters: they are not written.
-    if robot.convention == Convention::General {
-        if let Some(Value::Array(links)) = obj.get_mut("links") {
-            for link in links.iter_mut().filter_map(Value::as_object_mut) {
-                for field in [
-                    LinkField::A,
-                    LinkField::Alpha,
-                    LinkField::D,
-                    LinkField::Theta,
-                ] {
-                    link.remove(field.key());
-                }
-            }
-        }
-    }
     v
 }
 

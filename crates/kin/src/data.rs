@@ -36,6 +36,9 @@ pub struct Data {
     pub(crate) ik: IkData,
     /// n zeros (the q̇ or q̈ of gravity load and Coriolis terms).
     pub(crate) zeros: Vec<f64>,
+    /// n values, all zero between uses: a unit vector for the inertia matrix of a general
+    /// design (one RNE pass per column).
+    pub(crate) unit: Vec<f64>,
 }
 
 /// RNE's per-link buffers.
@@ -96,6 +99,7 @@ impl Data {
                 rank_cache: [0xFF; 64],
             },
             zeros: vec![0.0; n],
+            unit: vec![0.0; n],
         }
     }
 

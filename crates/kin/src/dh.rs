@@ -217,11 +217,11 @@ pub fn for_each_accumulated(model: &Model, q: &[f64], mut visit: impl FnMut(usiz
             t.accumulate_general(model.fixed(i), sc, d);
             visit(i, &t.pose());
         });
-    } else {
-        for_each_joint_trig(model.links(), q, |i, link, sc, d| {
-            t.accumulate(conv, link, sc, d);
-            visit(i, &t.pose());
-        });
+        return t.pose();
     }
+    for_each_joint_trig(model.links(), q, |i, link, sc, d| {
+        t.accumulate(conv, link, sc, d);
+        visit(i, &t.pose());
+    });
     t.pose()
 }

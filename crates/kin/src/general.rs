@@ -134,7 +134,7 @@ pub fn to_dh(robot: &Robot) -> Result<Robot, String> {
     if robot.convention != Convention::General {
         return Ok(robot.clone());
     }
-    let model = crate::Model::new(robot.clone()).map_err(|e| e.to_string())?;
+    let model = crate::model::Model::new(robot.clone()).map_err(|e| e.to_string())?;
     // The link frames in the base frame with every joint at its motion's zero (q = −offset).
     let q_zero: Vec<f64> = robot.links.iter().map(|l| -l.offset).collect();
     let mut t_base_link = Vec::with_capacity(robot.links.len());
@@ -264,12 +264,12 @@ fn common_normal(o: &Vector3<f64>, z: &Vector3<f64>, line: &Line) -> (Vector3<f6
 /// Checks that `dh` is the arm of `general` (tool pose and every joint's axis at random joint
 /// values), naming the joints where it is not.
 fn check_same_arm(
-    general: &crate::Model,
+    general: &crate::model::Model,
     dh: &Robot,
     q_zero: &[f64],
     axes: &[Line],
 ) -> Result<(), String> {
-    let dh_model = crate::Model::new(dh.clone())
+    let dh_model = crate::model::Model::new(dh.clone())
         .map_err(|e| format!("the DH form is not a valid design:\n{e}"))?;
     let mut rng = crate::rng::SplitMix64::new(1);
     let mut worst = 0.0_f64;

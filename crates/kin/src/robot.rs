@@ -44,7 +44,7 @@ pub enum JointType {
 }
 
 /// One link of the design file (SI units, radians).
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct Link {
     pub name: String,
     pub joint: JointType,
@@ -77,20 +77,58 @@ pub struct Link {
     /// Coulomb friction `[Tc+, Tc−]`, motor side (N·m); Tc− is usually negative.
     pub coulomb: [f64; 2],
     /// Display colour `#rrggbb`; `None` picks from the palette.
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub color: Option<String>,
     /// Display radius (m); `None` sizes it from the arm.
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub radius: Option<f64>,
     /// Largest torque (N·m) or force (N) the joint's drive gives, either way; `None` is no limit.
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub tau_max: Option<f64>,
     /// A general link's joint frame in the previous link's frame (`None` for DH links).
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub origin: Option<Origin>,
     /// A general link's joint axis in its joint frame (a unit vector; `None` for DH links).
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub axis: Option<[f64; 3]>,
+}
+
+/// The design file's link object: every field in file order, the optional ones when set; a
+/// general link (one with an origin) writes no DH parameters.
+impl Serialize for Link {
+    fn serialize<S: serde::Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        use serde::ser::SerializeStruct;
+        let mut out = serializer.serialize_struct("Link", LinkField::ALL.len())?;
+        out.serialize_field("name", &self.name)?;
+        out.serialize_field("joint", &self.joint)?;
+        if self.origin.is_none() {
+            out.serialize_field("a", &self.a)?;
+            out.serialize_field("alpha", &self.alpha)?;
+            out.serialize_field("d", &self.d)?;
+            out.serialize_field("theta", &self.theta)?;
+        }
+        out.serialize_field("offset", &self.offset)?;
+        out.serialize_field("qlim", &self.qlim)?;
+        out.serialize_field("home", &self.home)?;
+        out.serialize_field("mass", &self.mass)?;
+        out.serialize_field("com", &self.com)?;
+        out.serialize_field("inertia", &self.inertia)?;
+        out.serialize_field("motor_inertia", &self.motor_inertia)?;
+        out.serialize_field("gear_ratio", &self.gear_ratio)?;
+        out.serialize_field("viscous", &self.viscous)?;
+        out.serialize_field("coulomb", &self.coulomb)?;
+        if let Some(c) = &self.color {
+            out.serialize_field("color", c)?;
+        }
+        if let Some(r) = &self.radius {
+            out.serialize_field("radius", r)?;
+        }
+        if let Some(t) = &self.tau_max {
+            out.serialize_field("tau_max", t)?;
+        }
+        if let Some(o) = &self.origin {
+            out.serialize_field("origin", o)?;
+        }
+        if let Some(a) = &self.axis {
+            out.serialize_field("axis", a)?;
+        }
+        out.end()
+    }
 }
 
 impl Link {

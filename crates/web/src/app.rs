@@ -7,7 +7,7 @@ use linklab_kin::Convention;
 
 use crate::browser::{self, LocalStorage};
 use crate::components::jog::Jog;
-use crate::components::library::{install_drop_target, Library};
+use crate::components::library::{convert, install_drop_target, Library};
 use crate::components::motion::Motion;
 use crate::components::objects::Objects;
 use crate::components::program::Program;
@@ -157,13 +157,25 @@ pub fn App() -> impl IntoView {
             <label>
                 "DH "
                 <select aria-label="DH convention"
-                    prop:value=move || if ctx.with_robot(|r| r.convention) == Convention::Modified { "modified" } else { "standard" }
+                    prop:value=move || match ctx.with_robot(|r| r.convention) {
+                        Convention::Standard => "standard",
+                        Convention::Modified => "modified",
+                        Convention::General => "general",
+                    }
                     on:change=move |ev| {
-                        let c = if event_target_value(&ev) == "modified" { Convention::Modified } else { Convention::Standard };
-                        ctx.act(|s| s.set_convention(c));
+                        let general = ctx.with_robot(|r| r.convention) == Convention::General;
+                        match event_target_value(&ev).as_str() {
+                            // Another form of the same arm: converted (in the compute worker).
+                            "general" => convert(ctx, "general"),
+                            _ if general => convert(ctx, "dh"),
+                            // Another reading of the same DH table.
+                            "modified" => ctx.act(|s| s.set_convention(Convention::Modified)),
+                            _ => ctx.act(|s| s.set_convention(Convention::Standard)),
+                        }
                     }>
                     <option value="standard">"standard"</option>
                     <option value="modified">"modified"</option>
+                    <option value="general">"general (origin, axis)"</option>
                 </select>
             </label>
             <button on:click=move |_| store.update(Store::undo) prop:disabled=move || !store.with(Store::can_undo)>"Undo"</button>

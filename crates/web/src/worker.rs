@@ -175,6 +175,19 @@ pub fn string(result: &JsValue, key: &str) -> String {
     get(result, key).as_string().unwrap_or_default()
 }
 
+/// The string at `key` of a result, when there is one.
+pub fn text_at(result: &JsValue, key: &str) -> Option<String> {
+    get(result, key).as_string()
+}
+
+/// The array of strings at `key` of a result.
+pub fn strings(result: &JsValue, key: &str) -> Vec<String> {
+    Array::from(&get(result, key))
+        .iter()
+        .map(|s| text(&s))
+        .collect()
+}
+
 /// The array of arrays of strings at `key` of a result.
 pub fn string_lists(result: &JsValue, key: &str) -> Vec<Vec<String>> {
     Array::from(&get(result, key))

@@ -2,8 +2,10 @@
 //! off the main thread, so that a long computation never blocks the page: the trajectory plan of
 //! `linklab plan`, the robot program of `linklab program`, the simulation of `linklab simulate`
 //! (the same inputs, the same code) and the workspace sampling (and the cloud the viewport draws
-//! of it), each reporting its progress as it goes; and the share-link encoder (deflate), which
-//! only "Copy link" needs, so that the page's own wasm does without it.
+//! of it), each reporting its progress as it goes; and what only a button needs, so that the
+//! page's own wasm does without it: the share-link encoder (deflate, "Copy link"), the Toolbox
+//! and URDF exports, the URDF import (its XML parser) and the conversions between the DH and
+//! the general link forms.
 
 #[cfg(any(target_family = "wasm", test))]
 mod cloud;
@@ -231,6 +233,68 @@ mod exports {
             "fragment",
             &linklab_kin::share::encode(&robot, q.as_deref()).into(),
         );
+        out.into()
+    }
+
+    /// The design file (JSON) as `kind`: `"py"` (`linklab export rtb`) or `"urdf"` (`linklab
+    /// urdf export`). Returns `{text}`, or `{issues}`.
+    #[wasm_bindgen]
+    pub fn export_file(design_json: &str, kind: &str, _progress: &Function) -> JsValue {
+        let model = match codec::parse_robot(design_json).and_then(Model::new) {
+            Ok(m) => m,
+            Err(e) => return issues(e),
+        };
+        let text = match kind {
+            "py" => linklab_kin::toolbox::script(&model),
+            _ => linklab_kin::urdf::export(&model),
+        };
+        let out = Object::new();
+        set(&out, "text", &text.into());
+        out.into()
+    }
+
+    /// `linklab urdf import` of a URDF file's text, ending the chain at link `tip` (empty: the
+    /// default). Returns `{design (JSON), chain: [link names], warnings: [sentences]}`, or
+    /// `{error}`.
+    #[wasm_bindgen]
+    pub fn urdf_import(text: &str, tip: &str, _progress: &Function) -> JsValue {
+        let out = Object::new();
+        match linklab_kin::urdf::import(text, (!tip.is_empty()).then_some(tip)) {
+            Ok(imported) => {
+                set(
+                    &out,
+                    "design",
+                    &codec::robot_to_json(&imported.robot).into(),
+                );
+                let strings = |v: &[String]| -> JsValue {
+                    v.iter()
+                        .map(|s| JsValue::from_str(s))
+                        .collect::<Array>()
+                        .into()
+                };
+                set(&out, "chain", &strings(&imported.chain));
+                set(&out, "warnings", &strings(&imported.warnings));
+            }
+            Err(e) => set(&out, "error", &e.into()),
+        }
+        out.into()
+    }
+
+    /// The design file (JSON) converted `to` `"dh"` (standard DH, `linklab convert dh`) or
+    /// `"general"`. Returns `{design (JSON)}`, or `{error}` (saying which joints cannot be).
+    #[wasm_bindgen]
+    pub fn convert(design_json: &str, to: &str, _progress: &Function) -> JsValue {
+        let out = Object::new();
+        let converted = codec::parse_robot(design_json)
+            .map_err(|e| e.to_string())
+            .and_then(|robot| match to {
+                "dh" => linklab_kin::general::to_dh(&robot),
+                _ => Ok(linklab_kin::general::from_dh(&robot)),
+            });
+        match converted {
+            Ok(robot) => set(&out, "design", &codec::robot_to_json(&robot).into()),
+            Err(e) => set(&out, "error", &e.into()),
+        }
         out.into()
     }
 

@@ -9,18 +9,19 @@
 //! The joint frame of joint k is the frame whose z is its axis: frame k in standard DH (joint k
 //! turns body k, whose frame is k + 1), frame k + 1 in modified DH.
 
-use nalgebra::{DMatrix, Matrix3, Vector3};
+use nalgebra::{DMatrix, Vector3};
 
 use crate::data::{Data, JointTrig};
 use crate::dh::for_each_joint_trig;
-use crate::model::{FixedPart, LinkConst, Model};
+use crate::dynamics::rne::rne;
+use crate::dynamics::terms::RneTerms;
+use crate::model::{LinkConst, Model};
 use crate::robot::Convention;
 use crate::spatial::{Momentum, SpatialInertia};
 use crate::twist::TwistKind;
 
 /// Axis indices for [`ToParent::shift`].
 const X: usize = 0;
-const Y: usize = 1;
 const Z: usize = 2;
 
 /// `(c u − s v, s u + c v)`: the pair `(u, v)` turned by an angle with cosine c and sine s.
@@ -52,21 +53,12 @@ trait ToParent: Sized {
     fn turn_z(self, sc: (f64, f64)) -> Self;
     /// Turned by the link's twist α about x.
     fn turn_x(self, link: &LinkConst) -> Self;
-    /// With the child origin at `dist` (m) along the parent's axis `A` ([`X`], [`Y`] or [`Z`]).
+    /// With the child origin at `dist` (m) along the parent's axis `A` ([`X`] or [`Z`]).
     fn shift<const A: usize>(self, dist: f64) -> Self;
-    /// Turned by the rotation `r` (a general link's fixed part).
-    fn turn(self, r: &Matrix3<f64>) -> Self;
 
     /// Through link `link`'s whole DH transform at `(sin θ, cos θ)` and `d` (m).
     #[inline(always)]
-    fn to_parent(
-        self,
-        convention: Convention,
-        link: &LinkConst,
-        fixed: &FixedPart,
-        sc: (f64, f64),
-        d: f64,
-    ) -> Self {
+    fn to_parent(self, convention: Convention, link: &LinkConst, sc: (f64, f64), d: f64) -> Self {
         match convention {
             // A = Rz(θ) Tz(d) Tx(a) Rx(α): the innermost step first.
             Convention::Standard => self
@@ -80,16 +72,7 @@ trait ToParent: Sized {
                 .turn_z(sc)
                 .shift::<X>(link.a)
                 .turn_x(link),
-            // A = Trans(p) · R · Rz(θ) Tz(d).
-            Convention::General => {
-                let p = &fixed.p;
-                self.shift::<Z>(d)
-                    .turn_z(sc)
-                    .turn(&fixed.r)
-                    .shift::<X>(p.x)
-                    .shift::<Y>(p.y)
-                    .shift::<Z>(p.z)
-            }
+            Convention::General => unreachable!("a general design's M is by_rne's"),
         }
     }
 }
@@ -123,14 +106,6 @@ impl ToParent for Momentum {
         self.angular[b] -= dist * f[c];
         self.angular[c] += dist * f[b];
         self
-    }
-
-    fn turn(self, r: &Matrix3<f64>) -> Self {
-        let turned = |v: [f64; 3]| (r * Vector3::from(v)).into();
-        Momentum {
-            angular: turned(self.angular),
-            linear: turned(self.linear),
-        }
     }
 }
 
@@ -185,25 +160,6 @@ impl ToParent for SpatialInertia {
         self.first[A] += self.mass * dist;
         self
     }
-
-    /// h ← R·h, I ← R·I·Rᵀ.
-    fn turn(self, r: &Matrix3<f64>) -> Self {
-        let [xx, yy, zz, xy, xz, yz] = self.rot;
-        let i = Matrix3::new(xx, xy, xz, xy, yy, yz, xz, yz, zz);
-        let t = r * i * r.transpose();
-        SpatialInertia {
-            mass: self.mass,
-            first: (r * Vector3::from(self.first)).into(),
-            rot: [
-                t[(0, 0)],
-                t[(1, 1)],
-                t[(2, 2)],
-                t[(0, 1)],
-                t[(0, 2)],
-                t[(1, 2)],
-            ],
-        }
-    }
 }
 
 /// Fills the n×n matrix `m` with M(q) (kg·m², kg·m or kg per entry) for joint values `q`
@@ -230,7 +186,42 @@ pub fn inertia_matrix(model: &Model, s: &mut Data, q: &[f64], m: &mut DMatrix<f6
     match model.convention() {
         Convention::Standard => fill(Convention::Standard, model, s, q, m.as_mut_slice()),
         Convention::Modified => fill(Convention::Modified, model, s, q, m.as_mut_slice()),
-        Convention::General => fill(Convention::General, model, s, q, m.as_mut_slice()),
+        Convention::General => by_rne(model, s, q, m.as_mut_slice()),
+    }
+}
+
+/// M of a general design into column-major `data` (n×n), column by column (see
+/// [`column_by_rne`]): n RNE passes. General arms come from URDF files; the DH arms keep the
+/// composite-rigid-body loop.
+fn by_rne(model: &Model, s: &mut Data, q: &[f64], data: &mut [f64]) {
+    for (k, column) in data.chunks_exact_mut(model.dof()).enumerate() {
+        column_by_rne(model, s, q, k, column);
+    }
+}
+
+/// Column `k` of M(q) into `column`: τ(q, 0, e_k) without gravity or friction (the armature
+/// included), by RNE.
+fn column_by_rne(model: &Model, s: &mut Data, q: &[f64], k: usize, column: &mut [f64]) {
+    // Moved out for the pass (no allocation), so that RNE can have `s` to itself.
+    let (zeros, mut unit) = (std::mem::take(&mut s.zeros), std::mem::take(&mut s.unit));
+    let terms = RneTerms {
+        gravity: Vector3::zeros(),
+        friction: false,
+    };
+    unit[k] = 1.0;
+    rne(model, s, q, &zeros, &unit, terms, column);
+    unit[k] = 0.0;
+    (s.zeros, s.unit) = (zeros, unit);
+}
+
+/// The diagonal of M(q) (kg·m², kg·m or kg per entry) into `out` (n values), one RNE pass per
+/// joint: for what needs only the diagonal (default gains), so that the app's page carries no
+/// composite-rigid-body code. Allocates one column.
+pub fn inertia_diagonal(model: &Model, s: &mut Data, q: &[f64], out: &mut [f64]) {
+    let mut column = vec![0.0; model.dof()];
+    for (k, m_kk) in out.iter_mut().enumerate() {
+        column_by_rne(model, s, q, k, &mut column);
+        *m_kk = column[k];
     }
 }
 
@@ -247,10 +238,10 @@ fn fill(conv: Convention, model: &Model, s: &mut Data, q: &[f64], data: &mut [f6
     // their components along joint j are M's row j.
     let mut composite = SpatialInertia::ZERO;
     for j in (1..n).rev() {
-        level(conv, model, trig, momentum, data, &mut composite, j, false);
+        level(conv, links, trig, momentum, data, &mut composite, j, false);
     }
     if n > 0 {
-        level(conv, model, trig, momentum, data, &mut composite, 0, true);
+        level(conv, links, trig, momentum, data, &mut composite, 0, true);
     }
 }
 
@@ -261,7 +252,7 @@ fn fill(conv: Convention, model: &Model, s: &mut Data, q: &[f64], data: &mut [f6
 #[inline(always)]
 fn level(
     conv: Convention,
-    model: &Model,
+    links: &[LinkConst],
     trig: &[JointTrig],
     momentum: &mut [Momentum],
     data: &mut [f64],
@@ -269,7 +260,6 @@ fn level(
     j: usize,
     last: bool,
 ) {
-    let links = model.links();
     let n = links.len();
     let link = &links[j];
     if j + 1 < n {
@@ -278,12 +268,12 @@ fn level(
             Convention::Standard => j,
             Convention::Modified | Convention::General => j + 1,
         };
-        let (link_l, fixed_l, (sc_l, d_l)) = (&links[l], model.fixed(l), trig[l]);
-        if conv != Convention::Standard {
-            *composite = composite.to_parent(conv, link_l, fixed_l, sc_l, d_l);
+        let (link_l, (sc_l, d_l)) = (&links[l], trig[l]);
+        if conv == Convention::Modified {
+            *composite = composite.to_parent(conv, link_l, sc_l, d_l);
         }
         for (k, f) in momentum.iter_mut().enumerate().skip(j + 1) {
-            let carried = f.to_parent(conv, link_l, fixed_l, sc_l, d_l);
+            let carried = f.to_parent(conv, link_l, sc_l, d_l);
             if !last {
                 *f = carried;
             }
@@ -294,11 +284,7 @@ fn level(
     }
     let (sc, d) = trig[j];
     *composite = match conv {
-        Convention::Standard => {
-            link.body
-                .plus(composite)
-                .to_parent(conv, link, &FixedPart::IDENTITY, sc, d)
-        }
+        Convention::Standard => link.body.plus(composite).to_parent(conv, link, sc, d),
         Convention::Modified | Convention::General => link.body.plus(composite),
     };
     let f = composite.momentum(link.revolute);
@@ -306,4 +292,28 @@ fn level(
         momentum[j] = f;
     }
     data[j * n + j] = f.along_joint(link.revolute) + link.armature;
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn the_diagonal_by_rne_is_the_diagonal_of_m() {
+        use crate::{presets, Data, Model};
+        for key in ["puma560", "panda", "stanford"] {
+            let model = Model::new(presets::robot(key).unwrap()).unwrap();
+            let mut data = Data::new(&model);
+            let q = model.q_mid();
+            let n = model.dof();
+            let mut m = nalgebra::DMatrix::zeros(n, n);
+            super::inertia_matrix(&model, &mut data, &q, &mut m);
+            let mut diag = vec![0.0; n];
+            super::inertia_diagonal(&model, &mut data, &q, &mut diag);
+            for (k, d) in diag.iter().enumerate() {
+                assert!(
+                    (d - m[(k, k)]).abs() < 1e-12 * m[(k, k)].abs().max(1.0),
+                    "{key} M[{k},{k}]"
+                );
+            }
+        }
+    }
 }

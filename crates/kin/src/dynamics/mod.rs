@@ -15,6 +15,6 @@ pub mod terms;
 pub use bias::{coriolis, gravload};
 pub use forward::{forward_dynamics, EquationOfMotion, FdynError};
 pub use friction::friction;
-pub use inertia::inertia_matrix;
+pub use inertia::{inertia_diagonal, inertia_matrix};
 pub use rne::rne;
 pub use terms::RneTerms;

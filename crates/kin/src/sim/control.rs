@@ -1,11 +1,10 @@
 //! Joint controllers: none, PD (optionally with gravity compensation) and computed torque,
 //! with default gains from the arm's inertia.
 
-use nalgebra::DMatrix;
 use serde::{Deserialize, Serialize};
 
 use crate::data::Data;
-use crate::dynamics::inertia_matrix;
+use crate::dynamics::inertia_diagonal;
 use crate::model::Model;
 use crate::validate::Issues;
 
@@ -129,11 +128,11 @@ pub fn default_gains(model: &Model, q: &[f64], kind: ControllerKind) -> (Vec<f64
             (vec![w * w; n], vec![2.0 * w; n])
         }
         ControllerKind::Pd => {
-            let mut m = DMatrix::zeros(n, n);
-            inertia_matrix(model, &mut Data::new(model), q, &mut m);
+            let mut diag = vec![0.0_f64; n];
+            inertia_diagonal(model, &mut Data::new(model), q, &mut diag);
             let w = PD_BANDWIDTH_RAD_S;
             // A joint that moves (almost) nothing still gets a usable gain.
-            let m_ii = |i: usize| m[(i, i)].max(1e-3);
+            let m_ii = |i: usize| diag[i].max(1e-3);
             (
                 (0..n).map(|i| round3(m_ii(i) * w * w)).collect(),
                 (0..n).map(|i| round3(2.0 * m_ii(i) * w)).collect(),

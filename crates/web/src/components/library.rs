@@ -1,9 +1,11 @@
 //! Keeping and moving designs: save to the library, open / rename / delete (with undo),
-//! export and import JSON (file picker or drag and drop), and the share link.
+//! export JSON, Python (Toolbox) and URDF, import JSON and URDF (file picker or drag and drop),
+//! "Convert to DH", and the share link.
 
 use leptos::prelude::*;
 use leptos::task::spawn_local;
 use linklab_kin::codec;
+use linklab_kin::Convention;
 
 use crate::browser::{self, LocalStorage};
 use crate::ctx::Ctx;
@@ -22,12 +24,94 @@ pub fn import_file(ctx: Ctx, file: web_sys::File) {
                 return;
             }
         };
+        // A URDF is XML: read in the compute worker (its parser stays out of the page's wasm).
+        let lower = name.to_ascii_lowercase();
+        if lower.ends_with(".urdf") || lower.ends_with(".xml") || text.trim_start().starts_with('<')
+        {
+            return import_urdf(ctx, name, text).await;
+        }
         match codec::parse_robot(&text) {
             Ok(robot) => {
                 ctx.act(|s| s.replace(robot, None));
                 ctx.notice.set(Some(format!("Imported {name}.")));
             }
             Err(e) => ctx.fail(format!("{name} was not imported; nothing changed:\n{e}")),
+        }
+    });
+}
+
+/// "Import URDF": the URDF `text` of file `name` read into a design in the general link form.
+async fn import_urdf(ctx: Ctx, name: String, text: String) {
+    let refused = |e: String| ctx.fail(format!("{name} was not imported; nothing changed:\n{e}"));
+    let result = match worker::run(
+        "urdf_import",
+        js_sys::Array::of2(&text.into(), &"".into()),
+        |_| {},
+    )
+    .await
+    {
+        Ok(r) => r,
+        Err(e) => return refused(e),
+    };
+    if let Some(e) = worker::text_at(&result, "error") {
+        return refused(e);
+    }
+    match codec::parse_robot(&worker::string(&result, "design")) {
+        Ok(robot) => {
+            let chain = worker::strings(&result, "chain");
+            let mut notice = format!(
+                "Imported {name}: {} joints, from {} to {}.",
+                robot.links.len(),
+                chain.first().map(String::as_str).unwrap_or("?"),
+                chain.last().map(String::as_str).unwrap_or("?"),
+            );
+            for w in worker::strings(&result, "warnings") {
+                notice.push(' ');
+                notice.push_str(&w);
+                notice.push('.');
+            }
+            ctx.act(|s| s.replace(robot, None));
+            ctx.notice.set(Some(notice));
+        }
+        Err(e) => refused(e.to_string()),
+    }
+}
+
+/// Converts the design `to` `"dh"` or `"general"` in the compute worker, keeping the joint
+/// values (a conversion keeps their meaning); a refusal says why and changes nothing.
+pub fn convert(ctx: Ctx, to: &'static str) {
+    let (json, q) = ctx
+        .store
+        .with_untracked(|s| (codec::robot_to_json(s.robot()), s.q().to_vec()));
+    spawn_local(async move {
+        let result = match worker::run(
+            "convert",
+            js_sys::Array::of2(&json.into(), &to.into()),
+            |_| {},
+        )
+        .await
+        {
+            Ok(r) => r,
+            Err(e) => return ctx.fail(format!("The design was not converted: {e}")),
+        };
+        if let Some(e) = worker::text_at(&result, "error") {
+            return ctx.fail(format!(
+                "The design cannot be written in DH form; nothing changed: {e}"
+            ));
+        }
+        match codec::parse_robot(&worker::string(&result, "design")) {
+            Ok(robot) => {
+                ctx.act(|s| s.replace(robot, Some(q)));
+                ctx.notice.set(Some(
+                    if to == "dh" {
+                        "Converted to standard DH: the same arm, the same joint values."
+                    } else {
+                        "Written in the general link form (origin and axis per joint): the same arm."
+                    }
+                    .into(),
+                ));
+            }
+            Err(e) => ctx.fail(format!("The design was not converted: {e}")),
         }
     });
 }
@@ -81,17 +165,35 @@ pub fn Library() -> impl IntoView {
         let stem = if name.is_empty() { "design" } else { &name };
         format!("{stem}.{extension}")
     };
-    // The design as a file: LinkLab's own, a Robotics Toolbox for Python script (`linklab export
-    // rtb`) or a URDF (`linklab urdf export`).
-    let export_as = move |extension: &str| {
-        let text = ctx.store.with_untracked(|s| match extension {
-            "py" => linklab_kin::toolbox::script(s.model()),
-            "urdf" => linklab_kin::urdf::export(s.model()),
-            _ => codec::robot_to_json(s.robot()),
+    // The design as a file: LinkLab's own, or (written in the compute worker) a Robotics Toolbox
+    // for Python script (`linklab export rtb`) or a URDF (`linklab urdf export`).
+    let export_as = move |extension: &'static str| {
+        let json = ctx
+            .store
+            .with_untracked(|s| codec::robot_to_json(s.robot()));
+        let file = file_name(extension);
+        spawn_local(async move {
+            let text = if extension == "json" {
+                json
+            } else {
+                match worker::run(
+                    "export_file",
+                    js_sys::Array::of2(&json.into(), &extension.into()),
+                    |_| {},
+                )
+                .await
+                {
+                    Ok(r) if worker::issues(&r).is_none() => worker::string(&r, "text"),
+                    Ok(_) => {
+                        return ctx.fail(format!("{file} was not written: the design is invalid"))
+                    }
+                    Err(e) => return ctx.fail(format!("{file} was not written: {e}")),
+                }
+            };
+            if let Err(e) = browser::download(&file, &text, "text/plain") {
+                ctx.fail(e);
+            }
         });
-        if let Err(e) = browser::download(&file_name(extension), &text, "text/plain") {
-            ctx.fail(e);
-        }
     };
     let copy_link = move || {
         let s = stored();
@@ -175,13 +277,22 @@ pub fn Library() -> impl IntoView {
         };
         match action.as_str() {
             "save" => save(),
-            "import" => {
+            "import" | "import-urdf" => {
                 if let Some(i) = file_input.get() {
+                    i.set_accept(if action == "import" {
+                        ".json,application/json"
+                    } else {
+                        ".urdf,.xml,application/xml,text/xml"
+                    });
                     i.click();
                 }
             }
+            "to-dh" => convert(ctx, "dh"),
             "link" => copy_link(),
-            extension => export_as(extension),
+            "json" => export_as("json"),
+            "py" => export_as("py"),
+            "urdf" => export_as("urdf"),
+            _ => {}
         }
     };
 
@@ -195,7 +306,12 @@ pub fn Library() -> impl IntoView {
             <button data-action="py">"Export Python"</button>
             <button data-action="urdf">"Export URDF"</button>
             <button data-action="import">"Import JSON"</button>
-            <input type="file" accept=".json,application/json" hidden node_ref=file_input aria-hidden="true" tabindex="-1"
+            <button data-action="import-urdf">"Import URDF"</button>
+            <button data-action="to-dh" hidden=move || ctx.with_robot(|r| r.convention != Convention::General)>"Convert to DH"</button>
+            <button data-action="link">"Copy link"</button>
+        </div>
+        // Outside the buttons' box: its programmatic click must not bubble into their handler.
+        <input type="file" accept=".json,application/json" hidden node_ref=file_input aria-hidden="true" tabindex="-1"
                 on:change=move |ev| {
                     let input: web_sys::HtmlInputElement = event_target(&ev);
                     if let Some(file) = input.files().and_then(|f| f.get(0)) {
@@ -203,8 +319,7 @@ pub fn Library() -> impl IntoView {
                     }
                     input.set_value("");
                 } />
-            <button data-action="link">"Copy link"</button>
-        </div>
+
         {move || share_url.get().map(|url| view! {
             <label class="share-field">"Share link " <input type="text" readonly aria-label="Share link" prop:value=url
                 on:focus=|ev| { let i: web_sys::HtmlInputElement = event_target(&ev); i.select(); } /></label>

@@ -1,10 +1,11 @@
-//! The link table: one row per link, every DH cell editable, and the row actions. The rows are
-//! one HTML template rebuilt when the design or the units change, with delegated events; the
+//! The link table: one row per link, every DH cell (or, for a general design, every origin and
+//! axis cell) editable, and the row actions. The rows and the headings are HTML templates rebuilt
+//! when the design or the units change, with delegated events; the
 //! selection and the error marks are set on the rows in place, so that focusing a cell (which
 //! selects its link) never rebuilds the table under the caret.
 
 use leptos::prelude::*;
-use linklab_kin::robot::{JointType, Link, LinkField};
+use linklab_kin::robot::{Convention, JointType, Link, LinkField};
 
 use crate::browser;
 use crate::ctx::Ctx;
@@ -14,7 +15,7 @@ use crate::units::Units;
 
 /// The rows: inputs tagged with `data-link` (the link's index), `data-field` (`name`, `joint`
 /// or the index in [`Field::ALL`]) and `data-path` (the design-file path errors name).
-fn rows_html(links: &[Link], units: Units) -> String {
+fn rows_html(links: &[Link], convention: Convention, units: Units) -> String {
     let mut out = String::new();
     for (i, l) in links.iter().enumerate() {
         let n = i + 1;
@@ -27,19 +28,48 @@ fn rows_html(links: &[Link], units: Units) -> String {
             r = chosen(revolute),
             p = chosen(!revolute),
         ));
-        for (k, f) in Field::ALL.into_iter().enumerate() {
+        for k in Field::columns(convention) {
+            let f = Field::ALL[k];
             let q = f.quantity(l.joint);
             out.push_str(&format!(
-                r#"<td><input class="num" type="text" inputmode="decimal" aria-label="{name} {label} ({unit})" data-link="{i}" data-field="{k}" data-path="{path}" value="{value}"{disabled}></td>"#,
+                r#"<td><input class="num" type="text" inputmode="decimal" aria-label="{name} {label}{unit}" data-link="{i}" data-field="{k}" data-path="{path}" value="{value}"{disabled}></td>"#,
                 name = escape(&l.name),
                 label = f.label(),
-                unit = units.symbol(q),
+                unit = match units.symbol(q) {
+                    "" => String::new(),
+                    u => format!(" ({u})"),
+                },
                 path = f.path(i),
                 value = units.show(q, f.get(l)),
                 disabled = if f.applies(l.joint) { "" } else { " disabled" },
             ));
         }
         out.push_str("</tr>");
+    }
+    out
+}
+
+/// The heading row of a design of `convention`: each column with its unit (the joint's own
+/// values in both joint types' units).
+fn headings_html(convention: Convention, units: Units) -> String {
+    let mut out = String::from(
+        r#"<th scope="col">#</th><th scope="col">name</th><th scope="col">joint</th>"#,
+    );
+    for k in Field::columns(convention) {
+        let f = Field::ALL[k];
+        let (rev, pri) = (
+            units.symbol(f.quantity(JointType::Revolute)),
+            units.symbol(f.quantity(JointType::Prismatic)),
+        );
+        let unit = match (rev, pri) {
+            ("", _) => String::new(),
+            (r, p) if r == p => format!(" ({r})"),
+            (r, p) => format!(" ({r} | {p})"),
+        };
+        out.push_str(&format!(
+            r#"<th scope="col">{}<span class="unit">{unit}</span></th>"#,
+            f.label()
+        ));
     }
     out
 }
@@ -52,23 +82,11 @@ pub fn LinkTable() -> impl IntoView {
     let body = NodeRef::<leptos::html::Tbody>::new();
     let rows = move || {
         let units = ctx.units.get();
-        ctx.with_robot(|r| rows_html(&r.links, units))
+        ctx.with_robot(|r| rows_html(&r.links, r.convention, units))
     };
-    // The unit follows the display units (a reactive text, so headings update with them).
-    let heading = move |f: Field| {
-        let unit = move || {
-            let u = ctx.units.get();
-            let unit = u.symbol(f.quantity(JointType::Revolute));
-            if matches!(
-                f,
-                Field::Offset | Field::QlimLo | Field::QlimHi | Field::Home
-            ) {
-                format!(" ({unit} | {})", u.symbol(f.quantity(JointType::Prismatic)))
-            } else {
-                format!(" ({unit})")
-            }
-        };
-        view! { <th scope="col">{f.label()}<span class="unit">{unit}</span></th> }
+    let headings = move || {
+        let units = ctx.units.get();
+        ctx.with_robot(|r| headings_html(r.convention, units))
     };
     let select = move |ev: web_sys::Event| {
         if let Some((_, i)) = browser::indexed_target(&ev, "data-link") {
@@ -97,26 +115,40 @@ pub fn LinkTable() -> impl IntoView {
             }
         }
     };
+    // The row actions' buttons, told apart by their data-action, on the selected link.
+    let on_action = move |ev: web_sys::MouseEvent| {
+        let Some((_, action)) = browser::target_with(&ev, "data-action") else {
+            return;
+        };
+        ctx.act(|s| {
+            let i = s.selected();
+            match action.as_str() {
+                "add" => s.add_link(),
+                "before" => s.insert_link(i),
+                "after" => s.insert_link(i + 1),
+                "duplicate" => s.duplicate_link(i),
+                "up" => s.move_link(i, -1),
+                "down" => s.move_link(i, 1),
+                "delete" => s.delete_link(i),
+                _ => Ok(()),
+            }
+        });
+    };
     let view = view! {
-        <div class="row-actions" role="toolbar" aria-label="Link actions">
-            <button on:click=move |_| ctx.act(|s| s.add_link())>"Add link"</button>
-            <button on:click=move |_| ctx.act(|s| s.insert_link(s.selected()))>"Insert before"</button>
-            <button on:click=move |_| ctx.act(|s| s.insert_link(s.selected() + 1))>"Insert after"</button>
-            <button on:click=move |_| ctx.act(|s| s.duplicate_link(s.selected()))>"Duplicate"</button>
-            <button on:click=move |_| ctx.act(|s| s.move_link(s.selected(), -1))>"Move up"</button>
-            <button on:click=move |_| ctx.act(|s| s.move_link(s.selected(), 1))>"Move down"</button>
-            <button on:click=move |_| ctx.act(|s| s.delete_link(s.selected()))>"Delete link"</button>
+        <div class="row-actions" role="toolbar" aria-label="Link actions" on:click=on_action>
+            <button data-action="add">"Add link"</button>
+            <button data-action="before">"Insert before"</button>
+            <button data-action="after">"Insert after"</button>
+            <button data-action="duplicate">"Duplicate"</button>
+            <button data-action="up">"Move up"</button>
+            <button data-action="down">"Move down"</button>
+            <button data-action="delete">"Delete link"</button>
         </div>
         <div class="table-scroll">
             <table aria-label="Links" class="links">
                 <caption>"Links"</caption>
                 <thead>
-                    <tr>
-                        <th scope="col">"#"</th>
-                        <th scope="col">"name"</th>
-                        <th scope="col">"joint"</th>
-                        {Field::ALL.into_iter().map(heading).collect_view()}
-                    </tr>
+                    <tr inner_html=headings></tr>
                 </thead>
                 <tbody node_ref=body inner_html=rows on:focusin=move |ev: web_sys::FocusEvent| select(ev.into()) on:click=move |ev: web_sys::MouseEvent| select(ev.into()) on:change=on_change></tbody>
             </table>

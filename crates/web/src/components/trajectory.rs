@@ -286,14 +286,38 @@ pub fn Trajectory() -> impl IntoView {
     let rate =
         move || ctx.with_robot(|r| r.trajectory.as_ref().map_or(DEFAULT_RATE_HZ, |t| t.rate_hz));
 
+    // The way-point actions' buttons, told apart by their data-action, on the selected one.
+    let on_action = move |ev: web_sys::MouseEvent| {
+        let Some((_, action)) = browser::target_with(&ev, "data-action") else {
+            return;
+        };
+        let i = selected.get_untracked();
+        match action.as_str() {
+            "add" => ctx.act(|s| s.add_waypoint()),
+            "delete" => ctx.act(|s| s.delete_waypoint(i)),
+            "up" => {
+                ctx.act(|s| s.move_waypoint(i, -1));
+                selected.set(i.saturating_sub(1));
+            }
+            "down" => {
+                ctx.act(|s| s.move_waypoint(i, 1));
+                selected.set(i + 1);
+            }
+            _ => {
+                if let Some(input) = file_input.get() {
+                    input.click();
+                }
+            }
+        }
+    };
     view! {
         <h2 id="trajectory-heading">"Trajectory"</h2>
-        <div class="row-actions" role="toolbar" aria-label="Way-point actions">
-            <button on:click=move |_| ctx.act(|s| s.add_waypoint())>"Add way-point"</button>
-            <button on:click=move |_| { let i = selected.get_untracked(); ctx.act(|s| s.delete_waypoint(i)); }>"Delete way-point"</button>
-            <button on:click=move |_| { let i = selected.get_untracked(); ctx.act(|s| s.move_waypoint(i, -1)); selected.set(i.saturating_sub(1)); }>"Move up"</button>
-            <button on:click=move |_| { let i = selected.get_untracked(); ctx.act(|s| s.move_waypoint(i, 1)); selected.set(i + 1); }>"Move down"</button>
-            <button on:click=move |_| { if let Some(i) = file_input.get() { i.click(); } }>"Import CSV"</button>
+        <div class="row-actions" role="toolbar" aria-label="Way-point actions" on:click=on_action>
+            <button data-action="add">"Add way-point"</button>
+            <button data-action="delete">"Delete way-point"</button>
+            <button data-action="up">"Move up"</button>
+            <button data-action="down">"Move down"</button>
+            <button data-action="csv">"Import CSV"</button>
             <input type="file" accept=".csv,text/csv" hidden node_ref=file_input aria-hidden="true" tabindex="-1"
                 on:change=move |ev| {
                     let input: web_sys::HtmlInputElement = event_target(&ev);

@@ -7,13 +7,18 @@ use super::errors::no_link;
 use super::store::Store;
 use crate::units::{Quantity, Units};
 
-/// An editable link-table cell.
+/// An editable link-table cell: a DH parameter, a general link's origin or axis component, or
+/// one of the joint's own values.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Field {
     A,
     Alpha,
     D,
     Theta,
+    /// A general link's origin: x, y, z (m), then roll, pitch, yaw (rad).
+    Origin(usize),
+    /// A general link's joint axis, component 0–2.
+    Axis(usize),
     Offset,
     QlimLo,
     QlimHi,
@@ -21,16 +26,36 @@ pub enum Field {
 }
 
 impl Field {
-    pub const ALL: [Field; 8] = [
+    pub const ALL: [Field; 17] = [
         Field::A,
         Field::Alpha,
         Field::D,
         Field::Theta,
+        Field::Origin(0),
+        Field::Origin(1),
+        Field::Origin(2),
+        Field::Origin(3),
+        Field::Origin(4),
+        Field::Origin(5),
+        Field::Axis(0),
+        Field::Axis(1),
+        Field::Axis(2),
         Field::Offset,
         Field::QlimLo,
         Field::QlimHi,
         Field::Home,
     ];
+
+    /// The cells (indices into [`Field::ALL`]) of a design of convention `c`: the four DH
+    /// parameters, or a general link's origin and axis; then the joint's own values.
+    pub fn columns(c: Convention) -> impl Iterator<Item = usize> {
+        let (first, last) = if c == Convention::General {
+            (4, 13)
+        } else {
+            (0, 4)
+        };
+        (first..last).chain(13..17)
+    }
 
     /// Column heading.
     pub fn label(self) -> &'static str {
@@ -39,6 +64,8 @@ impl Field {
             Field::Alpha => "α",
             Field::D => "d",
             Field::Theta => "θ",
+            Field::Origin(k) => ["x", "y", "z", "roll", "pitch", "yaw"][k],
+            Field::Axis(k) => ["axis x", "axis y", "axis z"][k],
             Field::Offset => "offset",
             Field::QlimLo => "min",
             Field::QlimHi => "max",
@@ -53,6 +80,13 @@ impl Field {
             Field::Alpha => LinkField::Alpha.path(link, &[]),
             Field::D => LinkField::D.path(link, &[]),
             Field::Theta => LinkField::Theta.path(link, &[]),
+            Field::Origin(k) => format!(
+                "{}.{}[{}]",
+                LinkField::Origin.path(link, &[]),
+                if k < 3 { "xyz" } else { "rpy" },
+                k % 3
+            ),
+            Field::Axis(k) => LinkField::Axis.path(link, &[k]),
             Field::Offset => LinkField::Offset.path(link, &[]),
             Field::QlimLo => LinkField::Qlim.path(link, &[0]),
             Field::QlimHi => LinkField::Qlim.path(link, &[1]),
@@ -70,16 +104,23 @@ impl Field {
         match self {
             Field::A | Field::D => Quantity::Length,
             Field::Alpha | Field::Theta => Quantity::Angle,
+            Field::Origin(k) if k < 3 => Quantity::Length,
+            Field::Origin(_) => Quantity::Angle,
+            Field::Axis(_) => Quantity::Plain,
             Field::Offset | Field::QlimLo | Field::QlimHi | Field::Home => joint_q,
         }
     }
 
     pub fn get(self, l: &Link) -> f64 {
+        let origin = l.origin.unwrap_or_default();
         match self {
             Field::A => l.a,
             Field::Alpha => l.alpha,
             Field::D => l.d,
             Field::Theta => l.theta,
+            Field::Origin(k) if k < 3 => origin.xyz[k],
+            Field::Origin(k) => origin.rpy[k - 3],
+            Field::Axis(k) => l.axis.unwrap_or_default()[k],
             Field::Offset => l.offset,
             Field::QlimLo => l.qlim[0],
             Field::QlimHi => l.qlim[1],
@@ -93,6 +134,9 @@ impl Field {
             Field::Alpha => l.alpha = v,
             Field::D => l.d = v,
             Field::Theta => l.theta = v,
+            Field::Origin(k) if k < 3 => l.origin.get_or_insert_with(Default::default).xyz[k] = v,
+            Field::Origin(k) => l.origin.get_or_insert_with(Default::default).rpy[k - 3] = v,
+            Field::Axis(k) => l.axis.get_or_insert([0.0, 0.0, 1.0])[k] = v,
             Field::Offset => l.offset = v,
             Field::QlimLo => l.qlim[0] = v,
             Field::QlimHi => l.qlim[1] = v,
@@ -191,14 +235,17 @@ impl Store {
             .map(|l| l.a.abs().max(l.d.abs()))
             .filter(|&x| x > 0.0)
             .unwrap_or(0.3);
-        let mut link = Link::new(
-            self.unique_name(index),
-            JointType::Revolute,
-            a,
-            0.0,
-            0.0,
-            0.0,
-        );
+        let name = self.unique_name(index);
+        let mut link = if self.robot().convention == Convention::General {
+            // A general link a link-length along x from the one before, turning about z.
+            let origin = linklab_kin::robot::Origin {
+                xyz: [a, 0.0, 0.0],
+                rpy: [0.0; 3],
+            };
+            Link::general(name, JointType::Revolute, origin, [0.0, 0.0, 1.0])
+        } else {
+            Link::new(name, JointType::Revolute, a, 0.0, 0.0, 0.0)
+        };
         link.color = Some(
             linklab_kin::scene::PALETTE[index % linklab_kin::scene::PALETTE.len()].to_string(),
         );
