@@ -22,10 +22,19 @@ async function convention(page) {
   return page.getByRole('combobox', { name: 'DH convention' }).inputValue();
 }
 
-async function notice(page) {
-  const s = page.locator('[role=status]');
-  await s.waitFor({ state: 'visible', timeout: WAIT_MS });
-  return (await s.textContent()).trim();
+/** Waits until the notice line says something matching `re` (the last action's notice: an
+ * earlier one may still be shown while an import runs in the worker) and returns it. */
+async function notice(page, re) {
+  const shown = await page.waitForFunction(
+    (source) => {
+      const s = document.querySelector('[role=status]');
+      const text = s && !s.hidden ? s.textContent.trim() : '';
+      return new RegExp(source).test(text) && text;
+    },
+    re.source,
+    { timeout: WAIT_MS },
+  );
+  return shown.jsonValue();
 }
 
 /** Waits until the end-effector readout differs from `before` (an edit or import landed). */
@@ -80,7 +89,7 @@ for (const mode of ['webgpu', 'webgl2']) {
       await (await download).saveAs(urdfPath);
       assert.match(readFileSync(urdfPath, 'utf8'), /<robot name="Puma 560">/);
       await pick('Import URDF', urdfPath);
-      assert.match(await notice(page), /Imported puma\.urdf: 6 joints, from world to tool\./);
+      assert.match(await notice(page, /Imported puma\.urdf/), /Imported puma\.urdf: 6 joints, from world to tool\./);
       assert.equal(await convention(page), 'general');
       const heads = await headings(page);
       for (const h of ['x (m)', 'y (m)', 'z (m)', 'roll (°)', 'pitch (°)', 'yaw (°)', 'axis x', 'axis y', 'axis z']) {
@@ -112,7 +121,7 @@ for (const mode of ['webgpu', 'webgl2']) {
       const before = await readEe(page);
       await page.getByRole('button', { name: 'Convert to DH', exact: true }).click();
       await page.waitForFunction(() => document.querySelector('select[aria-label="DH convention"]')?.value === 'standard', null, { timeout: WAIT_MS });
-      assert.match(await notice(page), /Converted to standard DH/);
+      assert.match(await notice(page, /Converted to/), /Converted to standard DH/);
       assert.ok((await headings(page)).includes('a (m)'));
       assert.ok(close(await readEe(page), before), 'the tool has not moved');
       assert.ok(await page.getByRole('button', { name: 'Convert to DH', exact: true }).isHidden(), 'nothing left to convert');
@@ -143,7 +152,7 @@ for (const mode of ['webgpu', 'webgl2']) {
         dt.items.add(new File([t], 'planar_branch.urdf', { type: 'application/xml' }));
         window.dispatchEvent(new DragEvent('drop', { dataTransfer: dt, bubbles: true, cancelable: true }));
       }, text);
-      const message = await notice(page);
+      const message = await notice(page, /Imported planar_branch/);
       assert.match(message, /Imported planar_branch\.urdf: 2 joints, from world to hand\./);
       assert.match(message, /camera_mount.*held at zero/);
       await page.waitForFunction(() => document.querySelectorAll('table[aria-label="Links"] tbody tr').length === 2, null, { timeout: WAIT_MS });
