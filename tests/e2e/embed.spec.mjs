@@ -116,16 +116,20 @@ for (const mode of ['webgpu', 'webgl2']) {
       await page.close();
     });
 
-    step('?embed=1 with no design opens the default arm (not a visitor\'s working copy)', async () => {
+    step('?embed=1 with no design opens the default arm, not the visitor\'s working copy', async () => {
+      // The app's own origin (no iframe: the browser partitions a framed page's storage, which
+      // would hide the working copy whatever the embed did).
       const app = await openApp(context, { mode });
       await app.page.getByRole('combobox', { name: 'Preset' }).selectOption('stanford');
       await app.page.waitForFunction(() => (localStorage.getItem('linklab.v1.working') ?? '').includes('Stanford'), null, { timeout: WAIT_MS });
-      await app.page.close();
-      const frame = await embedIn(appUrl(mode, 'embed=1'));
-      const signature = await sliderSignature(frame.getByRole('group', { name: 'Joint values' }).getByRole('slider'));
+      await app.page.goto(appUrl(mode, 'embed=1'), { waitUntil: 'load', timeout: WAIT_MS });
+      const sliders = app.page.getByRole('group', { name: 'Joint values' }).getByRole('slider');
+      await sliders.first().waitFor({ timeout: WAIT_MS });
+      const signature = await sliderSignature(sliders);
       assert.equal(signature.length, 6, 'the Puma 560 has six joints');
       assert.notDeepEqual(signature, stanfordSliders, 'not the Stanford arm of the working copy');
-      await page.close();
+      assert.ok((await app.page.evaluate(() => localStorage.getItem('linklab.v1.working'))).includes('Stanford'), 'the working copy is untouched');
+      await app.page.close();
     });
   });
 }
