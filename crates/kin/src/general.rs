@@ -13,7 +13,7 @@
 
 use nalgebra::{Rotation3, Translation3, Vector3};
 
-use crate::pose::{pose_from_rows, pose_to_rows, Pose};
+use crate::pose::{pose_to_rows, Pose};
 use crate::robot::{Convention, JointType, Link, Origin, Robot};
 
 fn rz(angle: f64) -> Pose {
@@ -93,15 +93,10 @@ pub fn from_dh(robot: &Robot) -> Robot {
         let r = post.rotation.matrix();
         let com = post * nalgebra::Point3::from(dh.com);
         link.com = [com.x, com.y, com.z];
-        let inertia = r * crate::pose::matrix3_from_rows(&dh.inertia) * r.transpose();
-        link.inertia = std::array::from_fn(|i| std::array::from_fn(|j| inertia[(i, j)]));
+        link.inertia = crate::pose::turned_rows(r, &dh.inertia);
         post_prev = post;
     }
-    let tool = robot
-        .tool
-        .as_ref()
-        .map(pose_from_rows)
-        .unwrap_or_else(Pose::identity);
+    let tool = robot.t_flange_tool();
     let tool = post_prev * tool;
     out.tool = (tool != Pose::identity()).then(|| pose_to_rows(&tool));
     out
@@ -206,22 +201,13 @@ pub fn to_dh(robot: &Robot) -> Result<Robot, String> {
         let r = t_dh_link.rotation.matrix();
         let com = t_dh_link * nalgebra::Point3::from(general.com);
         link.com = [com.x, com.y, com.z];
-        let inertia = r * crate::pose::matrix3_from_rows(&general.inertia) * r.transpose();
-        link.inertia = std::array::from_fn(|i| std::array::from_fn(|j| inertia[(i, j)]));
+        link.inertia = crate::pose::turned_rows(r, &general.inertia);
         (link.origin, link.axis) = (None, None);
         frames.push(f);
     }
-    let base = robot
-        .base
-        .as_ref()
-        .map(pose_from_rows)
-        .unwrap_or_else(Pose::identity);
+    let base = robot.t_world_base();
     out.base = Some(pose_to_rows(&(base * frames[0])));
-    let tool = robot
-        .tool
-        .as_ref()
-        .map(pose_from_rows)
-        .unwrap_or_else(Pose::identity);
+    let tool = robot.t_flange_tool();
     let tool = frames[n].inverse() * t_base_link[n - 1] * tool;
     out.tool = (tool != Pose::identity()).then(|| pose_to_rows(&tool));
     check_same_arm(&model, &out, &q_zero, &axes)?;
@@ -349,15 +335,10 @@ mod tests {
             let com = turn.inverse() * Vector3::from(link.com);
             link.com = com.into();
             let r = turn.matrix();
-            let inertia = r.transpose() * crate::pose::matrix3_from_rows(&link.inertia) * r;
-            link.inertia = std::array::from_fn(|i| std::array::from_fn(|j| inertia[(i, j)]));
+            link.inertia = crate::pose::turned_rows(&r.transpose(), &link.inertia);
             q_prev = turn;
         }
-        let tool = out
-            .tool
-            .as_ref()
-            .map(pose_from_rows)
-            .unwrap_or_else(Pose::identity);
+        let tool = out.t_flange_tool();
         let tool = Pose::from_parts(Translation3::identity(), q_prev.inverse()) * tool;
         out.tool = Some(pose_to_rows(&tool));
         out

@@ -4,7 +4,7 @@
 
 use nalgebra::{Matrix3, Vector3};
 
-use crate::pose::{matrix3_from_rows, pose_from_rows, Pose};
+use crate::pose::{matrix3_from_rows, Pose};
 use crate::robot::{Convention, Payload, Robot};
 use crate::spatial::SpatialInertia;
 use crate::twist::Twist;
@@ -86,11 +86,7 @@ impl Model {
     /// ```
     pub fn new(robot: Robot) -> Result<Model, ValidationError> {
         validate::check(&robot)?;
-        let t_flange_tool = robot
-            .tool
-            .as_ref()
-            .map(pose_from_rows)
-            .unwrap_or_else(Pose::identity);
+        let t_flange_tool = robot.t_flange_tool();
         let mut links: Vec<LinkConst> = robot
             .links
             .iter()
@@ -123,11 +119,7 @@ impl Model {
         if let (Some(load), Some(last)) = (&robot.payload, links.last_mut()) {
             carry(last, load, &t_flange_tool);
         }
-        let t_world_base = robot
-            .base
-            .as_ref()
-            .map(pose_from_rows)
-            .unwrap_or_else(Pose::identity);
+        let t_world_base = robot.t_world_base();
         Ok(Model {
             gravity: Vector3::from(robot.gravity),
             robot,
@@ -204,19 +196,13 @@ impl Model {
     }
 }
 
-/// The rotation that turns z onto the unit vector `axis` (the shortest such turn).
+/// The rotation that turns z onto the unit vector `axis` (the shortest such turn; half a turn
+/// about x for −z).
 pub(crate) fn z_onto(axis: &Vector3<f64>) -> Matrix3<f64> {
-    let z = Vector3::z();
-    let c = z.dot(axis);
-    if c > 1.0 - 1e-15 {
-        return Matrix3::identity();
-    }
-    if c < -1.0 + 1e-15 {
-        // Half a turn about x.
-        return Matrix3::new(1.0, 0.0, 0.0, 0.0, -1.0, 0.0, 0.0, 0.0, -1.0);
-    }
-    let k = z.cross(axis).normalize();
-    *nalgebra::Rotation3::from_axis_angle(&nalgebra::Unit::new_unchecked(k), c.acos()).matrix()
+    nalgebra::Rotation3::rotation_between(&Vector3::z(), axis).map_or_else(
+        || Matrix3::new(1.0, 0.0, 0.0, 0.0, -1.0, 0.0, 0.0, 0.0, -1.0),
+        |r| *r.matrix(),
+    )
 }
 
 /// The fixed parts of a general design's links (see [`FixedPart`]), its links' dynamics turned

@@ -43,6 +43,13 @@ pub fn pose_from_xyz_rpy(xyz: [f64; 3], rpy: [f64; 3]) -> Pose {
     )
 }
 
+/// The 3×3 tensor `m` (rows) seen through the rotation `r`: `r·m·rᵀ`, as rows (an inertia
+/// moved into turned axes).
+pub fn turned_rows(r: &Matrix3<f64>, m: &[[f64; 3]; 3]) -> [[f64; 3]; 3] {
+    let t = r * matrix3_from_rows(m) * r.transpose();
+    std::array::from_fn(|i| std::array::from_fn(|j| t[(i, j)]))
+}
+
 /// Any matrix as a list of rows (for JSON and the app's tables).
 pub fn matrix_rows<R: Dim, C: Dim, S: RawStorage<f64, R, C>>(
     m: &Matrix<f64, R, C, S>,

@@ -194,6 +194,12 @@ pub fn default_qlim(joint: JointType) -> [f64; 2] {
     }
 }
 
+fn pose_or_identity(rows: &Option<[[f64; 4]; 4]>) -> crate::pose::Pose {
+    rows.as_ref()
+        .map(crate::pose::pose_from_rows)
+        .unwrap_or_else(crate::pose::Pose::identity)
+}
+
 /// Display settings kept with a design.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct ViewSettings {
@@ -347,6 +353,16 @@ impl Robot {
     /// Home joint values (rad or m per joint).
     pub fn q_home(&self) -> Vec<f64> {
         self.links.iter().map(|l| l.home).collect()
+    }
+
+    /// The base transform (world → base) as a pose; identity when the design has none.
+    pub fn t_world_base(&self) -> crate::pose::Pose {
+        pose_or_identity(&self.base)
+    }
+
+    /// The tool transform (last link frame → tool) as a pose; identity when the design has none.
+    pub fn t_flange_tool(&self) -> crate::pose::Pose {
+        pose_or_identity(&self.tool)
     }
 }
 

@@ -19,7 +19,7 @@ use nalgebra::{Rotation3, Translation3, Vector3};
 
 use crate::human::exact;
 use crate::model::Model;
-use crate::pose::{pose_from_rows, Pose};
+use crate::pose::Pose;
 use crate::robot::{JointType, Link};
 
 /// The `effort` and `velocity` written where the design gives no limit.
@@ -73,7 +73,7 @@ pub fn export(model: &Model) -> String {
         out,
         "<?xml version=\"1.0\"?>\n<!-- LinkLab design, written by `linklab urdf export`. SI units: m, kg, s, rad. -->\n<robot name=\"{}\">\n  <link name=\"world\"/>\n  <joint name=\"base_joint\" type=\"fixed\">\n    <parent link=\"world\"/>\n    <child link=\"base\"/>\n    {}\n  </joint>\n  <link name=\"base\"/>",
         attr(&robot.name),
-        origin(&robot.base.as_ref().map(pose_from_rows).unwrap_or_else(Pose::identity)),
+        origin(&robot.t_world_base()),
     );
     let names = joint_names(&robot.links);
     // The same arm in the general form, and its model (for a payload merged into the last link).
@@ -133,11 +133,7 @@ pub fn export(model: &Model) -> String {
         );
         parent = child;
     }
-    let tool = general
-        .tool
-        .as_ref()
-        .map(pose_from_rows)
-        .unwrap_or_else(Pose::identity);
+    let tool = general.t_flange_tool();
     let _ = writeln!(
         out,
         "  <joint name=\"tool_joint\" type=\"fixed\">\n    <parent link=\"{parent}\"/>\n    <child link=\"tool\"/>\n    {}\n  </joint>\n  <link name=\"tool\"/>\n</robot>",
