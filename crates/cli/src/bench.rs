@@ -5,10 +5,9 @@ use std::io::Write;
 use std::time::Instant;
 
 use linklab_kin::dynamics::{inertia_matrix, rne, RneTerms};
-use linklab_kin::rng::SplitMix64;
-use linklab_kin::robot::TrajectorySpec;
+use linklab_kin::rng::benchmark_pool;
 use linklab_kin::sim::{benchmark_case, simulate};
-use linklab_kin::trajectory::plan::{benchmark_line, plan};
+use linklab_kin::trajectory::plan::{benchmark_start, plan};
 use linklab_kin::{fk, ik, jacobian, Data, Model};
 use nalgebra::DMatrix;
 
@@ -48,34 +47,9 @@ fn time_op(mut f: impl FnMut(usize)) -> (f64, f64) {
 /// Samples in the planned Cartesian line.
 const PLAN_SAMPLES: usize = 1000;
 
-/// The first pool configuration that can follow [`benchmark_line`] from it, and that line.
-fn cartesian_spec(model: &Model, pool: &[Vec<f64>]) -> (TrajectorySpec, Vec<f64>) {
-    let q = pool
-        .iter()
-        .take(16)
-        .find(|q| {
-            plan(model, &benchmark_line(model, q, PLAN_SAMPLES), q)
-                .segments
-                .iter()
-                .all(|s| s.computed)
-        })
-        .unwrap_or(&pool[0]);
-    (benchmark_line(model, q, PLAN_SAMPLES), q.clone())
-}
-
 pub fn run(model: &Model, json: bool) {
     let n = model.dof();
-    let mut rng = SplitMix64::new(42);
-    let pool: Vec<Vec<f64>> = (0..POOL)
-        .map(|_| {
-            let mut q = vec![0.0; n];
-            rng.config_within_limits(model, &mut q);
-            q
-        })
-        .collect();
-    let qd: Vec<Vec<f64>> = (0..POOL)
-        .map(|_| (0..n).map(|_| rng.uniform(-1.0, 1.0)).collect())
-        .collect();
+    let (pool, qd) = benchmark_pool(model, POOL);
     let mut data = Data::new(model);
     let mut tau = vec![0.0; n];
     let mut m = DMatrix::zeros(n, n);
@@ -138,7 +112,7 @@ pub fn run(model: &Model, json: bool) {
         }),
         String::new(),
     );
-    let (spec, seed) = cartesian_spec(model, &pool);
+    let (spec, seed) = benchmark_start(model, &pool, PLAN_SAMPLES);
     let mut computed = false;
     let timing = time_op(|_| {
         let p = plan(model, &spec, &seed);

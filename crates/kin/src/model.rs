@@ -30,7 +30,8 @@ pub struct LinkConst {
     pub com: Vector3<f64>,
     /// Inertia about the COM, link-frame axes (kg·m²).
     pub inertia: Matrix3<f64>,
-    /// The body about its link frame's origin, for the inertia matrix.
+    /// The body about its joint frame's origin, in that frame's axes, for the inertia matrix
+    /// (see [`body_at_joint`]).
     pub body: SpatialInertia,
     /// Reflected armature G²·Jm (kg·m²).
     pub armature: f64,
@@ -103,7 +104,7 @@ impl Model {
                     mass: l.mass,
                     com: Vector3::from(l.com),
                     inertia,
-                    body: SpatialInertia::of_body(l.mass, &l.com, &inertia),
+                    body: SpatialInertia::ZERO,
                     armature: g * g * l.motor_inertia,
                     viscous: g * g * l.viscous,
                     coulomb: [g.abs() * l.coulomb[0], g.abs() * l.coulomb[1]],
@@ -118,6 +119,9 @@ impl Model {
         };
         if let (Some(load), Some(last)) = (&robot.payload, links.last_mut()) {
             carry(last, load, &t_flange_tool);
+        }
+        for link in &mut links {
+            link.body = body_at_joint(robot.convention, link);
         }
         let t_world_base = robot.t_world_base();
         Ok(Model {
@@ -191,6 +195,7 @@ impl Model {
         let mut out = self.clone();
         if let Some(last) = out.links.last_mut() {
             carry(last, load, &self.t_flange_tool);
+            last.body = body_at_joint(self.convention(), last);
         }
         out
     }
@@ -231,11 +236,6 @@ fn general_links(
         });
         link.com = r_align.transpose() * link.com;
         link.inertia = r_align.transpose() * link.inertia * r_align;
-        link.body = SpatialInertia::of_body(
-            link.mass,
-            &[link.com.x, link.com.y, link.com.z],
-            &link.inertia,
-        );
         r_prev = r_align;
     }
     let r_last = Pose::from_parts(
@@ -266,5 +266,25 @@ fn carry(last: &mut LinkConst, load: &Payload, t_flange_tool: &Pose) {
     last.mass = mass;
     last.com = com;
     last.inertia = inertia;
-    last.body = SpatialInertia::of_body(mass, &[com.x, com.y, com.z], &inertia);
+}
+
+/// Link `link`'s body about its joint's frame (the frame whose z is the joint axis and that
+/// moves with the body), in that frame's axes. In modified DH and the general form that is the
+/// link frame itself. In standard DH, link i's frame sits at the far end of the body, and the
+/// joint frame is frame i−1 turned by θ and moved by d (`Rz(θ) Tz(d)`), from which the link
+/// frame is `Tx(a) Rx(α)` away: there the centre of mass is `(a, 0, 0) + Rx(α)·com` and the
+/// inertia `Rx(α)·I·Rx(α)ᵀ`.
+fn body_at_joint(convention: Convention, link: &LinkConst) -> SpatialInertia {
+    let (com, inertia) = match convention {
+        Convention::Standard => {
+            let (s, c) = (link.twist.sin, link.twist.cos);
+            let r = Matrix3::new(1.0, 0.0, 0.0, 0.0, c, -s, 0.0, s, c);
+            (
+                Vector3::new(link.a, 0.0, 0.0) + r * link.com,
+                r * link.inertia * r.transpose(),
+            )
+        }
+        Convention::Modified | Convention::General => (link.com, link.inertia),
+    };
+    SpatialInertia::of_body(link.mass, &[com.x, com.y, com.z], &inertia)
 }

@@ -36,3 +36,22 @@ impl SplitMix64 {
         }
     }
 }
+
+/// What `linklab bench` and the wasm bench cycle through, so that no result can be hoisted
+/// out of their loops: `count` configurations within the joint limits (rad or m), then `count`
+/// joint-rate vectors with entries uniform in [−1, 1) (rad/s or m/s), from seed 42.
+pub fn benchmark_pool(model: &crate::model::Model, count: usize) -> (Vec<Vec<f64>>, Vec<Vec<f64>>) {
+    let n = model.dof();
+    let mut rng = SplitMix64::new(42);
+    let q = (0..count)
+        .map(|_| {
+            let mut q = vec![0.0; n];
+            rng.config_within_limits(model, &mut q);
+            q
+        })
+        .collect();
+    let qd = (0..count)
+        .map(|_| (0..n).map(|_| rng.uniform(-1.0, 1.0)).collect())
+        .collect();
+    (q, qd)
+}

@@ -5,8 +5,7 @@
 
 use linklab_kin::dynamics::{inertia_matrix, rne, RneTerms};
 use linklab_kin::ik::{IkOptions, IkSolver, IkTarget, LevenbergMarquardt};
-use linklab_kin::rng::SplitMix64;
-use linklab_kin::trajectory::plan::{benchmark_line, plan};
+use linklab_kin::trajectory::plan::{benchmark_start, plan};
 use linklab_kin::{fk, jacobian, presets, Data, Model, Pose};
 use nalgebra::DMatrix;
 use wasm_bindgen::prelude::*;
@@ -22,11 +21,21 @@ extern "C" {
     fn log(s: &str);
 }
 
-/// Median ns per call over 21 batches of `calls` calls, after warm-up batches that let the
-/// engine tier the code up to its optimising compiler.
-fn median_ns(calls: usize, mut f: impl FnMut(usize)) -> f64 {
-    for k in 0..5 * calls {
-        f(k);
+/// Median ns per call over 21 batches, each of enough calls to last at least 5 ms
+/// (performance.now() is coarsened to 0.1 ms on a page that is not cross-origin isolated).
+/// Finding that count runs the call for about as long again first, which lets the engine tier
+/// the code up to its optimising compiler.
+fn median_ns(mut f: impl FnMut(usize)) -> f64 {
+    let mut calls = 1usize;
+    loop {
+        let t0 = now_ms();
+        for k in 0..calls {
+            f(k);
+        }
+        if now_ms() - t0 >= 5.0 {
+            break;
+        }
+        calls *= 2;
     }
     let mut v: Vec<f64> = (0..21)
         .map(|b| {
@@ -41,89 +50,88 @@ fn median_ns(calls: usize, mut f: impl FnMut(usize)) -> f64 {
     v[10]
 }
 
+/// Configurations cycled through, as `linklab bench`'s (same count and seed).
+const POOL: usize = 256;
+
+/// Every preset's hot paths, timed as `linklab bench` times them (the same pool of
+/// configurations and velocities): a line per preset, and a JSON line per operation
+/// (`{"wasm":true,"robot","op","ns_median"}`, the ops named as in `linklab bench --json`) for
+/// `scripts/bench/wasm-vs-native.sh`. Every preset runs once to warm the engine up, then once
+/// to be reported.
+///
 /// Ignored in the regular run (debug wasm is slow and its timings meaningless); run it with
 /// `cargo test --release --target wasm32-unknown-unknown -p linklab-kin --test wasm_bench -- --include-ignored --nocapture`.
 #[wasm_bindgen_test]
 #[ignore]
 fn wasm_hot_path_medians() {
-    // The first round only warms the engine up; the second is reported.
-    for key in ["ur5", "panda", "ur5", "panda"] {
-        let model = Model::new(presets::robot(key).unwrap()).unwrap();
-        let n = model.dof();
-        let mut rng = SplitMix64::new(3);
-        let pool: Vec<Vec<f64>> = (0..64)
-            .map(|_| {
-                let mut q = vec![0.0; n];
-                rng.config_within_limits(&model, &mut q);
-                q
-            })
-            .collect();
-        let mut data = Data::new(&model);
-        let mut tau = vec![0.0; n];
-        let mut m = DMatrix::zeros(n, n);
-        let terms = RneTerms::full(&model);
-        let mut sink = 0.0;
-        let fk_ns = median_ns(20_000, |k| {
-            sink += fk::end_effector(&model, &pool[k % 64]).translation.x
-        });
-        let fkj_ns = median_ns(20_000, |k| {
-            sink += jacobian::jacob0(&model, &mut data, &pool[k % 64])
-                .translation
-                .y
-                + data.jacob0[(0, 0)]
-        });
-        let rne_ns = median_ns(10_000, |k| {
-            rne(
-                &model,
-                &mut data,
-                &pool[k % 64],
-                &pool[(k + 1) % 64],
-                &pool[(k + 2) % 64],
-                terms,
-                &mut tau,
-            );
-            sink += tau[0];
-        });
-        let crba_ns = median_ns(10_000, |k| {
-            inertia_matrix(&model, &mut data, &pool[k % 64], &mut m);
-            sink += m[(0, 0)];
-        });
-        let mut solver = LevenbergMarquardt::new(&model);
-        let targets: Vec<Pose> = pool.iter().map(|q| fk::end_effector(&model, q)).collect();
-        let mid = model.q_mid();
-        let ik_ns = median_ns(50, |k| {
-            sink += solver
-                .solve(
-                    &IkTarget::pose(targets[k % 64]),
-                    &mid,
-                    &IkOptions::default(),
-                )
-                .pos_err_m
-        });
-        // The planning benchmark: a 1000-sample Cartesian line with torques (as `linklab bench`).
-        let start = pool
-            .iter()
-            .take(16)
-            .find(|q| {
-                plan(&model, &benchmark_line(&model, q, 1000), q)
-                    .segments
-                    .iter()
-                    .all(|s| s.computed)
-            })
-            .expect("a pool configuration follows the benchmark line");
-        let line_spec = benchmark_line(&model, start, 1000);
-        let plan_ns = median_ns(1, |_| {
-            sink += plan(&model, &line_spec, start).tau.len() as f64
-        });
-        let line = format!(
-            "wasm bench {key}: fk {fk_ns:.0} ns, fk+jacobian {fkj_ns:.0} ns, rne {rne_ns:.0} ns, inertia {crba_ns:.0} ns, ik {:.1} µs, plan 1000-sample Cartesian line {:.2} ms (medians)",
-            ik_ns / 1000.0,
-            plan_ns / 1e6
-        );
+    for report in [false, true] {
+        for preset in presets::PRESETS {
+            hot_paths(&Model::new(preset.robot()).unwrap(), preset.key, report);
+        }
+    }
+}
+
+fn hot_paths(model: &Model, key: &str, report: bool) {
+    let n = model.dof();
+    let (pool, qd) = linklab_kin::rng::benchmark_pool(model, POOL);
+    let mut data = Data::new(model);
+    let mut tau = vec![0.0; n];
+    let mut m = DMatrix::zeros(n, n);
+    let terms = RneTerms::full(model);
+    let mut sink = 0.0;
+    let fk_ns = median_ns(|k| sink += fk::end_effector(model, &pool[k % POOL]).translation.x);
+    let fkj_ns = median_ns(|k| {
+        sink += jacobian::jacob0(model, &mut data, &pool[k % POOL])
+            .translation
+            .y
+            + data.jacob0[(0, 0)]
+    });
+    let rne_ns = median_ns(|k| {
+        let (q, qd_k, qdd_k) = (&pool[k % POOL], &qd[k % POOL], &qd[(k + 1) % POOL]);
+        rne(model, &mut data, q, qd_k, qdd_k, terms, &mut tau);
+        sink += tau[0];
+    });
+    let crba_ns = median_ns(|k| {
+        inertia_matrix(model, &mut data, &pool[k % POOL], &mut m);
+        sink += m[(0, 0)];
+    });
+    let mut solver = LevenbergMarquardt::new(model);
+    let targets: Vec<Pose> = pool.iter().map(|q| fk::end_effector(model, q)).collect();
+    let mid = model.q_mid();
+    let ik_ns = median_ns(|k| {
+        sink += solver
+            .solve(
+                &IkTarget::pose(targets[k % POOL]),
+                &mid,
+                &IkOptions::default(),
+            )
+            .pos_err_m
+    });
+    // The planning benchmark: a 1000-sample Cartesian line with torques (as `linklab bench`).
+    let (line_spec, start) = benchmark_start(model, &pool, 1000);
+    let plan_ns = median_ns(|_| sink += plan(model, &line_spec, &start).tau.len() as f64);
+    let line = format!(
+        "wasm bench {key}: fk {fk_ns:.0} ns, fk+jacobian {fkj_ns:.0} ns, rne {rne_ns:.0} ns, inertia {crba_ns:.0} ns, ik {:.1} µs, plan 1000-sample Cartesian line {:.2} ms (medians)",
+        ik_ns / 1000.0,
+        plan_ns / 1e6
+    );
+    assert!(sink.is_finite());
+    for v in [fk_ns, fkj_ns, rne_ns, crba_ns, ik_ns, plan_ns] {
+        assert!(v.is_finite() && v > 0.0, "{line}");
+    }
+    if report {
         log(&line);
-        assert!(sink.is_finite());
-        for v in [fk_ns, fkj_ns, rne_ns, crba_ns, ik_ns, plan_ns] {
-            assert!(v.is_finite() && v > 0.0, "{line}");
+        let robot = &model.robot().name;
+        for (op, ns) in [
+            ("fk", fk_ns),
+            ("fk_jacobian", fkj_ns),
+            ("rne", rne_ns),
+            ("inertia", crba_ns),
+            ("plan_cartesian", plan_ns),
+        ] {
+            log(&format!(
+                "{{\"wasm\":true,\"robot\":\"{robot}\",\"op\":\"{op}\",\"ns_median\":{ns:.1}}}"
+            ));
         }
     }
 }
@@ -136,7 +144,7 @@ fn wasm_simulate_median() {
     let model = Model::new(presets::robot("puma560").unwrap()).unwrap();
     let (spec, reference) = linklab_kin::sim::benchmark_case(&model);
     let mut samples = 0;
-    let ns = median_ns(1, |_| {
+    let ns = median_ns(|_| {
         let run = linklab_kin::sim::simulate(&model, &spec, reference.clone()).unwrap();
         samples = run.samples.len();
     });
@@ -156,7 +164,7 @@ fn wasm_simulate_median() {
 fn wasm_workspace_100k() {
     let model = Model::new(presets::robot("puma560").unwrap()).unwrap();
     let mut points = 0;
-    let ns = median_ns(1, |k| {
+    let ns = median_ns(|k| {
         points = linklab_kin::workspace::sample(&model, 100_000, k as u64).len();
     });
     let line = format!(

@@ -1,13 +1,13 @@
 //! Joint-space inertia matrix M(q) by the composite-rigid-body algorithm in each joint's own
 //! frame, plus the reflected armature G²·Jm on the diagonal.
 //!
-//! No world frames: composites are carried from the tip to the root one DH transform at a time,
-//! and each column's momentum is carried down the chain the same way. A DH transform is four
-//! elementary steps (turns about z and x, shifts along z and x), each touching only a few
+//! No world frames: composites are carried from the tip to the root one joint frame at a time,
+//! and each column's momentum is carried down the chain the same way. Each step is four
+//! elementary ones (turns about z and x, shifts along z and x), each touching only a few
 //! entries; twists that are multiples of π/2 turn into swaps (see [`Twist`]).
 //!
-//! The joint frame of joint k is the frame whose z is its axis: frame k in standard DH (joint k
-//! turns body k, whose frame is k + 1), frame k + 1 in modified DH.
+//! The joint frame of joint k is the frame whose z is its axis and that moves with body k (see
+//! [`fill`]).
 
 use nalgebra::{DMatrix, Vector3};
 
@@ -18,7 +18,7 @@ use crate::dynamics::terms::RneTerms;
 use crate::model::{LinkConst, Model};
 use crate::robot::Convention;
 use crate::spatial::{Momentum, SpatialInertia};
-use crate::twist::TwistKind;
+use crate::twist::{Twist, TwistKind};
 
 /// Axis indices for [`ToParent::shift`].
 const X: usize = 0;
@@ -30,13 +30,6 @@ fn turn(u: f64, v: f64, c: f64, s: f64) -> (f64, f64) {
     (c * u - s * v, s * u + c * v)
 }
 
-/// The child-frame components `(u, v)` in the parent frame across the link's twist α (see
-/// [`crate::twist::Twist::to_parent`]).
-#[inline(always)]
-fn twist_pair(u: f64, v: f64, link: &LinkConst) -> (f64, f64) {
-    link.twist.to_parent(u, v)
-}
-
 /// The symmetric 2×2 block `(aa, bb, ab)` turned by an angle with cos 2φ `c2` and sin 2φ `s2`.
 #[inline(always)]
 fn turn_block(aa: f64, bb: f64, ab: f64, c2: f64, s2: f64) -> (f64, f64, f64) {
@@ -46,34 +39,25 @@ fn turn_block(aa: f64, bb: f64, ab: f64, c2: f64, s2: f64) -> (f64, f64, f64) {
     (mean + dc, mean - dc, ds)
 }
 
-/// The elementary steps of a DH transform, for a quantity given in the child frame and wanted
-/// in the parent frame.
+/// The elementary steps from one joint frame to the one before it, for a quantity given in the
+/// child frame and wanted in the parent frame.
 trait ToParent: Sized {
     /// Turned by θ about z, `(sin θ, cos θ)` given.
     fn turn_z(self, sc: (f64, f64)) -> Self;
-    /// Turned by the link's twist α about x.
-    fn turn_x(self, link: &LinkConst) -> Self;
+    /// Turned by the twist α about x.
+    fn turn_x(self, twist: &Twist) -> Self;
     /// With the child origin at `dist` (m) along the parent's axis `A` ([`X`] or [`Z`]).
     fn shift<const A: usize>(self, dist: f64) -> Self;
 
-    /// Through link `link`'s whole DH transform at `(sin θ, cos θ)` and `d` (m).
+    /// Through `Rx(α) Tx(a) Rz(θ) Tz(d)`, the innermost step first: from joint frame j + 1 to
+    /// joint frame j, with α and a from `link` and `(sin θ, cos θ)`, d (m) of joint j + 1 (see
+    /// [`fill`]).
     #[inline(always)]
-    fn to_parent(self, convention: Convention, link: &LinkConst, sc: (f64, f64), d: f64) -> Self {
-        match convention {
-            // A = Rz(θ) Tz(d) Tx(a) Rx(α): the innermost step first.
-            Convention::Standard => self
-                .turn_x(link)
-                .shift::<X>(link.a)
-                .shift::<Z>(d)
-                .turn_z(sc),
-            // A = Rx(α) Tx(a) Rz(θ) Tz(d).
-            Convention::Modified => self
-                .shift::<Z>(d)
-                .turn_z(sc)
-                .shift::<X>(link.a)
-                .turn_x(link),
-            Convention::General => unreachable!("a general design's M is by_rne's"),
-        }
+    fn to_parent(self, link: &LinkConst, sc: (f64, f64), d: f64) -> Self {
+        self.shift::<Z>(d)
+            .turn_z(sc)
+            .shift::<X>(link.a)
+            .turn_x(&link.twist)
     }
 }
 
@@ -89,9 +73,9 @@ impl ToParent for Momentum {
     }
 
     #[inline(always)]
-    fn turn_x(self, link: &LinkConst) -> Self {
+    fn turn_x(self, twist: &Twist) -> Self {
         let ([nx, ny, nz], [fx, fy, fz]) = (self.angular, self.linear);
-        let ((ny, nz), (fy, fz)) = (twist_pair(ny, nz, link), twist_pair(fy, fz, link));
+        let ((ny, nz), (fy, fz)) = (twist.to_parent(ny, nz), twist.to_parent(fy, fz));
         Momentum {
             angular: [nx, ny, nz],
             linear: [fx, fy, fz],
@@ -125,16 +109,16 @@ impl ToParent for SpatialInertia {
     }
 
     #[inline(always)]
-    fn turn_x(self, link: &LinkConst) -> Self {
+    fn turn_x(self, twist: &Twist) -> Self {
         let [xx, yy, zz, xy, xz, yz] = self.rot;
         let [hx, hy, hz] = self.first;
-        let (hy, hz) = twist_pair(hy, hz, link);
-        let (xy, xz) = twist_pair(xy, xz, link);
-        let (yy, zz, yz) = match link.twist.kind {
+        let (hy, hz) = twist.to_parent(hy, hz);
+        let (xy, xz) = twist.to_parent(xy, xz);
+        let (yy, zz, yz) = match twist.kind {
             TwistKind::Zero | TwistKind::Half => (yy, zz, yz),
             TwistKind::PlusQuarter | TwistKind::MinusQuarter => (zz, yy, -yz),
             TwistKind::General => {
-                let (c, s) = (link.twist.cos, link.twist.sin);
+                let (c, s) = (twist.cos, twist.sin);
                 turn_block(yy, zz, yz, c * c - s * s, 2.0 * s * c)
             }
         };
@@ -225,7 +209,13 @@ pub fn inertia_diagonal(model: &Model, s: &mut Data, q: &[f64], out: &mut [f64])
     }
 }
 
-/// [`inertia_matrix`] for a model of convention `conv` into column-major `data` (n×n).
+/// [`inertia_matrix`] for a DH model of convention `conv` into column-major `data` (n×n).
+///
+/// Joint frame j (z along joint j, moving with body j) is link frame j + 1 in modified DH. In
+/// standard DH it is frame j turned by θ_j and moved by d_j, so that from joint frame j + 1 to
+/// joint frame j is `Rx(α_j) Tx(a_j) Rz(θ_{j+1}) Tz(d_{j+1})`: the same steps as modified DH's
+/// `Rx(α_{j+1}) Tx(a_{j+1}) Rz(θ_{j+1}) Tz(d_{j+1})`, with the twist and length of link j. The
+/// bodies are given in their joint frames (see [`LinkConst::body`]).
 #[inline(always)]
 fn fill(conv: Convention, model: &Model, s: &mut Data, q: &[f64], data: &mut [f64]) {
     let n = model.dof();
@@ -263,17 +253,15 @@ fn level(
     let n = links.len();
     let link = &links[j];
     if j + 1 < n {
-        // The link whose DH transform takes joint frame j + 1 to joint frame j.
-        let l = match conv {
-            Convention::Standard => j,
-            Convention::Modified | Convention::General => j + 1,
+        // The link whose twist and length take joint frame j + 1 to joint frame j.
+        let twisting = match conv {
+            Convention::Standard => link,
+            Convention::Modified | Convention::General => &links[j + 1],
         };
-        let (link_l, (sc_l, d_l)) = (&links[l], trig[l]);
-        if conv == Convention::Modified {
-            *composite = composite.to_parent(conv, link_l, sc_l, d_l);
-        }
+        let (sc, d) = trig[j + 1];
+        *composite = composite.to_parent(twisting, sc, d);
         for (k, f) in momentum.iter_mut().enumerate().skip(j + 1) {
-            let carried = f.to_parent(conv, link_l, sc_l, d_l);
+            let carried = f.to_parent(twisting, sc, d);
             if !last {
                 *f = carried;
             }
@@ -282,11 +270,7 @@ fn level(
             data[j * n + k] = mjk;
         }
     }
-    let (sc, d) = trig[j];
-    *composite = match conv {
-        Convention::Standard => link.body.plus(composite).to_parent(conv, link, sc, d),
-        Convention::Modified | Convention::General => link.body.plus(composite),
-    };
+    *composite = link.body.plus(composite);
     let f = composite.momentum(link.revolute);
     if !last {
         momentum[j] = f;
@@ -296,6 +280,37 @@ fn level(
 
 #[cfg(test)]
 mod tests {
+    /// CRBA against RNE columns on an arm carrying a load off its tool axis (the body that
+    /// `Model::carrying` puts back in the last joint frame), in both DH conventions.
+    #[test]
+    fn m_of_a_loaded_arm_is_its_rne_columns() {
+        use crate::robot::Payload;
+        use crate::{presets, Data, Model};
+        let load = Payload {
+            mass: 1.5,
+            com: [0.03, -0.02, 0.07],
+            inertia: [[2e-3, 1e-4, 0.0], [1e-4, 3e-3, -2e-4], [0.0, -2e-4, 1e-3]],
+        };
+        for key in ["puma560", "ur5", "panda"] {
+            let model = Model::new(presets::robot(key).unwrap())
+                .unwrap()
+                .carrying(&load);
+            let n = model.dof();
+            let mut data = Data::new(&model);
+            let q: Vec<f64> = (0..n).map(|i| 0.3 + 0.4 * i as f64).collect();
+            let mut m = nalgebra::DMatrix::zeros(n, n);
+            super::inertia_matrix(&model, &mut data, &q, &mut m);
+            let mut columns = nalgebra::DMatrix::zeros(n, n);
+            super::by_rne(&model, &mut data, &q, columns.as_mut_slice());
+            let scale = columns.amax();
+            assert!(
+                (&m - &columns).amax() < 1e-12 * scale,
+                "{key} ({:?}): {m} vs {columns}",
+                model.convention()
+            );
+        }
+    }
+
     #[test]
     fn the_diagonal_by_rne_is_the_diagonal_of_m() {
         use crate::{presets, Data, Model};

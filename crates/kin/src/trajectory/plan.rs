@@ -616,6 +616,26 @@ fn jump_problems(s: &JointTrajectory) -> Vec<String> {
         .collect()
 }
 
+/// The planning benchmark's line and its start: [`benchmark_line`] from the first of the first
+/// 16 configurations of `pool` from which it plans in full (else from the first).
+pub fn benchmark_start(
+    model: &Model,
+    pool: &[Vec<f64>],
+    samples: usize,
+) -> (TrajectorySpec, Vec<f64>) {
+    let q = pool
+        .iter()
+        .take(16)
+        .find(|q| {
+            plan(model, &benchmark_line(model, q, samples), q)
+                .segments
+                .iter()
+                .all(|s| s.computed)
+        })
+        .unwrap_or(&pool[0]);
+    (benchmark_line(model, q, samples), q.clone())
+}
+
 /// The planning benchmark's case (`linklab bench` and the wasm bench time the same work): a
 /// one-second Cartesian line of `samples` samples from joint values `q_start`, to a pose 5 cm
 /// along each axis and 0.1 rad about each away.
