@@ -16,7 +16,7 @@ fi
 # wasm-pack uses the wasm-bindgen on PATH (scripts/setup.sh installs the one Cargo.lock pins).
 wasm-pack --quiet build crates/js --release --target web --out-dir "$ROOT/pkg" --out-name linklab
 wasm-opt -O3 --enable-bulk-memory --enable-nontrapping-float-to-int --enable-sign-ext \
-  --enable-mutable-globals --enable-reference-types --enable-multivalue \
+  --enable-mutable-globals --enable-reference-types --enable-multivalue --enable-simd \
   pkg/linklab_bg.wasm -o pkg/linklab_bg.wasm
 gz() { gzip -9 -c "$1" | wc -c; }
 echo "build-js: pkg/linklab_bg.wasm $(wc -c <pkg/linklab_bg.wasm) B raw / $(gz pkg/linklab_bg.wasm) B gzip -9, pkg/linklab.js $(wc -c <pkg/linklab.js) B raw / $(gz pkg/linklab.js) B gzip -9"

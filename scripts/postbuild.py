@@ -12,6 +12,7 @@
    inline. It allows what the app needs and no more: its own scripts and wasm
    ('wasm-unsafe-eval' for WebAssembly compilation), its own styles, fetching its own files,
    and blob: downloads for "Export JSON".
+   Before all that, the page's first script gets the WebGPU build's wasm name (see index.html).
 4. Writes the service worker's facts into sw.js (see www/sw.js): the build's hash and its files,
    the shell (everything but the app builds) and each app build's JS and wasm.
 """
@@ -47,6 +48,11 @@ for name in ("linklab-web-gl", "linklab-worker"):
         fail(f"index.html loads {wasm} but the build produced none")
 if "{loader}" in html:
     fail("Trunk did not inline www/loader.js (pattern_params in Trunk.toml)")
+# index.html's first script starts the WebGPU build's download: its wasm as the loader names it.
+webgpu_wasm = re.search(r"const LINKLAB_WEBGPU = \{ js: '[^']*', wasm: '([^']*)' \}", html)
+if webgpu_wasm is None or "__LINKLAB_WEBGPU_WASM__" not in html:
+    fail("index.html lacks the loader's LINKLAB_WEBGPU or the first script's __LINKLAB_WEBGPU_WASM__")
+html = html.replace("__LINKLAB_WEBGPU_WASM__", webgpu_wasm.group(1))
 
 # 2. The JS glue, minified (names it exports and imports are kept: the wasm and the loader use them).
 terser = shutil.which("terser")

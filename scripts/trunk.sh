@@ -12,7 +12,9 @@
 #     `{:?}` (only tests, which build without this flag, use it); a rare wgpu or naga error
 #     message may lose the `Debug` detail it embeds;
 #   - `-Z location-detail=none`: no file/line data for panic locations (which immediate-abort
-#     never prints; about 10 KB gzip on the WebGPU build).
+#     never prints; about 10 KB gzip on the WebGPU build);
+#   - `-C target-feature=+simd128`: WebAssembly SIMD, as in .cargo/config.toml (whose rustflags
+#     this variable replaces): faster, and 7 KB gzip smaller on the WebGL2 build.
 # Both are unstable options; RUSTC_BOOTSTRAP=1 lets the stable toolchain (Rust 1.95, README)
 # take them, for these builds only. Together with the WebGL2 build's pre-translated shaders they
 # keep that build under the 800 KB budget (README.md, "Size").
@@ -22,7 +24,7 @@ set -euo pipefail
 export RUSTC_BOOTSTRAP=1
 export CARGO_UNSTABLE_BUILD_STD=std,panic_abort
 export CARGO_UNSTABLE_BUILD_STD_FEATURES=optimize_for_size
-export CARGO_TARGET_WASM32_UNKNOWN_UNKNOWN_RUSTFLAGS="-Zunstable-options -Cpanic=immediate-abort -Zfmt-debug=none -Zlocation-detail=none"
+export CARGO_TARGET_WASM32_UNKNOWN_UNKNOWN_RUSTFLAGS="-Zunstable-options -Cpanic=immediate-abort -Zfmt-debug=none -Zlocation-detail=none -Ctarget-feature=+simd128"
 
 # Trunk runs cargo --offline (Trunk.toml): fetch first what the builds need, the workspace's
 # crates and the standard library's own (its workspace ships in rust-src with a Cargo.lock).

@@ -3,6 +3,8 @@
 // build that adds wgpu's WebGL2 backend (also when the page is opened with ?backend=gl).
 // Where navigator.gpu gives no adapter, it switches to the WebGL2 build, in place when it learns
 // this before the WebGPU build has started, else by reopening the page with ?backend=gl.
+// index.html's first script has already asked for the adapter and started the WebGPU build's
+// download (LINKLAB_EARLY), and checked for WebAssembly SIMD (LINKLAB_SIMD).
 // Once the app runs, the service worker (LINKLAB_SW, www/sw.js) is asked to keep it for offline use.
 // LINKLAB_WEBGPU and LINKLAB_GL ({ js, wasm } URLs) are defined just before this text.
 
@@ -10,10 +12,11 @@
  * until the first frame and the panels are built. */
 const OFFLINE_AFTER_MS = 3000;
 
-/** Compiles the wasm at `url` while it downloads; from the whole file when the server does not
- * say application/wasm (which streaming compilation requires). `signal` stops the download. */
-function compile(url, signal) {
-  return WebAssembly.compileStreaming(fetch(url, { signal })).catch(async (error) => {
+/** Compiles the wasm at `url` while it downloads (`response`, if its download has started);
+ * from the whole file when the server does not say application/wasm (which streaming
+ * compilation requires). `signal` stops the download. */
+function compile(url, signal, response = fetch(url, { signal })) {
+  return WebAssembly.compileStreaming(response).catch(async (error) => {
     if (signal?.aborted) throw error;
     const response = await fetch(url, { signal });
     if (!response.ok) throw new Error(`${url}: HTTP ${response.status}`);
@@ -57,26 +60,36 @@ function webgl2Url() {
   return url;
 }
 
-/** Says on the page, not only in the console, that the app could not start and why. */
-function showFailure(error) {
+/** Says on the page, not only in the console, that the app could not start, why, and what to
+ * do (`advice`). */
+function showFailure(error, advice = 'Reload the page to try again.') {
   const message = document.createElement('p');
   message.setAttribute('role', 'alert');
   message.className = 'error';
-  message.textContent = `LinkLab could not start: ${error?.message ?? error}. Reload the page to try again.`;
+  message.textContent = `LinkLab could not start: ${error?.message ?? error}. ${advice}`;
   document.body.prepend(message);
 }
 
-try {
+/** Starts the build this browser runs (see the top of this file). */
+async function run() {
   if (new URLSearchParams(location.search).get('backend') === 'gl' || !navigator.gpu) {
     await start(LINKLAB_GL);
   } else {
     // A browser can have navigator.gpu and still no adapter (a blocklisted GPU, headless
-    // Chromium). Ask while the WebGPU build downloads. (The app's own request later finds the
-    // adapter ready.)
-    const download = new AbortController();
-    const compiled = compile(LINKLAB_WEBGPU.wasm, download.signal);
+    // Chromium). index.html's first script has asked and started the WebGPU build's download
+    // (LINKLAB_EARLY). Where the answer is in, take it; else wait for it while the build
+    // downloads. (The app's own request later finds the adapter ready.)
+    const early = window.LINKLAB_EARLY;
+    const download = early?.abort ?? new AbortController();
+    if (early?.hasAdapter === false) {
+      download.abort();
+      history.replaceState(history.state, '', webgl2Url());
+      await start(LINKLAB_GL);
+      return;
+    }
+    const hasAdapter = early?.adapter ?? navigator.gpu.requestAdapter().then((a) => a !== null, () => false);
+    const compiled = compile(LINKLAB_WEBGPU.wasm, download.signal, early?.wasm);
     const bindings = import(LINKLAB_WEBGPU.js);
-    const hasAdapter = navigator.gpu.requestAdapter().then((adapter) => adapter !== null, () => false);
     const ready = Promise.all([compiled, bindings]).then(() => true, () => true);
     const noAdapterFirst = await Promise.race([hasAdapter.then((has) => !has), ready.then(() => false)]);
     if (noAdapterFirst) {
@@ -91,6 +104,15 @@ try {
       await start(LINKLAB_WEBGPU, compiled, bindings);
     }
   }
-} catch (error) {
-  showFailure(error);
+}
+
+// index.html's first script has checked for WebAssembly SIMD, which both builds need (a
+// browser without it would refuse them with a bare CompileError).
+if (window.LINKLAB_SIMD) {
+  await run().catch((error) => showFailure(error));
+} else {
+  showFailure(
+    "this browser's WebAssembly has no SIMD",
+    'Chrome or Edge 91, Firefox 89, Safari 16.4 or a later version runs it.',
+  );
 }

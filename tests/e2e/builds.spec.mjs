@@ -4,7 +4,8 @@
 // build under ?backend=gl, keeping the design the link carried: in place when the loader learns
 // it before the WebGPU build is ready, else by reopening itself. Also prints the time to the
 // first frame in a plain headless Chromium (no GPU flags), counted from the first navigation
-// (print-only target: 550 ms).
+// (print-only target: 550 ms). A browser without WebAssembly SIMD, which both builds need, is
+// told so on the page.
 
 import { describe, test } from 'node:test';
 import assert from 'node:assert/strict';
@@ -67,6 +68,27 @@ describe('the page loads one build', { timeout: 6 * WAIT_MS }, () => {
       // As in a browser that never had WebGPU: navigator.gpu is undefined.
       page.addInitScript(() => delete Navigator.prototype.gpu),
     ));
+
+  test('no WebGPU adapter, known before the loader runs: the WebGL2 build at once, under ?backend=gl', async () => {
+    // index.html's first script asks for the adapter and starts the WebGPU build's download
+    // (which the loader then cancels); here the answer (none) comes at once.
+    const { browser, page, errors } = await open('webgpu', baseUrl(), (p) =>
+      p.addInitScript(() => {
+        if (navigator.gpu) navigator.gpu.requestAdapter = () => Promise.resolve(null);
+      }),
+    );
+    try {
+      assert.equal(await backendOf(page), 'webgl2');
+      const wasm = await wasmFetched(page);
+      assert.ok(wasm.some((name) => GL_WASM.test(name)), `fetched ${wasm.join(', ')}`);
+      const js = await page.evaluate(() => performance.getEntriesByType('resource').map((r) => r.name).filter((n) => n.endsWith('.js')));
+      assert.ok(!js.some((name) => /\/linklab-web-[0-9a-f]+\.js$/.test(name)), `the WebGPU build was not started: ${js.join(', ')}`);
+      assert.equal(new URL(page.url()).searchParams.get('backend'), 'gl');
+      assert.deepEqual(errors.pageErrors, []);
+    } finally {
+      await browser.close();
+    }
+  });
 
   test('?backend=gl: only the WebGL2 build', () => {
     const url = new URL(baseUrl());
@@ -202,6 +224,30 @@ describe('the page loads one build', { timeout: 6 * WAIT_MS }, () => {
       const alert = page.getByRole('alert');
       await alert.waitFor({ timeout: WAIT_MS });
       assert.match(await alert.textContent(), /LinkLab could not start: .*404.*Reload/);
+    } finally {
+      await browser.close();
+    }
+  });
+
+  test('a browser without WebAssembly SIMD is told so, and fetches no wasm', async () => {
+    const { browser, page } = await open('webgpu', baseUrl(), (p) =>
+      // As in a browser whose WebAssembly predates SIMD: modules that use it do not validate.
+      p.addInitScript(() => {
+        const validate = WebAssembly.validate;
+        WebAssembly.validate = (bytes) => {
+          const b = new Uint8Array(bytes.buffer ?? bytes);
+          return !b.some((x, i) => x === 0xfd && i > 8) && validate(bytes);
+        };
+      }),
+    );
+    try {
+      const alert = page.getByRole('alert');
+      await alert.waitFor({ timeout: WAIT_MS });
+      assert.equal(
+        await alert.textContent(),
+        "LinkLab could not start: this browser's WebAssembly has no SIMD. Chrome or Edge 91, Firefox 89, Safari 16.4 or a later version runs it.",
+      );
+      assert.deepEqual(await wasmFetched(page), []);
     } finally {
       await browser.close();
     }
