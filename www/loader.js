@@ -70,6 +70,20 @@ function showFailure(error, advice = 'Reload the page to try again.') {
   document.body.prepend(message);
 }
 
+/** Makes `adapter` (a promise of the GPUAdapter index.html's first script asked for, with the
+ * options the app asks with) the answer to the app's first navigator.gpu.requestAdapter():
+ * a second request waits on the GPU process again (30 to 280 ms with SwiftShader). Later
+ * requests (after a lost device) ask anew. */
+function handOverAdapter(adapter) {
+  const request = navigator.gpu.requestAdapter;
+  let first = adapter;
+  navigator.gpu.requestAdapter = function (options) {
+    const answer = first && !options?.forceFallbackAdapter && !options?.featureLevel ? first : request.call(this, options);
+    first = null;
+    return answer;
+  };
+}
+
 /** Starts the build this browser runs (see the top of this file). */
 async function run() {
   if (new URLSearchParams(location.search).get('backend') === 'gl' || !navigator.gpu) {
@@ -101,6 +115,7 @@ async function run() {
       await start(LINKLAB_GL);
     } else {
       hasAdapter.then((has) => has || location.replace(webgl2Url()));
+      if (early) handOverAdapter(early.gpuAdapter);
       await start(LINKLAB_WEBGPU, compiled, bindings);
     }
   }
