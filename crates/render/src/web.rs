@@ -32,18 +32,19 @@ fn instance_descriptor(backends: wgpu::Backends) -> wgpu::InstanceDescriptor {
     }
 }
 
-async fn request_device(adapter: &wgpu::Adapter) -> Result<(wgpu::Device, wgpu::Queue), String> {
+/// Asks `adapter` for a device now (wgpu sends the request before the future is polled).
+fn request_device(
+    adapter: &wgpu::Adapter,
+) -> impl std::future::Future<Output = Result<(wgpu::Device, wgpu::Queue), String>> {
     // The WebGL2 limits fit every browser adapter; take the adapter's texture size.
     let limits = wgpu::Limits::downlevel_webgl2_defaults().using_resolution(adapter.limits());
-    adapter
-        .request_device(&wgpu::DeviceDescriptor {
-            label: Some("linklab"),
-            required_features: crate::shader::REQUIRED_FEATURES,
-            required_limits: limits,
-            ..Default::default()
-        })
-        .await
-        .map_err(|e| format!("no device: {e}"))
+    let device = adapter.request_device(&wgpu::DeviceDescriptor {
+        label: Some("linklab"),
+        required_features: crate::shader::REQUIRED_FEATURES,
+        required_limits: limits,
+        ..Default::default()
+    });
+    async move { device.await.map_err(|e| format!("no device: {e}")) }
 }
 
 fn adapter_options<'a, 'w>(
@@ -68,19 +69,62 @@ type Gpu = (
     wgpu::Queue,
 );
 
-/// A WebGPU device on `canvas`, when `navigator.gpu` gives an adapter and a device.
+/// A WebGPU instance, adapter, device and queue (all of [`Gpu`] but the surface), on its way.
 #[cfg(feature = "webgpu")]
-async fn webgpu(canvas: &HtmlCanvasElement) -> Result<Gpu, String> {
+type WebGpuRequest = std::pin::Pin<
+    Box<
+        dyn std::future::Future<
+            Output = Result<(wgpu::Instance, wgpu::Adapter, wgpu::Device, wgpu::Queue), String>,
+        >,
+    >,
+>;
+
+#[cfg(feature = "webgpu")]
+std::thread_local! {
+    /// [`prefetch_webgpu`]'s request, until a [`CanvasView`] takes it.
+    static PREFETCHED: std::cell::RefCell<Option<WebGpuRequest>> = const { std::cell::RefCell::new(None) };
+}
+
+/// Asks for the WebGPU adapter and then the device before there is a canvas, and resolves
+/// once the device is asked for; the next [`CanvasView::new`] takes the answer. The app starts
+/// with this, so that the device (some 100 ms on a software adapter) is on its way while the
+/// page is built. Does nothing in the WebGL2 build.
+pub async fn prefetch_webgpu() {
+    #[cfg(feature = "webgpu")]
+    {
+        let request = webgpu_request().await;
+        PREFETCHED.with(|p| *p.borrow_mut() = Some(request));
+    }
+}
+
+/// The adapter (awaited), then the device's request (sent, not awaited).
+#[cfg(feature = "webgpu")]
+async fn webgpu_request() -> WebGpuRequest {
     // Without detection (which asks for an adapter of its own): the page's loader has found one.
     let instance = wgpu::Instance::new(instance_descriptor(wgpu::Backends::BROWSER_WEBGPU));
     // Without a surface, only a WebGPU instance yields an adapter; the canvas gets its context
     // only once a device exists, so a failure here leaves it free for WebGL2.
     let adapter = match instance.request_adapter(&adapter_options(None)).await {
         Ok(adapter) if adapter.get_info().backend == wgpu::Backend::BrowserWebGpu => adapter,
-        Ok(_) => return Err("no WebGPU adapter".into()),
-        Err(e) => return Err(format!("no adapter: {e}")),
+        Ok(_) => return Box::pin(std::future::ready(Err("no WebGPU adapter".into()))),
+        Err(e) => return Box::pin(std::future::ready(Err(format!("no adapter: {e}")))),
     };
-    let (device, queue) = request_device(&adapter).await?;
+    let device = request_device(&adapter);
+    Box::pin(async move {
+        let (device, queue) = device.await?;
+        Ok((instance, adapter, device, queue))
+    })
+}
+
+/// A WebGPU device on `canvas` (the prefetched one, if [`prefetch_webgpu`] ran), when
+/// `navigator.gpu` gives an adapter and a device.
+#[cfg(feature = "webgpu")]
+async fn webgpu(canvas: &HtmlCanvasElement) -> Result<Gpu, String> {
+    let request = match PREFETCHED.with(|p| p.borrow_mut().take()) {
+        Some(request) => request,
+        None => webgpu_request().await,
+    };
+    let (instance, adapter, device, queue) = request.await?;
     let surface = instance
         .create_surface(wgpu::SurfaceTarget::Canvas(canvas.clone()))
         .map_err(|e| format!("WebGPU canvas context failed: {e}"))?;

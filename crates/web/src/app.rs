@@ -34,6 +34,19 @@ const AUTOSAVE_DELAY_MS: u64 = 300;
 pub fn start() {
     console_error_panic_hook::set_once();
     browser::mark("linklab-start");
+    if browser::webgl2_requested() {
+        mount();
+    } else {
+        // The WebGPU device's request first (the WebGL2 build has none to make), then the page,
+        // which is built while the device is on its way.
+        wasm_bindgen_futures::spawn_local(async {
+            linklab_render::web::prefetch_webgpu().await;
+            mount();
+        });
+    }
+}
+
+fn mount() {
     leptos::mount::mount_to_body(App);
     browser::mark("linklab-mounted");
 }
