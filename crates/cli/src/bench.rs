@@ -126,21 +126,29 @@ pub fn run(model: &Model, json: bool) {
     };
     report("plan_cartesian", timing, extra);
     let (spec, reference) = benchmark_case(model);
-    let mut samples = 0;
+    let (mut samples, mut stop) = (0, None);
     let timing = time_op(|_| {
         let run = simulate(model, &spec, reference.clone()).expect("the benchmark case is valid");
-        samples = if run.stop.is_none() {
-            run.samples.len()
-        } else {
-            0
+        (samples, stop) = match &run.stop {
+            None => (run.samples.len(), None),
+            Some(s) => (
+                0,
+                Some(format!("stopped at t = {} s: {}", s.t_s, s.message)),
+            ),
         };
         black_box(&run);
     });
     let realtime = spec.duration_s * 1e9 / timing.0;
-    let extra = if json {
-        format!(",\"samples\":{samples},\"x_realtime\":{realtime:.0}")
-    } else {
-        format!("   1 s at 1 ms RK4, computed torque: {samples} samples, {realtime:.0}× real time")
+    let extra = match (json, stop) {
+        (true, None) => format!(",\"samples\":{samples},\"x_realtime\":{realtime:.0}"),
+        (true, Some(stop)) => format!(
+            ",\"samples\":0,\"stopped\":{}",
+            serde_json::to_string(&stop).unwrap_or_default()
+        ),
+        (false, None) => format!(
+            "   1 s at 1 ms RK4, computed torque: {samples} samples, {realtime:.0}× real time"
+        ),
+        (false, Some(stop)) => format!("   1 s at 1 ms RK4, computed torque: {stop}"),
     };
     report("simulate", timing, extra);
     let stats = ik::trac_ik_protocol(model, IK_SAMPLES, 7);

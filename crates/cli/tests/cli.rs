@@ -183,6 +183,36 @@ fn bench_json_has_every_operation() {
     assert!(ik["success_rate"].as_f64().unwrap() >= 0.0 && ik["ns_mean"].as_f64().unwrap() > 0.0);
 }
 
+#[test]
+fn bench_says_why_the_simulation_could_not_run() {
+    // The last joint of this planar arm moves nothing: no mass, no inertia, no motor.
+    let mut design: Value =
+        serde_json::from_str(include_str!("../../kin/presets/planar3.json")).unwrap();
+    let last = &mut design["links"][2];
+    last["mass"] = 0.0.into();
+    last["inertia"] = serde_json::json!([[0, 0, 0], [0, 0, 0], [0, 0, 0]]);
+    last["motor_inertia"] = 0.0.into();
+    let dir = std::env::temp_dir().join(format!("linklab-cli-bench-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("planar3-massless-tip.json");
+    std::fs::write(&path, design.to_string()).unwrap();
+    let out = linklab(&["bench", "--robot", path.to_str().unwrap(), "--json"], "");
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let l = lines(&out);
+    let sim = l.iter().find(|v| v["op"] == "simulate").unwrap();
+    assert_eq!(sim["samples"], 0);
+    let stopped = sim["stopped"].as_str().unwrap();
+    assert!(
+        stopped.starts_with("stopped at t = 0 s: the inertia matrix is singular")
+            && stopped.contains("joint 3 (L3) has 0 kg·m² of inertia"),
+        "{stopped}"
+    );
+}
+
 /// The Puma 560 design file with a 3-way-point trajectory: a joint start, then two poses on a
 /// Cartesian line, and a fourth point out of reach.
 fn puma_with_trajectory(dir: &std::path::Path) -> std::path::PathBuf {
