@@ -94,28 +94,28 @@ async function run() {
     // (LINKLAB_EARLY). Where the answer is in, take it; else wait for it while the build
     // downloads. (The app's own request later finds the adapter ready.)
     const early = window.LINKLAB_EARLY;
-    const download = early?.abort ?? new AbortController();
-    if (early?.hasAdapter === false) {
-      download.abort();
+    // Nothing has started yet: stop the download and run the WebGL2 build in this document,
+    // with ?backend=gl in the address so a reload keeps it.
+    const webgl2InPlace = () => {
+      early.abort.abort();
       history.replaceState(history.state, '', webgl2Url());
-      await start(LINKLAB_GL);
+      return start(LINKLAB_GL);
+    };
+    if (early.hasAdapter === false) {
+      await webgl2InPlace();
       return;
     }
-    const hasAdapter = early?.adapter ?? navigator.gpu.requestAdapter().then((a) => a !== null, () => false);
-    const compiled = compile(LINKLAB_WEBGPU.wasm, download.signal, early?.wasm);
+    const hasAdapter = early.adapter;
+    const compiled = compile(LINKLAB_WEBGPU.wasm, early.abort.signal, early.wasm);
     const bindings = import(LINKLAB_WEBGPU.js);
     const ready = Promise.all([compiled, bindings]).then(() => true, () => true);
     const noAdapterFirst = await Promise.race([hasAdapter.then((has) => !has), ready.then(() => false)]);
     if (noAdapterFirst) {
-      // Nothing has started yet: stop the download and run the WebGL2 build in this document,
-      // with ?backend=gl in the address so a reload keeps it.
-      download.abort();
       compiled.catch(() => {});
-      history.replaceState(history.state, '', webgl2Url());
-      await start(LINKLAB_GL);
+      await webgl2InPlace();
     } else {
       hasAdapter.then((has) => has || location.replace(webgl2Url()));
-      if (early) handOverAdapter(early.gpuAdapter);
+      handOverAdapter(early.gpuAdapter);
       await start(LINKLAB_WEBGPU, compiled, bindings);
     }
   }

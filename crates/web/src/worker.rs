@@ -172,7 +172,7 @@ pub fn numbers(result: &JsValue, key: &str) -> Vec<f64> {
 
 /// The string at `key` of a result (empty when there is none).
 pub fn string(result: &JsValue, key: &str) -> String {
-    get(result, key).as_string().unwrap_or_default()
+    text_at(result, key).unwrap_or_default()
 }
 
 /// The string at `key` of a result, when there is one.

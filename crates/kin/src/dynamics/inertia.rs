@@ -166,10 +166,11 @@ pub fn inertia_matrix(model: &Model, s: &mut Data, q: &[f64], m: &mut DMatrix<f6
         (model.dof(), model.dof()),
         "inertia buffer must be n×n"
     );
-    // One copy of the loop per convention, so the DH steps are fixed at compile time.
+    // Joint frame j + 1 → joint frame j takes the twist and length of link j in standard DH,
+    // of link j + 1 in modified DH (see `fill`).
     match model.convention() {
-        Convention::Standard => fill(Convention::Standard, model, s, q, m.as_mut_slice()),
-        Convention::Modified => fill(Convention::Modified, model, s, q, m.as_mut_slice()),
+        Convention::Standard => fill(0, model, s, q, m.as_mut_slice()),
+        Convention::Modified => fill(1, model, s, q, m.as_mut_slice()),
         Convention::General => by_rne(model, s, q, m.as_mut_slice()),
     }
 }
@@ -209,15 +210,16 @@ pub fn inertia_diagonal(model: &Model, s: &mut Data, q: &[f64], out: &mut [f64])
     }
 }
 
-/// [`inertia_matrix`] for a DH model of convention `conv` into column-major `data` (n×n).
+/// [`inertia_matrix`] for a DH model into column-major `data` (n×n).
 ///
 /// Joint frame j (z along joint j, moving with body j) is link frame j + 1 in modified DH. In
 /// standard DH it is frame j turned by θ_j and moved by d_j, so that from joint frame j + 1 to
 /// joint frame j is `Rx(α_j) Tx(a_j) Rz(θ_{j+1}) Tz(d_{j+1})`: the same steps as modified DH's
-/// `Rx(α_{j+1}) Tx(a_{j+1}) Rz(θ_{j+1}) Tz(d_{j+1})`, with the twist and length of link j. The
-/// bodies are given in their joint frames (see [`LinkConst::body`]).
+/// `Rx(α_{j+1}) Tx(a_{j+1}) Rz(θ_{j+1}) Tz(d_{j+1})`, with the twist and length of link
+/// j + `twist_at` (0 in standard DH, 1 in modified). The bodies are given in their joint
+/// frames (see [`LinkConst::body`]).
 #[inline(always)]
-fn fill(conv: Convention, model: &Model, s: &mut Data, q: &[f64], data: &mut [f64]) {
+fn fill(twist_at: usize, model: &Model, s: &mut Data, q: &[f64], data: &mut [f64]) {
     let n = model.dof();
     let links = model.links();
     let (trig, momentum) = (&mut s.trig, &mut s.crba_momentum);
@@ -228,10 +230,28 @@ fn fill(conv: Convention, model: &Model, s: &mut Data, q: &[f64], data: &mut [f6
     // their components along joint j are M's row j.
     let mut composite = SpatialInertia::ZERO;
     for j in (1..n).rev() {
-        level(conv, links, trig, momentum, data, &mut composite, j, false);
+        level(
+            twist_at,
+            links,
+            trig,
+            momentum,
+            data,
+            &mut composite,
+            j,
+            false,
+        );
     }
     if n > 0 {
-        level(conv, links, trig, momentum, data, &mut composite, 0, true);
+        level(
+            twist_at,
+            links,
+            trig,
+            momentum,
+            data,
+            &mut composite,
+            0,
+            true,
+        );
     }
 }
 
@@ -241,7 +261,7 @@ fn fill(conv: Convention, model: &Model, s: &mut Data, q: &[f64], data: &mut [f6
 #[allow(clippy::too_many_arguments)]
 #[inline(always)]
 fn level(
-    conv: Convention,
+    twist_at: usize,
     links: &[LinkConst],
     trig: &[JointTrig],
     momentum: &mut [Momentum],
@@ -254,10 +274,7 @@ fn level(
     let link = &links[j];
     if j + 1 < n {
         // The link whose twist and length take joint frame j + 1 to joint frame j.
-        let twisting = match conv {
-            Convention::Standard => link,
-            Convention::Modified | Convention::General => &links[j + 1],
-        };
+        let twisting = &links[j + twist_at];
         let (sc, d) = trig[j + 1];
         *composite = composite.to_parent(twisting, sc, d);
         for (k, f) in momentum.iter_mut().enumerate().skip(j + 1) {

@@ -303,11 +303,12 @@ pub fn Trajectory() -> impl IntoView {
                 ctx.act(|s| s.move_waypoint(i, 1));
                 selected.set(i + 1);
             }
-            _ => {
+            "csv" => {
                 if let Some(input) = file_input.get() {
                     input.click();
                 }
             }
+            _ => {}
         }
     };
     view! {
