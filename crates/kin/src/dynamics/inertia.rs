@@ -229,7 +229,7 @@ fn fill(twist_at: usize, model: &Model, s: &mut Data, q: &[f64], data: &mut [f64
     // column j's momentum; the momenta of columns j+1.. are carried into joint frame j, where
     // their components along joint j are M's row j.
     let mut composite = SpatialInertia::ZERO;
-    for j in (1..n).rev() {
+    let mut step = |j: usize, last: bool| {
         level(
             twist_at,
             links,
@@ -238,20 +238,14 @@ fn fill(twist_at: usize, model: &Model, s: &mut Data, q: &[f64], data: &mut [f64
             data,
             &mut composite,
             j,
-            false,
-        );
+            last,
+        )
+    };
+    for j in (1..n).rev() {
+        step(j, false);
     }
     if n > 0 {
-        level(
-            twist_at,
-            links,
-            trig,
-            momentum,
-            data,
-            &mut composite,
-            0,
-            true,
-        );
+        step(0, true);
     }
 }
 
