@@ -99,14 +99,14 @@ impl Layout {
     /// point relative to that view's top-left corner and the view's size.
     pub fn hit(self, x: f32, y: f32, width: f32, height: f32) -> (usize, [f32; 4]) {
         let (cols, rows) = self.grid(width, height);
-        // The last column (row) whose left (top) edge is at or before the point.
-        let cell = |p: f32, n: u32, edge_of: &dyn Fn(u32) -> f32| {
-            (1..n).take_while(|&k| edge_of(k) <= p).count() as u32
-        };
-        let col = cell(x, cols, &|k| self.rect(k as usize, width, height)[0]);
-        let row = cell(y, rows, &|k| {
-            self.rect((k * cols) as usize, width, height)[1]
-        });
+        // The column (row) is how many views' left (top) edges after the first lie at or before
+        // the point.
+        let col = (1..cols)
+            .filter(|&k| self.rect(k as usize, width, height)[0] <= x)
+            .count() as u32;
+        let row = (1..rows)
+            .filter(|&k| self.rect((k * cols) as usize, width, height)[1] <= y)
+            .count() as u32;
         let index = (row * cols + col) as usize;
         let [x0, y0, w, h] = self.rect(index, width, height);
         (index, [x - x0, y - y0, w, h])

@@ -5,21 +5,20 @@
 //! its samples as `linklab program --csv` does. An error names its line and column under the
 //! editor, marks the line and runs nothing.
 
-use leptos::prelude::*;
+use std::sync::Arc;
 
-use {
-    crate::components::plan_view::plan_view,
-    crate::components::player,
-    crate::components::time_plot::{span, Series},
-    crate::ctx::Ctx,
-    crate::playback::Playhead,
-    crate::worker,
-    leptos::task::spawn_local,
-    linklab_kin::codec,
-    linklab_kin::program::{poses_at, unpack_carries, Carry},
-    linklab_kin::trajectory::plan::{samples_csv, PlannedTrajectory},
-    std::sync::Arc,
-};
+use leptos::prelude::*;
+use leptos::task::spawn_local;
+use linklab_kin::codec;
+use linklab_kin::program::{poses_at, unpack_carries, Carry};
+use linklab_kin::trajectory::plan::{samples_csv, PlannedTrajectory};
+
+use crate::components::plan_view::plan_view;
+use crate::components::player;
+use crate::components::time_plot::{span, Series};
+use crate::ctx::Ctx;
+use crate::playback::Playhead;
+use crate::worker;
 
 /// The program's playback controls.
 static PLAYBACK: player::BarLabels = player::BarLabels {

@@ -127,10 +127,11 @@ pub fn LinkProperties() -> impl IntoView {
             let jq = s.robot().links.get(i).map(joint_quantity)?;
             Some(units.show(jq, s.q().get(i).copied().unwrap_or(0.0)))
         });
-        if let (Some(root), Some(text)) = (root.get(), shown) {
-            for input in browser::select_all(&root, "[data-field=q]") {
-                let _ = js_sys::Reflect::set(&input, &"value".into(), &text.as_str().into());
-            }
+        let input = root
+            .get()
+            .and_then(|r| r.query_selector("[data-field=q]").ok().flatten());
+        if let (Some(input), Some(text)) = (input, shown) {
+            let _ = js_sys::Reflect::set(&input, &"value".into(), &text.as_str().into());
         }
     });
     // The fields the current error names are marked (after the template is rebuilt: this runs

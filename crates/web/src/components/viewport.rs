@@ -3,6 +3,7 @@
 //! picking. Redraws only when something changed, at most once per frame.
 
 use std::cell::RefCell;
+use std::fmt::Write;
 use std::rc::Rc;
 
 use leptos::prelude::*;
@@ -58,8 +59,8 @@ struct ViewState {
     /// The objects' centres as drawn (world, m).
     object_centers: Vec<[f32; 3]>,
     overlay: Option<Overlay>,
-    /// The outlines drawn over the views (`Layout` with more than one), as last written.
-    outlines: String,
+    /// What the outlines over the views were last written for.
+    outlines: Option<OutlineKey>,
     /// Run once, after the first drawn frame (see `Ctx::first_frame_shown`).
     on_first_frame: Option<Box<dyn FnOnce()>>,
 }
@@ -181,7 +182,7 @@ fn draw_now(shared: &Shared) {
     st.frame_pending = false;
     sync_size(&mut st);
     let first_view = st.rect(0);
-    let outlines = outline_html(&st);
+    let outlines = outline_key(&st);
     let ViewState {
         view,
         layout,
@@ -210,11 +211,10 @@ fn draw_now(shared: &Shared) {
             let (w, h) = (first_view[2], first_view[3]);
             if let Some(overlay) = overlay {
                 overlay.update(camera, scene, (w, h));
-                let (class, html) = outlines;
-                if *outlines_shown != html {
-                    overlay.outlines.set_class_name(class);
-                    overlay.outlines.set_inner_html(&html);
-                    *outlines_shown = html;
+                if *outlines_shown != Some(outlines) {
+                    overlay.outlines.set_class_name(outlines.1);
+                    overlay.outlines.set_inner_html(&outline_html(&outlines));
+                    *outlines_shown = Some(outlines);
                 }
             }
             // Where the tool handle shows in the first view (css px), for assistive tools and
@@ -224,15 +224,16 @@ fn draw_now(shared: &Shared) {
                 let _ = canvas.set_attribute("data-tool-y", &format!("{y:.1}"));
             }
             // And where each object's centre shows, `x,y` separated by `;` (empty when behind).
-            let centers: Vec<String> = object_centers
-                .iter()
-                .map(|c| {
-                    camera
-                        .project(*c, w, h)
-                        .map_or(String::new(), |(x, y)| format!("{x:.1},{y:.1}"))
-                })
-                .collect();
-            let _ = canvas.set_attribute("data-objects", &centers.join(";"));
+            let mut centers = String::new();
+            for (k, c) in object_centers.iter().enumerate() {
+                if k > 0 {
+                    centers.push(';');
+                }
+                if let Some((x, y)) = camera.project(*c, w, h) {
+                    let _ = write!(centers, "{x:.1},{y:.1}");
+                }
+            }
+            let _ = canvas.set_attribute("data-objects", &centers);
             *frames_drawn += 1;
             // Main-thread time of this frame (scene upload, encoding, submit, labels), for the
             // e2e frame-time measurement, and a mark at the first frame for time-to-first-draw.
@@ -258,29 +259,43 @@ fn draw_now(shared: &Shared) {
     }
 }
 
-/// The outline of each view over the canvas when there are several, the active one marked,
-/// laid out by the CSS grid of the class it returns for the outlines' box (the page's CSP
-/// allows no inline styles).
-fn outline_html(st: &ViewState) -> (&'static str, String) {
-    let n = st.layout.count();
+/// What the outlines over the views show: the layout, the CSS class of their box (its grid:
+/// which way two views split), the active view, and each view's standard view (its label).
+type OutlineKey = (
+    Layout,
+    &'static str,
+    usize,
+    [Option<StandardView>; MAX_VIEWS],
+);
+
+fn outline_key(st: &ViewState) -> OutlineKey {
     let (w, h) = st.canvas.as_ref().map_or((1.0, 1.0), css_size);
     let class = match st.layout {
-        Layout::One => return ("view-outlines", String::new()),
+        Layout::One => "view-outlines",
         Layout::Two if w >= h => "view-outlines cols-2",
         Layout::Two => "view-outlines rows-2",
         Layout::Four => "view-outlines cols-2 rows-2",
     };
-    let html = (0..n)
+    (st.layout, class, st.active, st.looks)
+}
+
+/// The outline of each view when there are several, the active one marked, each labelled with
+/// its standard view; laid out by the grid of the box's class (the page's CSP allows no inline
+/// styles).
+fn outline_html(&(layout, _, active, looks): &OutlineKey) -> String {
+    if layout == Layout::One {
+        return String::new();
+    }
+    (0..layout.count())
         .map(|i| {
-            let active = if i == st.active { " active" } else { "" };
-            let look = st.looks[i].map_or("", StandardView::key);
+            let marked = if i == active { " active" } else { "" };
+            let look = looks[i].map_or("", StandardView::key);
             format!(
-                "<div class=\"view-outline{active}\" data-testid=\"view-{}\"><span>{look}</span></div>",
+                "<div class=\"view-outline{marked}\" data-testid=\"view-{}\"><span>{look}</span></div>",
                 i + 1
             )
         })
-        .collect();
-    (class, html)
+        .collect()
 }
 
 /// Asks for a redraw on the next animation frame (coalescing repeated requests).
@@ -358,8 +373,9 @@ pub fn Viewport() -> impl IntoView {
                     .store
                     .with_untracked(|s| scene::build(s.model(), frames, tool, &opts));
                 if st.fitted != Some(revision) && st.canvas.is_some() {
-                    // Every view, keeping its viewing direction across edits.
-                    for i in 0..MAX_VIEWS {
+                    // Every view shown, keeping its viewing direction across edits (a new layout
+                    // fits its views when it is chosen).
+                    for i in 0..st.layout.count() {
                         st.fit(i);
                     }
                     st.fitted = Some(revision);
