@@ -42,6 +42,12 @@ fn turn_block(aa: f64, bb: f64, ab: f64, c2: f64, s2: f64) -> (f64, f64, f64) {
 /// The elementary steps from one joint frame to the one before it, for a quantity given in the
 /// child frame and wanted in the parent frame.
 trait ToParent: Sized {
+    /// Whether [`ToParent::to_parent`] skips the shift along x where the DH length a is 0, as
+    /// most are. Measured (`scripts/bench/wasm-vs-native.sh`): for the composite this takes
+    /// 10–14 % off M in WebAssembly (V8) and changes nothing natively; for the momenta it
+    /// slows both.
+    const SKIPS_ZERO_LENGTH: bool;
+
     /// Turned by θ about z, `(sin θ, cos θ)` given.
     fn turn_z(self, sc: (f64, f64)) -> Self;
     /// Turned by the twist α about x.
@@ -54,14 +60,19 @@ trait ToParent: Sized {
     /// [`fill`]).
     #[inline(always)]
     fn to_parent(self, link: &LinkConst, sc: (f64, f64), d: f64) -> Self {
-        self.shift::<Z>(d)
-            .turn_z(sc)
-            .shift::<X>(link.a)
-            .turn_x(&link.twist)
+        let turned = self.shift::<Z>(d).turn_z(sc);
+        let shifted = if Self::SKIPS_ZERO_LENGTH && link.a == 0.0 {
+            turned
+        } else {
+            turned.shift::<X>(link.a)
+        };
+        shifted.turn_x(&link.twist)
     }
 }
 
 impl ToParent for Momentum {
+    const SKIPS_ZERO_LENGTH: bool = false;
+
     #[inline(always)]
     fn turn_z(self, (s, c): (f64, f64)) -> Self {
         let ([nx, ny, nz], [fx, fy, fz]) = (self.angular, self.linear);
@@ -94,6 +105,8 @@ impl ToParent for Momentum {
 }
 
 impl ToParent for SpatialInertia {
+    const SKIPS_ZERO_LENGTH: bool = true;
+
     #[inline(always)]
     fn turn_z(self, (s, c): (f64, f64)) -> Self {
         let [xx, yy, zz, xy, xz, yz] = self.rot;
