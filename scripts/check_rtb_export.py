@@ -10,8 +10,10 @@ from the repository root with a throwaway venv that has `pip install roboticstoo
 and a release build of the CLI (`cargo build --release -p linklab-cli`):
     /path/to/venv/bin/python scripts/check_rtb_export.py
 """
+import atexit
 import json
 import os
+import shutil
 import subprocess
 import sys
 import tempfile
@@ -48,6 +50,7 @@ def designs():
         "puma560 as modified DH": dict(puma, convention="modified"),
     }
     tmp = tempfile.mkdtemp(prefix="linklab-rtb-")
+    atexit.register(shutil.rmtree, tmp, ignore_errors=True)
     for label, design in variants.items():
         path = os.path.join(tmp, label.replace(" ", "_").replace("+", "") + ".json")
         with open(path, "w") as f:

@@ -10,8 +10,10 @@ venv that has `pip install pin`, and a release build of the CLI
 (`cargo build --release -p linklab-cli`):
     /path/to/venv/bin/python scripts/check_urdf_export.py
 """
+import atexit
 import json
 import os
+import shutil
 import subprocess
 import sys
 import tempfile
@@ -51,6 +53,7 @@ def designs():
 def main():
     rng = np.random.default_rng(5)
     tmp = tempfile.mkdtemp(prefix="linklab-urdf-")
+    atexit.register(shutil.rmtree, tmp, ignore_errors=True)
     worst = 0.0
     for label, design in designs():
         rigid = json.loads(json.dumps(design))

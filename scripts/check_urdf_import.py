@@ -13,8 +13,10 @@ repository root with a throwaway venv that has `pip install pin example-robot-da
 release build of the CLI (`cargo build --release -p linklab-cli`):
     /path/to/venv/bin/python scripts/check_urdf_import.py
 """
+import atexit
 import json
 import os
+import shutil
 import subprocess
 import sys
 import tempfile
@@ -72,6 +74,7 @@ def main():
     base = robots_dir()
     rng = np.random.default_rng(7)
     tmp = tempfile.mkdtemp(prefix="linklab-urdf-import-")
+    atexit.register(shutil.rmtree, tmp, ignore_errors=True)
     worst = 0.0
     for rel, tip in ROBOTS:
         path = os.path.join(base, rel)

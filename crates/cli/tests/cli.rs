@@ -23,6 +23,31 @@ fn linklab(args: &[&str], stdin: &str) -> Output {
     child.wait_with_output().unwrap()
 }
 
+/// A fresh folder under the system's temporary one, removed when dropped (also when the test
+/// fails).
+struct TempDir(std::path::PathBuf);
+
+impl TempDir {
+    fn new(name: &str) -> TempDir {
+        let dir = std::env::temp_dir().join(format!("linklab-cli-{name}-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        TempDir(dir)
+    }
+}
+
+impl std::ops::Deref for TempDir {
+    type Target = std::path::Path;
+    fn deref(&self) -> &std::path::Path {
+        &self.0
+    }
+}
+
+impl Drop for TempDir {
+    fn drop(&mut self) {
+        std::fs::remove_dir_all(&self.0).ok();
+    }
+}
+
 fn lines(out: &Output) -> Vec<Value> {
     String::from_utf8_lossy(&out.stdout)
         .lines()
@@ -109,8 +134,7 @@ fn dynamics_ops_agree_with_each_other() {
 
 #[test]
 fn a_bad_robot_file_exits_non_zero_with_every_message() {
-    let dir = std::env::temp_dir().join(format!("linklab-cli-test-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = TempDir::new("test");
     let file = dir.join("bad.json");
     std::fs::write(
         &file,
@@ -192,8 +216,7 @@ fn bench_says_why_the_simulation_could_not_run() {
     last["mass"] = 0.0.into();
     last["inertia"] = serde_json::json!([[0, 0, 0], [0, 0, 0], [0, 0, 0]]);
     last["motor_inertia"] = 0.0.into();
-    let dir = std::env::temp_dir().join(format!("linklab-cli-bench-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = TempDir::new("bench");
     let path = dir.join("planar3-massless-tip.json");
     std::fs::write(&path, design.to_string()).unwrap();
     let out = linklab(&["bench", "--robot", path.to_str().unwrap(), "--json"], "");
@@ -234,8 +257,7 @@ fn puma_with_trajectory(dir: &std::path::Path) -> std::path::PathBuf {
 
 #[test]
 fn plan_writes_samples_then_way_points_and_the_csv_holds_the_same_numbers() {
-    let dir = std::env::temp_dir().join(format!("linklab-cli-plan-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = TempDir::new("plan");
     let file = puma_with_trajectory(&dir);
     let file = file.to_str().unwrap();
     let out = linklab(&["plan", "--robot", file], "");
@@ -296,13 +318,11 @@ fn plan_writes_samples_then_way_points_and_the_csv_holds_the_same_numbers() {
     let none = linklab(&["plan", "--robot", "preset:puma560"], "");
     assert!(!none.status.success());
     assert!(String::from_utf8_lossy(&none.stderr).contains("no \"trajectory\""));
-    std::fs::remove_dir_all(&dir).ok();
 }
 
 #[test]
 fn simulate_tracks_the_designs_trajectory_and_reports_a_divergence() {
-    let dir = std::env::temp_dir().join(format!("linklab-cli-sim-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = TempDir::new("sim");
     let file = puma_with_trajectory(&dir);
     let file = file.to_str().unwrap();
     let request = r#"{"duration":2,"dt":0.002,"controller":{"kind":"computed_torque"}}"#;
@@ -354,8 +374,7 @@ fn simulate_tracks_the_designs_trajectory_and_reports_a_divergence() {
 
 #[test]
 fn program_plans_a_robot_program_and_names_the_line_of_an_error() {
-    let dir = std::env::temp_dir().join(format!("linklab-cli-program-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = TempDir::new("program");
     let design = puma_with_trajectory(&dir);
     let design = design.to_str().unwrap();
     let write = |name: &str, text: &str| {
@@ -442,7 +461,6 @@ fn program_plans_a_robot_program_and_names_the_line_of_an_error() {
         .filter_map(|v| v.get("status").map(|s| s.as_str().unwrap().to_string()))
         .collect();
     assert_eq!(statuses.last().map(String::as_str), Some("unreachable"));
-    std::fs::remove_dir_all(&dir).ok();
 }
 
 #[test]
@@ -488,8 +506,7 @@ fn urdf_export_writes_the_chain_of_the_design() {
 
 #[test]
 fn urdf_import_reads_back_an_exported_design_with_the_same_fk() {
-    let dir = std::env::temp_dir().join(format!("linklab-cli-urdf-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = TempDir::new("urdf");
     let urdf = linklab(&["urdf", "export", "--robot", "preset:puma560"], "").stdout;
     let path = dir.join("puma.urdf");
     std::fs::write(&path, urdf).unwrap();
@@ -529,13 +546,11 @@ fn urdf_import_reads_back_an_exported_design_with_the_same_fk() {
     );
     assert!(!bad.status.success());
     assert!(String::from_utf8_lossy(&bad.stderr).contains("not a readable URDF"));
-    std::fs::remove_dir_all(&dir).ok();
 }
 
 #[test]
 fn convert_to_general_and_back_to_dh_keeps_the_arm() {
-    let dir = std::env::temp_dir().join(format!("linklab-cli-convert-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = TempDir::new("convert");
     let general = linklab(&["convert", "general", "--robot", "preset:stanford"], "");
     assert!(
         general.status.success(),
@@ -579,5 +594,4 @@ fn convert_to_general_and_back_to_dh_keeps_the_arm() {
     }
     let bad = linklab(&["convert", "matlab", "--robot", "preset:stanford"], "");
     assert!(String::from_utf8_lossy(&bad.stderr).contains("usage: linklab convert dh|general"));
-    std::fs::remove_dir_all(&dir).ok();
 }
