@@ -69,9 +69,13 @@ for (const mode of ['webgpu', 'webgl2']) {
       await field.waitFor({ state: 'visible', timeout: 10_000 });
       shared = new URL(await field.inputValue()).hash.slice(1);
       assert.match(shared, /^d=/);
-      // The app's own storage is cleared, so that anything the embed writes would show.
-      await app.page.evaluate(() => localStorage.clear());
+      // The app's own storage is cleared, so that anything the embed writes would show: from a
+      // page of its origin that runs no app (the app's pending autosave dies with its page).
       await app.page.close();
+      const blank = await context.newPage();
+      await blank.goto(new URL('/favicon.svg', appUrl(mode)).href);
+      await blank.evaluate(() => localStorage.clear());
+      await blank.close();
     });
 
     step('#d=…&embed=1 in a cross-origin iframe: the shared arm, its sliders and the view only', async () => {

@@ -145,7 +145,7 @@ pub fn to_dh(robot: &Robot) -> Result<Robot, String> {
         .zip(&t_base_link)
         .map(|(l, t)| Line {
             point: t.translation.vector,
-            dir: (t.rotation * Vector3::from(l.axis.unwrap_or([0.0, 0.0, 1.0]))).normalize(),
+            dir: (t.rotation * Vector3::from(l.joint_axis())).normalize(),
         })
         .collect();
     let n = axes.len();

@@ -227,7 +227,7 @@ fn general_links(
     let mut fixed = Vec::with_capacity(links.len());
     for (link, design) in links.iter_mut().zip(&robot.links) {
         let origin = design.origin.unwrap_or_default();
-        let axis = Vector3::from(design.axis.unwrap_or([0.0, 0.0, 1.0])).normalize();
+        let axis = Vector3::from(design.joint_axis()).normalize();
         let r_align = z_onto(&axis);
         let t_prev_joint = crate::pose::pose_from_xyz_rpy(origin.xyz, origin.rpy);
         fixed.push(FixedPart {

@@ -132,6 +132,12 @@ impl Serialize for Link {
 }
 
 impl Link {
+    /// A general link's joint axis in its joint frame, z where it is missing (which validation
+    /// refuses): the one reading of it for the model, the exporters and the editor.
+    pub fn joint_axis(&self) -> [f64; 3] {
+        self.axis.unwrap_or([0.0, 0.0, 1.0])
+    }
+
     /// A massless link with default limits for its joint type.
     pub fn new(
         name: impl Into<String>,

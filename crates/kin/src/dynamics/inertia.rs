@@ -44,7 +44,7 @@ fn turn_block(aa: f64, bb: f64, ab: f64, c2: f64, s2: f64) -> (f64, f64, f64) {
 trait ToParent: Sized {
     /// Whether [`ToParent::to_parent`] skips the shift along x where the DH length a is 0, as
     /// most are. Measured (`scripts/bench/wasm-vs-native.sh`): for the composite this takes
-    /// 10–14 % off M in WebAssembly (V8) and changes nothing natively; for the momenta it
+    /// 7–15 % off M in WebAssembly (V8) on 6- and 7-joint arms and changes nothing natively; for the momenta it
     /// slows both.
     const SKIPS_ZERO_LENGTH: bool;
 

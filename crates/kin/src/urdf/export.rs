@@ -82,7 +82,7 @@ pub fn export(model: &Model) -> String {
     let mut parent = String::from("base");
     for (i, (l, c)) in general.links.iter().zip(twin.links()).enumerate() {
         let child = format!("link{}", i + 1);
-        let axis = Vector3::from(l.axis.unwrap_or([0.0, 0.0, 1.0]));
+        let axis = Vector3::from(l.joint_axis());
         let (kind, at_offset) = match l.joint {
             JointType::Revolute => (
                 "revolute",

@@ -120,7 +120,7 @@ impl Field {
             Field::Theta => l.theta,
             Field::Origin(k) if k < 3 => origin.xyz[k],
             Field::Origin(k) => origin.rpy[k - 3],
-            Field::Axis(k) => l.axis.unwrap_or([0.0, 0.0, 1.0])[k],
+            Field::Axis(k) => l.joint_axis()[k],
             Field::Offset => l.offset,
             Field::QlimLo => l.qlim[0],
             Field::QlimHi => l.qlim[1],
