@@ -158,7 +158,7 @@ for (const mode of ['webgpu', 'webgl2']) describe(`programs (${mode})`, { timeou
     await setProgram('Home\nMoveL 3 0 0.5\n');
     await run();
     const problems = await page.getByTestId('program-problems').textContent();
-    assert.match(problems, /line 2: the target is unreachable/);
+    assert.match(problems, /line 2: the target cannot be reached/);
   });
 
   step('Export Python and Export URDF write what linklab export rtb and linklab urdf export write for the same design', async () => {

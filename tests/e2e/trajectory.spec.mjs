@@ -255,7 +255,7 @@ for (const mode of ['webgpu', 'webgl2']) describe(`the trajectory panel (${mode}
     assert.ok(rows[1].failed, 'the failed point is highlighted');
     assert.equal(rows[0].status, 'converged');
     assert.equal(rows[2].status, 'converged');
-    assert.match(await page.getByTestId('segment-problems').textContent(), /way-point 2 is unreachable/);
+    assert.match(await page.getByTestId('segment-problems').textContent(), /way-point 2 cannot be reached/);
     await setCell(page, 'Way-point 2 x (m)', POSES[1][0]);
   });
 

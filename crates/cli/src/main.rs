@@ -114,16 +114,14 @@ fn run(args: &[String]) -> Result<(), Failure> {
         "export" => match args.get(1).map(String::as_str) {
             Some("rtb") => {
                 let model = load_model(&robot_arg(&args[2..])?)?;
-                print!("{}", linklab_kin::toolbox::script(&model));
-                Ok(())
+                Ok(write_export(linklab_kin::toolbox::script(&model))?)
             }
             _ => Err("usage: linklab export rtb --robot FILE|preset:NAME".into()),
         },
         "urdf" => match args.get(1).map(String::as_str) {
             Some("export") => {
                 let model = load_model(&robot_arg(&args[2..])?)?;
-                print!("{}", linklab_kin::urdf::export(&model));
-                Ok(())
+                Ok(write_export(linklab_kin::urdf::export(&model))?)
             }
             Some("import") => Ok(urdf_import(&args[2..])?),
             _ => Err(
@@ -174,6 +172,14 @@ fn positional(args: &[String], with_value: &[&str]) -> Option<String> {
         }
     }
     None
+}
+
+/// An exported file on stdout, and each thing its format leaves out on stderr.
+fn write_export(exported: linklab_kin::exported::Exported) -> Result<(), String> {
+    for o in &exported.omitted {
+        eprintln!("linklab: not carried: {o}");
+    }
+    plan::write_stdout(&exported.text)
 }
 
 /// `linklab urdf import FILE [--tip LINK]`.

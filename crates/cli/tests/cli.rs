@@ -455,7 +455,7 @@ fn program_plans_a_robot_program_and_names_the_line_of_an_error() {
     let far = write("far.prog", "Home\nMoveL 3 0 0.5\n");
     let out = linklab(&["program", "--robot", design, &far], "");
     assert!(!out.status.success());
-    assert!(String::from_utf8_lossy(&out.stderr).contains("line 2: the target is unreachable"));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("line 2: the target cannot be reached"));
     let statuses: Vec<String> = lines(&out)
         .iter()
         .filter_map(|v| v.get("status").map(|s| s.as_str().unwrap().to_string()))

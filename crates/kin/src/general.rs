@@ -60,10 +60,9 @@ fn split(convention: Convention, l: &Link) -> (Pose, Pose) {
 /// `t` as a URDF-style origin: xyz and roll-pitch-yaw (`R = Rz(yaw) Ry(pitch) Rx(roll)`).
 pub fn origin_of(t: &Pose) -> Origin {
     let p = t.translation.vector;
-    let (roll, pitch, yaw) = t.rotation.euler_angles();
     Origin {
         xyz: [p.x, p.y, p.z],
-        rpy: [roll, pitch, yaw],
+        rpy: crate::pose::rpy_of(t.rotation.matrix()),
     }
 }
 

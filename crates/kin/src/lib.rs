@@ -31,6 +31,7 @@ pub mod codec;
 pub mod data;
 pub mod dh;
 pub mod dynamics;
+pub mod exported;
 pub mod fk;
 pub mod general;
 pub mod human;

@@ -180,6 +180,28 @@ impl Model {
     pub fn qlim(&self, i: usize) -> [f64; 2] {
         self.links[i].qlim
     }
+    /// Upper bound (m) on the distance from the base origin to the tool origin over every
+    /// configuration: the sum of each link's translations (a general link's fixed origin, a DH
+    /// link's `a` and `d`, a prismatic joint's travel at the extreme of its limits when `limits`
+    /// is set) and the tool offset; ∞ for a prismatic joint without limits. The IK's
+    /// out-of-reach test and the scene's length scale both read it, for every link form.
+    pub fn reach_bound_m(&self, limits: bool) -> f64 {
+        let mut reach = self.t_flange_tool.translation.vector.norm();
+        for (i, l) in self.links.iter().enumerate() {
+            let d = if l.revolute {
+                l.d.abs()
+            } else if limits {
+                (l.qlim[0] + l.offset)
+                    .abs()
+                    .max((l.qlim[1] + l.offset).abs())
+            } else {
+                return f64::INFINITY;
+            };
+            reach += self.fixed(i).p.norm() + (l.a * l.a + d * d).sqrt();
+        }
+        reach
+    }
+
     /// Middle of every joint's limits (rad or m).
     pub fn q_mid(&self) -> Vec<f64> {
         self.links

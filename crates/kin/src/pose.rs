@@ -43,6 +43,26 @@ pub fn pose_from_xyz_rpy(xyz: [f64; 3], rpy: [f64; 3]) -> Pose {
     )
 }
 
+/// Roll, pitch, yaw (rad) of a rotation matrix, `R = Rz(yaw) Ry(pitch) Rx(roll)`, that rebuild
+/// `R` to rounding even at pitch ±90° (where an `asin` of −r20 loses half the digits): yaw from
+/// the first column, then pitch and roll from `Rz(yaw)ᵀ·R = Ry(pitch)·Rx(roll)`, whose
+/// entries (cos p, −sin p; cos r, −sin r) are each read where they are large.
+pub fn rpy_of(r: &Matrix3<f64>) -> [f64; 3] {
+    let yaw = if r[(1, 0)] == 0.0 && r[(0, 0)] == 0.0 {
+        0.0
+    } else {
+        r[(1, 0)].atan2(r[(0, 0)])
+    };
+    let (sy, cy) = yaw.sin_cos();
+    // Row 0 and rows 1–2 of Rz(−yaw)·R: [cos p, ·, ·], [·, cos r, −sin r], [−sin p, ·, ·].
+    let m00 = cy * r[(0, 0)] + sy * r[(1, 0)];
+    let m11 = -sy * r[(0, 1)] + cy * r[(1, 1)];
+    let m12 = -sy * r[(0, 2)] + cy * r[(1, 2)];
+    let pitch = (-r[(2, 0)]).atan2(m00);
+    let roll = (-m12).atan2(m11);
+    [roll, pitch, yaw]
+}
+
 /// The 3×3 tensor `m` (rows) seen through the rotation `r`: `r·m·rᵀ`, as rows (an inertia
 /// moved into turned axes).
 pub fn turned_rows(r: &Matrix3<f64>, m: &[[f64; 3]; 3]) -> [[f64; 3]; 3] {
@@ -102,5 +122,33 @@ mod tests {
             matrix_rows(&m),
             vec![vec![1.0, 2.0, 3.0], vec![4.0, 5.0, 6.0]]
         );
+    }
+
+    #[test]
+    fn rpy_of_rebuilds_the_rotation_to_rounding_even_at_pitch_90_degrees() {
+        let half_pi = std::f64::consts::FRAC_PI_2;
+        let mut rng = crate::rng::SplitMix64::new(11);
+        let mut cases = vec![
+            [0.0, 1.570796325, 0.0],
+            [0.3, half_pi, -1.2],
+            [2.0, -half_pi, 0.5],
+        ];
+        for _ in 0..2000 {
+            let mut u = || 2.0 * rng.next_f64() - 1.0;
+            let pitch = if cases.len() % 2 == 0 {
+                half_pi * u()
+            } else {
+                // Within 1e-6 rad of ±90°.
+                half_pi.copysign(u()) + 1e-6 * u()
+            };
+            cases.push([3.1 * u(), pitch, 3.1 * u()]);
+        }
+        for rpy in cases {
+            let r = Rotation3::from_euler_angles(rpy[0], rpy[1], rpy[2]);
+            let back = rpy_of(r.matrix());
+            let again = Rotation3::from_euler_angles(back[0], back[1], back[2]);
+            let err = (again.matrix() - r.matrix()).abs().max();
+            assert!(err < 2e-15, "{rpy:?} -> {back:?}: {err:e}");
+        }
     }
 }

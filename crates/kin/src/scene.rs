@@ -161,22 +161,11 @@ pub fn linear(c: Rgba) -> [f32; 4] {
     ]
 }
 
-/// A length scale for the arm (m): the sum of its link lengths, at least 0.1 m.
+/// A length scale for the arm (m): its reach ([`Model::reach_bound_m`] within the joint
+/// limits, the same bound the IK judges targets by, for DH and general links alike), at least
+/// 0.1 m.
 pub fn arm_reach(model: &Model) -> f64 {
-    let reach: f64 = model
-        .robot()
-        .links
-        .iter()
-        .map(|l| {
-            l.a.abs()
-                + if l.is_revolute() {
-                    l.d.abs()
-                } else {
-                    l.qlim[0].abs().max(l.qlim[1].abs()) + l.offset.abs()
-                }
-        })
-        .sum();
-    reach.max(0.1)
+    model.reach_bound_m(true).max(0.1)
 }
 
 /// Colour of the ghost arm (sRGB): a pale blue that reads as "not there yet" on any background.

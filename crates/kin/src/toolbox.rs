@@ -13,6 +13,7 @@
 
 use std::fmt::Write;
 
+use crate::exported::{payload_merged, Exported};
 use crate::human::exact as num;
 use crate::model::Model;
 use crate::robot::{Convention, JointType};
@@ -89,12 +90,34 @@ fn footer(out: &mut String, head: &str, robot: &crate::robot::Robot, tool: &[[f6
     );
 }
 
-/// The Python script defining `robot` for `model`'s design (see the module docs).
-pub fn script(model: &Model) -> String {
-    let robot = model.robot();
-    if robot.convention == Convention::General {
-        return ets_script(model);
+/// The Python script defining `robot` for `model`'s design (see the module docs), with what it
+/// leaves out (a payload, merged into the last link) named in `omitted` and in comments after
+/// the script's header.
+pub fn script(model: &Model) -> Exported {
+    let text = if model.robot().convention == Convention::General {
+        ets_script(model)
+    } else {
+        dh_script(model)
+    };
+    let omitted: Vec<String> = payload_merged(model.robot()).into_iter().collect();
+    let header_end = text
+        .split_inclusive('\n')
+        .take_while(|l| l.starts_with('#'))
+        .map(str::len)
+        .sum::<usize>();
+    let notes: String = omitted
+        .iter()
+        .map(|o| format!("# Not carried by the Toolbox script: {o}.\n"))
+        .collect();
+    Exported {
+        text: format!("{}{notes}{}", &text[..header_end], &text[header_end..]),
+        omitted,
     }
+}
+
+/// The script of a DH design: a `DHRobot` (see the module docs).
+fn dh_script(model: &Model) -> String {
+    let robot = model.robot();
     let modified = robot.convention == Convention::Modified;
     let mut out = String::new();
     let _ = writeln!(
@@ -221,7 +244,7 @@ mod tests {
     #[test]
     fn every_link_and_parameter_is_written() {
         let model = Model::new(presets::robot("puma560").unwrap()).unwrap();
-        let text = script(&model);
+        let text = script(&model).text;
         assert_eq!(text.matches("rtb.RevoluteDH(").count(), 6);
         let l2 = &model.robot().links[1];
         assert!(text.contains(&format!("a={}", num(l2.a))));
@@ -232,7 +255,7 @@ mod tests {
         let mut modified = presets::robot("puma560").unwrap();
         modified.convention = Convention::Modified;
         modified.links[2].joint = JointType::Prismatic;
-        let text = script(&Model::new(modified).unwrap());
+        let text = script(&Model::new(modified).unwrap()).text;
         assert_eq!(text.matches("rtb.RevoluteMDH(").count(), 5);
         assert_eq!(text.matches("rtb.PrismaticMDH(").count(), 1);
     }
@@ -243,7 +266,7 @@ mod tests {
             &presets::robot("stanford").unwrap(),
         ))
         .unwrap();
-        let text = script(&model);
+        let text = script(&model).text;
         assert_eq!(text.matches("links.append(rtb.Link(").count(), 6);
         assert_eq!(text.matches("* ET.Rz()").count(), 5);
         assert_eq!(text.matches("* ET.tz()").count(), 1);
@@ -259,6 +282,17 @@ mod tests {
         let loaded = Model::new(robot).unwrap();
         let last = |m: &Model| m.links().last().unwrap().mass;
         assert!((last(&loaded) - last(&bare) - 2.0).abs() < 1e-12);
-        assert!(script(&loaded).contains(&format!("m={}", num(last(&loaded)))));
+        let exported = script(&loaded);
+        assert!(exported.text.contains(&format!("m={}", num(last(&loaded)))));
+        // …and the script says so, after its header, where Python reads it as a comment.
+        assert_eq!(exported.omitted.len(), 1);
+        assert!(exported.omitted[0].contains("payload (2 kg)"));
+        let note = format!(
+            "# Not carried by the Toolbox script: {}.\n",
+            exported.omitted[0]
+        );
+        let at = exported.text.find(&note).expect("the note");
+        assert!(exported.text[..at].lines().all(|l| l.starts_with('#')));
+        assert!(script(&bare).omitted.is_empty());
     }
 }

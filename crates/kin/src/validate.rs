@@ -2,6 +2,8 @@
 
 use std::fmt;
 
+use nalgebra::Matrix3;
+
 use crate::pose::{has_affine_last_row, has_rotation_block, matrix3_from_rows};
 use crate::robot::{
     Convention, Goal, Link, LinkField, Payload, Robot, SceneObject, Shape, TrajectorySpec,
@@ -485,29 +487,54 @@ fn check_inertia(issues: &mut Issues, path: &str, m: &[[f64; 3]; 3]) {
             finite &= issues.number(|| format!("{path}[{r}][{c}]"), *v, 1.0e6, "kg·m²");
         }
     }
-    if !finite {
-        return;
+    if finite {
+        if let Some(problem) = inertia_problem(&matrix3_from_rows(m)) {
+            issues.push(path, problem);
+        }
     }
-    let scale = m
-        .iter()
-        .flatten()
-        .fold(0.0f64, |s, v| s.max(v.abs()))
-        .max(1e-300);
-    let asym = (m[0][1] - m[1][0])
-        .abs()
-        .max((m[0][2] - m[2][0]).abs())
-        .max((m[1][2] - m[2][1]).abs());
-    if asym > 1e-9 * scale {
-        issues.push(path, "not symmetric");
-        return;
+}
+
+/// Relative slack (of the largest entry) on the symmetry, definiteness and triangle tests of
+/// an inertia tensor: rounding in files written to a few digits.
+const INERTIA_SLACK: f64 = 1e-9;
+
+/// What makes `m` (a rigid body's inertia about its centre of mass, kg·m²) unusable, in words:
+/// not symmetric, or not positive semi-definite (a negative principal moment). `None` for a
+/// usable one (zero included: a point mass).
+///
+/// Design files are not held to the triangle inequality ([`inertia_triangle_problem`]): the
+/// Robotics Toolbox's own Puma 560 (Armstrong et al.) breaks it on link 3 (0.086 > 0.066 +
+/// 0.0125 kg·m²), and LinkLab reproduces the Toolbox.
+pub(crate) fn inertia_problem(m: &Matrix3<f64>) -> Option<String> {
+    let scale = m.abs().max().max(1e-300);
+    let asym = (m - m.transpose()).abs().max();
+    if asym > INERTIA_SLACK * scale {
+        return Some("not symmetric".into());
     }
-    let min_eig = matrix3_from_rows(m).symmetric_eigenvalues().min();
-    if min_eig < -1e-9 * scale {
-        issues.push(
-            path,
-            format!("not positive semi-definite (smallest eigenvalue {min_eig:.3e})"),
-        );
-    }
+    let [lo, _, _] = principal_moments(m);
+    (lo < -INERTIA_SLACK * scale)
+        .then(|| format!("not positive semi-definite (smallest principal moment {lo:.3e} kg·m²)"))
+}
+
+/// Whether a principal moment of the symmetric `m` is larger than the other two together,
+/// which no real distribution of mass gives, in words. The URDF import names such links in its
+/// warnings and keeps them, as Pinocchio does (MuJoCo refuses them): public files have them.
+pub(crate) fn inertia_triangle_problem(m: &Matrix3<f64>) -> Option<String> {
+    let scale = m.abs().max().max(1e-300);
+    let [lo, mid, hi] = principal_moments(m);
+    (hi > lo + mid + INERTIA_SLACK * scale).then(|| {
+        format!(
+            "breaks the triangle inequality: principal moment {hi:.6e} kg·m² is larger than the other two together ({lo:.6e} + {mid:.6e})"
+        )
+    })
+}
+
+/// The principal moments of the symmetric `m`, smallest first.
+fn principal_moments(m: &Matrix3<f64>) -> [f64; 3] {
+    let e = m.symmetric_eigenvalues();
+    let mut out = [e[0], e[1], e[2]];
+    out.sort_by(f64::total_cmp);
+    out
 }
 
 fn check_transform(issues: &mut Issues, path: &str, m: &[[f64; 4]; 4]) {

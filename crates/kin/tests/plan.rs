@@ -171,7 +171,7 @@ fn an_unreachable_way_point_is_flagged_and_the_segments_not_touching_it_compute(
         p.segments[0]
             .problems
             .iter()
-            .any(|m| m.contains("way-point 2 is unreachable")),
+            .any(|m| m.contains("way-point 2 cannot be reached")),
         "{:?}",
         p.segments[0]
     );

@@ -28,6 +28,14 @@ mod exports {
         let _ = Reflect::set(obj, &JsValue::from_str(key), value);
     }
 
+    /// A list of sentences as a JS array of strings.
+    fn strings(v: &[String]) -> JsValue {
+        v.iter()
+            .map(|s| JsValue::from_str(s))
+            .collect::<Array>()
+            .into()
+    }
+
     /// Every issue as `{path, message}`, for the app to show and mark.
     fn issues(e: ValidationError) -> JsValue {
         let list = Array::new();
@@ -237,19 +245,21 @@ mod exports {
     }
 
     /// The design file (JSON) as `kind`: `"py"` (`linklab export rtb`) or `"urdf"` (`linklab
-    /// urdf export`). Returns `{text}`, or `{issues}`.
+    /// urdf export`). Returns `{text, omitted: [sentences: what the format leaves out]}`, or
+    /// `{issues}`.
     #[wasm_bindgen]
     pub fn export_file(design_json: &str, kind: &str, _progress: &Function) -> JsValue {
         let model = match codec::parse_robot(design_json).and_then(Model::new) {
             Ok(m) => m,
             Err(e) => return issues(e),
         };
-        let text = match kind {
+        let exported = match kind {
             "py" => linklab_kin::toolbox::script(&model),
             _ => linklab_kin::urdf::export(&model),
         };
         let out = Object::new();
-        set(&out, "text", &text.into());
+        set(&out, "text", &exported.text.into());
+        set(&out, "omitted", &strings(&exported.omitted));
         out.into()
     }
 
@@ -266,12 +276,6 @@ mod exports {
                     "design",
                     &codec::robot_to_json(&imported.robot).into(),
                 );
-                let strings = |v: &[String]| -> JsValue {
-                    v.iter()
-                        .map(|s| JsValue::from_str(s))
-                        .collect::<Array>()
-                        .into()
-                };
                 set(&out, "chain", &strings(&imported.chain));
                 set(&out, "warnings", &strings(&imported.warnings));
             }

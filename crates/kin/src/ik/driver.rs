@@ -119,7 +119,8 @@ pub(crate) fn drive<S: Stepper>(
     let out_of_reach = dist > reach * (1.0 + REACH_SLACK) + tol_pos;
     let mut aim = target.t_world_tool;
     let far = FAR_TARGET_REACHES * reach + 1.0;
-    if out_of_reach && dist > far {
+    let stand_in = out_of_reach && dist > far;
+    if stand_in {
         // Aim at a stand-in in the same direction: the closest pose is (nearly) the same and the
         // error stays well scaled (no overflow for absurd targets).
         aim.translation.vector = base + dp * (far / dist);
@@ -206,10 +207,15 @@ pub(crate) fn drive<S: Stepper>(
         }
     }
 
-    // Final answer, judged against the real target.
+    // Final answer, judged against the real target: an attempt that met a stand-in aim has
+    // reached the stand-in, not the target (which the reach bound puts beyond the arm).
+    if converged && stand_in {
+        let (_, err) = eval(model, data, &target.t_world_tool, &w);
+        converged = err.pos <= tol_pos && err.rot <= tol_rot;
+        unreachable = !converged;
+    }
     let status = if converged {
-        // The converged attempt left `q`, its frames and tool pose current (and the aim was the
-        // target itself: a converged target is never out of reach).
+        // The converged attempt left `q`, its frames and tool pose current.
         masked_jacobian(model, data, &last_t, &w);
         if near_singular(&data.jacob0, &w, rank, NEAR_SINGULAR_INVERSE_CONDITION) {
             IkStatus::NearSingular

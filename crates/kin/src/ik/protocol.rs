@@ -115,9 +115,9 @@ pub fn protocol_with<S: IkSolver>(
     }
 }
 
-/// Angle of a rotation matrix from `atan2(|vee(R − Rᵀ)|/2, (tr R − 1)/2)`, accurate near 0.
-#[cfg(not(target_family = "wasm"))]
-fn rotation_angle(r: &nalgebra::Matrix3<f64>) -> f64 {
+/// Angle of a rotation matrix (rad) from `atan2(|vee(R − Rᵀ)|/2, (tr R − 1)/2)`, accurate near
+/// 0 (where an `acos` of the trace is not, and gives NaN past 1).
+pub fn rotation_angle(r: &nalgebra::Matrix3<f64>) -> f64 {
     let v = nalgebra::Vector3::new(
         r[(2, 1)] - r[(1, 2)],
         r[(0, 2)] - r[(2, 0)],

@@ -2,7 +2,7 @@
 //!
 //! Three kinds of evidence, from cheapest to costliest:
 //! * the reach bound: the masked target position is farther from the base than the sum of the
-//!   link translations ([`reach_bound`]) — known before any iteration;
+//!   link translations ([`Model::reach_bound_m`]) — known before any iteration;
 //! * agreement: [`UNREACHABLE_AGREEMENT`] attempts in a row stall at the same regular interior
 //!   minimum (vanishing gradient `J_wᵀe`, well-conditioned `J_w`, no joint on a limit);
 //! * the exhausted budget: most attempts were heading for the best minimum found
@@ -40,32 +40,12 @@ const PROBE_STEPS: [f64; 2] = [0.1, 0.01];
 /// A probe must lower `E` by more than this relative amount to count.
 const PROBE_GAIN: f64 = 1e-9;
 
-/// Upper bound on the distance from the base origin to the tool origin (m): the sum of the
-/// link translations plus the tool offset, with the prismatic joints at their limits when
-/// `limits` is set; ∞ for a prismatic joint without limits.
-pub(crate) fn reach_bound(model: &Model, limits: bool) -> f64 {
-    let mut reach = model.t_flange_tool().translation.vector.norm();
-    for l in model.links() {
-        let d = if l.revolute {
-            l.d.abs()
-        } else if limits {
-            (l.qlim[0] + l.offset)
-                .abs()
-                .max((l.qlim[1] + l.offset).abs())
-        } else {
-            return f64::INFINITY;
-        };
-        reach += (l.a * l.a + d * d).sqrt();
-    }
-    reach
-}
-
-/// [`reach_bound`], computed on the first solve and kept in `data`.
+/// [`Model::reach_bound_m`], computed on the first solve and kept in `data`.
 pub(crate) fn cached_reach(model: &Model, data: &mut Data, limits: bool) -> f64 {
     let [with_limits, without] = *data
         .ik
         .reach
-        .get_or_insert_with(|| [reach_bound(model, true), reach_bound(model, false)]);
+        .get_or_insert_with(|| [model.reach_bound_m(true), model.reach_bound_m(false)]);
     if limits {
         with_limits
     } else {
@@ -247,11 +227,39 @@ mod tests {
     #[test]
     fn the_reach_bound_is_the_sum_of_the_link_translations() {
         let planar = Model::new(presets::robot("planar3").unwrap()).unwrap();
-        assert!((reach_bound(&planar, true) - 3.0).abs() < 1e-12);
+        assert!((planar.reach_bound_m(true) - 3.0).abs() < 1e-12);
         let stanford = Model::new(presets::robot("stanford").unwrap()).unwrap();
         // A prismatic joint: bounded by its limits, unbounded without them.
-        assert!(reach_bound(&stanford, true).is_finite());
-        assert_eq!(reach_bound(&stanford, false), f64::INFINITY);
+        assert!(stanford.reach_bound_m(true).is_finite());
+        assert_eq!(stanford.reach_bound_m(false), f64::INFINITY);
+    }
+
+    #[test]
+    fn the_reach_bound_counts_a_general_links_fixed_origin_and_holds_every_pose() {
+        let mut rng = crate::rng::SplitMix64::new(7);
+        for robot in presets::designs_for_tests() {
+            let dh = Model::new(robot.clone()).unwrap();
+            let general = Model::new(crate::general::from_dh(&robot)).unwrap();
+            let bound = general.reach_bound_m(true);
+            // The DH lengths move into the origins, not out of the bound (which was about 0).
+            assert!(
+                bound >= 0.5 * dh.reach_bound_m(true),
+                "{}: {bound}",
+                robot.name
+            );
+            let mut q = vec![0.0; general.dof()];
+            for _ in 0..200 {
+                rng.config_within_limits(&general, &mut q);
+                let t = crate::fk::end_effector(&general, &q);
+                let dist =
+                    (t.translation.vector - general.t_world_base().translation.vector).norm();
+                assert!(
+                    dist <= bound * (1.0 + 1e-12),
+                    "{}: {dist} > {bound}",
+                    robot.name
+                );
+            }
+        }
     }
 
     #[test]

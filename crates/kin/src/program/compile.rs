@@ -65,12 +65,8 @@ impl Compiled {
         let mut out = Vec::new();
         for (i, w) in plan.waypoints.iter().enumerate() {
             if !w.status.reached() {
-                let what = if i == 0 {
-                    "joint values are"
-                } else {
-                    "target is"
-                };
-                out.push(format!("{}: the {what} {}", place(i), w.status.words()));
+                let what = if i == 0 { "start" } else { "target" };
+                out.push(format!("{}: the {what} {}", place(i), w.status.predicate()));
             }
         }
         for s in &plan.segments {
@@ -506,7 +502,7 @@ mod tests {
         assert!(
             problems
                 .iter()
-                .any(|m| m == "line 3: the target is unreachable"),
+                .any(|m| m == "line 3: the target cannot be reached"),
             "{problems:?}"
         );
         assert!(

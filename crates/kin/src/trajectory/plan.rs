@@ -62,6 +62,18 @@ impl WaypointStatus {
         }
     }
 
+    /// What the status says of a way-point, as the end of a sentence ("way-point 2 cannot be
+    /// reached", "line 3: the target cannot be reached").
+    pub fn predicate(self) -> &'static str {
+        match self {
+            WaypointStatus::Converged => "is reached",
+            WaypointStatus::NearSingular => "is reached near a singularity",
+            WaypointStatus::Unreachable => "cannot be reached",
+            WaypointStatus::NoSolution => "has no solution: IK found none within its budget",
+            WaypointStatus::OutsideLimits => "is outside the joint limits",
+        }
+    }
+
     /// Whether the way-point has joint values the motion can pass through.
     pub fn reached(self) -> bool {
         matches!(
@@ -352,13 +364,13 @@ impl<'m> PlanJob<'m> {
             let reached = prev_reached && report.status.reached();
             if !prev_reached {
                 problems.push(format!(
-                    "way-point {} is {}",
+                    "way-point {} {}",
                     i,
-                    self.out.waypoints[i - 1].status.words()
+                    self.out.waypoints[i - 1].status.predicate()
                 ));
             }
             if !report.status.reached() {
-                problems.push(format!("way-point {} is {}", i + 1, report.status.words()));
+                problems.push(format!("way-point {} {}", i + 1, report.status.predicate()));
             }
             let samples = match (reached, path) {
                 (true, Some(p)) => Some(p),

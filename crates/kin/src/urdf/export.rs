@@ -17,23 +17,26 @@ use std::fmt::Write;
 
 use nalgebra::{Rotation3, Translation3, Vector3};
 
+use crate::exported::{joint_label, payload_merged, Exported};
 use crate::human::exact;
 use crate::model::Model;
 use crate::pose::Pose;
-use crate::robot::{JointType, Link};
+use crate::robot::{JointType, Link, Robot};
 
 /// The `effort` and `velocity` written where the design gives no limit.
 const NO_LIMIT: f64 = 1e6;
 
 /// `<origin xyz="…" rpy="…"/>` of `t` (rpy: R = Rz(yaw) Ry(pitch) Rx(roll), as URDF reads it).
 fn origin(t: &Pose) -> String {
-    let p = t.translation.vector;
-    let (roll, pitch, yaw) = t.rotation.euler_angles();
+    let crate::robot::Origin {
+        xyz: [x, y, z],
+        rpy: [roll, pitch, yaw],
+    } = crate::general::origin_of(t);
     format!(
         r#"<origin xyz="{} {} {}" rpy="{} {} {}"/>"#,
-        exact(p.x),
-        exact(p.y),
-        exact(p.z),
+        exact(x),
+        exact(y),
+        exact(z),
         exact(roll),
         exact(pitch),
         exact(yaw)
@@ -65,13 +68,55 @@ fn joint_names(links: &[Link]) -> Vec<String> {
         .collect()
 }
 
-/// The URDF of `model`'s design (see the module docs).
-pub fn export(model: &Model) -> String {
+/// What URDF cannot carry of `robot`, one sentence each: motor inertia (URDF has no armature),
+/// an asymmetric Coulomb friction (URDF has one value, written as the mean), and a payload
+/// (merged into the last link).
+pub fn omissions(robot: &Robot) -> Vec<String> {
+    let mut out = Vec::new();
+    for (i, l) in robot.links.iter().enumerate() {
+        if l.motor_inertia != 0.0 {
+            out.push(format!(
+                "{}: the motor inertia {} kg·m² (gear ratio {}) is left out: URDF has no armature",
+                joint_label(i, l),
+                exact(l.motor_inertia),
+                exact(l.gear_ratio)
+            ));
+        }
+        if l.coulomb[0] != -l.coulomb[1] {
+            out.push(format!(
+                "{}: the Coulomb friction +{} / {} is written as its mean {}: URDF has one friction value",
+                joint_label(i, l),
+                exact(l.coulomb[0]),
+                exact(l.coulomb[1]),
+                exact(l.gear_ratio.abs() * 0.5 * (l.coulomb[0] - l.coulomb[1]))
+            ));
+        }
+    }
+    out.extend(payload_merged(robot));
+    out
+}
+
+/// The URDF of `model`'s design (see the module docs), with what it leaves out
+/// ([`omissions`]) named in `omitted` and in a comment at the top of the file.
+pub fn export(model: &Model) -> Exported {
     let robot = model.robot();
+    let omitted = omissions(robot);
     let mut out = String::new();
     let _ = writeln!(
         out,
-        "<?xml version=\"1.0\"?>\n<!-- LinkLab design, written by `linklab urdf export`. SI units: m, kg, s, rad. -->\n<robot name=\"{}\">\n  <link name=\"world\"/>\n  <joint name=\"base_joint\" type=\"fixed\">\n    <parent link=\"world\"/>\n    <child link=\"base\"/>\n    {}\n  </joint>\n  <link name=\"base\"/>",
+        "<?xml version=\"1.0\"?>\n<!-- LinkLab design, written by `linklab urdf export`. SI units: m, kg, s, rad. -->"
+    );
+    for sentence in &omitted {
+        // `--` may not appear in an XML comment.
+        let _ = writeln!(
+            out,
+            "<!-- Not carried by URDF: {}. -->",
+            sentence.replace("--", "- -")
+        );
+    }
+    let _ = writeln!(
+        out,
+        "<robot name=\"{}\">\n  <link name=\"world\"/>\n  <joint name=\"base_joint\" type=\"fixed\">\n    <parent link=\"world\"/>\n    <child link=\"base\"/>\n    {}\n  </joint>\n  <link name=\"base\"/>",
         attr(&robot.name),
         origin(&robot.t_world_base()),
     );
@@ -139,7 +184,7 @@ pub fn export(model: &Model) -> String {
         "  <joint name=\"tool_joint\" type=\"fixed\">\n    <parent link=\"{parent}\"/>\n    <child link=\"tool\"/>\n    {}\n  </joint>\n  <link name=\"tool\"/>\n</robot>",
         origin(&tool),
     );
-    out
+    Exported { text: out, omitted }
 }
 
 #[cfg(test)]
@@ -196,7 +241,7 @@ mod tests {
         let mut rng = crate::rng::SplitMix64::new(11);
         for robot in robots {
             let model = Model::new(robot).unwrap();
-            let text = export(&model);
+            let text = export(&model).text;
             let joints: Vec<JointType> = model.robot().links.iter().map(|l| l.joint).collect();
             for _ in 0..20 {
                 let mut q = vec![0.0; model.dof()];
@@ -214,7 +259,7 @@ mod tests {
         // Standard DH: link 2 of the Puma has a = 0.4318, so its centre of mass moves by post
         // (as in the general form).
         let model = Model::new(presets::robot("puma560").unwrap()).unwrap();
-        let text = export(&model);
+        let text = export(&model).text;
         let l = &model.robot().links[1];
         let com = crate::general::from_dh(model.robot()).links[1].com;
         let com = Vector3::from(com);
@@ -233,9 +278,61 @@ mod tests {
         let mut robot = presets::robot("puma560").unwrap();
         robot.name = "a \"b\" <c> & d".into();
         robot.links[1].name = robot.links[0].name.clone();
-        let text = export(&Model::new(robot).unwrap());
+        let text = export(&Model::new(robot).unwrap()).text;
         assert!(text.contains("<robot name=\"a &quot;b&quot; &lt;c&gt; &amp; d\">"));
         assert!(text.contains("<joint name=\"joint1\"") && text.contains("<joint name=\"joint2\""));
         assert!(text.contains("<joint name=\"L3\""));
+    }
+
+    #[test]
+    fn what_urdf_cannot_carry_is_named_in_the_result_and_in_the_file() {
+        let mut robot = presets::robot("puma560").unwrap();
+        robot.payload = Some(crate::robot::Payload::point(1.5, [0.0, 0.0, 0.1]));
+        let exported = export(&Model::new(robot.clone()).unwrap());
+        let motor = robot
+            .links
+            .iter()
+            .filter(|l| l.motor_inertia != 0.0)
+            .count();
+        let asymmetric = robot
+            .links
+            .iter()
+            .filter(|l| l.coulomb[0] != -l.coulomb[1])
+            .count();
+        assert!(motor > 0 && asymmetric > 0, "the Puma 560 has both");
+        assert_eq!(exported.omitted.len(), motor + asymmetric + 1);
+        assert!(
+            exported.omitted[0].starts_with("joint 1 \"")
+                && exported.omitted[0].contains("motor inertia")
+        );
+        assert!(exported
+            .omitted
+            .iter()
+            .any(|o| o.contains("Coulomb friction") && o.contains("mean")));
+        assert!(exported
+            .omitted
+            .last()
+            .unwrap()
+            .contains("payload (1.5 kg)"));
+        for o in &exported.omitted {
+            assert!(
+                exported
+                    .text
+                    .contains(&format!("<!-- Not carried by URDF: {o}. -->")),
+                "{o}"
+            );
+        }
+        // The file still reads back.
+        crate::urdf::import(&exported.text, None).unwrap();
+
+        // Nothing to leave out: no sentence and no comment.
+        for l in &mut robot.links {
+            l.motor_inertia = 0.0;
+            l.coulomb = [0.2, -0.2];
+        }
+        robot.payload = None;
+        let exact = export(&Model::new(robot).unwrap());
+        assert!(exact.omitted.is_empty());
+        assert!(!exact.text.contains("Not carried"));
     }
 }

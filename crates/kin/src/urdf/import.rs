@@ -26,7 +26,7 @@ use crate::codec::MAX_FILE_BYTES;
 use crate::general::origin_of;
 use crate::human::quoted;
 use crate::pose::{pose_from_xyz_rpy, pose_to_rows, Pose};
-use crate::robot::{Convention, JointType, Link, Robot};
+use crate::robot::{Convention, JointType, Link, Origin, Robot};
 
 /// The limits of a continuous joint (rad): one turn, centred on zero.
 pub const DEFAULT_CONTINUOUS_LIMIT_RAD: f64 = std::f64::consts::PI;
@@ -130,6 +130,8 @@ struct UrdfJoint<'a> {
     parent: &'a str,
     child: &'a str,
     t_parent_joint: Pose,
+    /// `t_parent_joint` as the file writes it (kept where nothing is folded into it).
+    origin: Origin,
     axis: [f64; 3],
     limit: Option<[f64; 2]>,
     effort: Option<f64>,
@@ -175,15 +177,21 @@ fn child<'a, 'i>(node: Node<'a, 'i>, tag: &str) -> Option<Node<'a, 'i>> {
     node.children().find(|c| c.has_tag_name(tag))
 }
 
-/// The `<origin xyz rpy>` child of `node` (identity when it has none).
-fn origin(node: Node, at: &str) -> Result<Pose, String> {
+/// The `<origin xyz rpy>` child of `node` as written (zeros when it has none).
+fn origin_numbers(node: Node, at: &str) -> Result<Origin, String> {
     match child(node, "origin") {
-        None => Ok(Pose::identity()),
-        Some(o) => Ok(pose_from_xyz_rpy(
-            numbers::<3>(o, "xyz", [0.0; 3], at)?,
-            numbers::<3>(o, "rpy", [0.0; 3], at)?,
-        )),
+        None => Ok(Origin::default()),
+        Some(o) => Ok(Origin {
+            xyz: numbers::<3>(o, "xyz", [0.0; 3], at)?,
+            rpy: numbers::<3>(o, "rpy", [0.0; 3], at)?,
+        }),
     }
+}
+
+/// The `<origin xyz rpy>` child of `node` as a transform (identity when it has none).
+fn origin(node: Node, at: &str) -> Result<Pose, String> {
+    let o = origin_numbers(node, at)?;
+    Ok(pose_from_xyz_rpy(o.xyz, o.rpy))
 }
 
 fn inertial(node: Node, at: &str) -> Result<Option<Inertial>, String> {
@@ -203,6 +211,14 @@ fn inertial(node: Node, at: &str) -> Result<Option<Inertial>, String> {
             Matrix3::new(xx, xy, xz, xy, yy, yz, xz, yz, zz)
         }
     };
+    if mass < 0.0 {
+        return Err(format!(
+            "{at}: <inertial><mass value=\"{mass}\"> is negative; a mass is 0 or more"
+        ));
+    }
+    if let Some(problem) = crate::validate::inertia_problem(&inertia) {
+        return Err(format!("{at}: <inertial><inertia>: {problem}"));
+    }
     Ok(Some(Inertial {
         mass,
         t_link_com: origin(i, at)?,
@@ -275,12 +291,14 @@ fn read_joint<'a>(node: Node<'a, 'a>) -> Result<UrdfJoint<'a>, String> {
         ),
         None => (0.0, 0.0),
     };
+    let joint_origin = origin_numbers(node, &at)?;
     Ok(UrdfJoint {
         name,
         kind,
         parent,
         child: child_link,
-        t_parent_joint: origin(node, &at)?,
+        t_parent_joint: pose_from_xyz_rpy(joint_origin.xyz, joint_origin.rpy),
+        origin: joint_origin,
         axis: match child(node, "axis") {
             Some(a) => numbers::<3>(a, "xyz", [1.0, 0.0, 0.0], &at)?,
             None => [1.0, 0.0, 0.0],
@@ -328,15 +346,27 @@ pub fn import(text: &str, tip: Option<&str>) -> Result<Imported, String> {
     }
     let mut links: Vec<UrdfLink> = Vec::new();
     let mut link_index: HashMap<&str, usize> = HashMap::new();
+    let mut warnings = Vec::new();
     for node in root.children().filter(|c| c.has_tag_name("link")) {
         let name = node.attribute("name").unwrap_or("");
         let at = place(node, "link", name);
         if link_index.insert(name, links.len()).is_some() {
             return Err(format!("{at}: a second link of that name"));
         }
+        let inertial = inertial(node, &at)?;
+        // Kept, with a word: public files break it (PR2's sensor_mount_link) and Pinocchio reads
+        // them; MuJoCo refuses them.
+        if let Some(problem) = inertial
+            .as_ref()
+            .and_then(|i| crate::validate::inertia_triangle_problem(&i.inertia))
+        {
+            warnings.push(format!(
+                "{at}: <inertial><inertia> {problem}; kept as written, but no real body has such an inertia"
+            ));
+        }
         links.push(UrdfLink {
             name,
-            inertial: inertial(node, &at)?,
+            inertial,
             color: color(node, &materials, &at)?,
         });
     }
@@ -437,7 +467,6 @@ pub fn import(text: &str, tip: Option<&str>) -> Result<Imported, String> {
         on_chain[joints[j].2] = true;
     }
 
-    let mut warnings = Vec::new();
     let mut held_still = Vec::new();
     let tree = Tree {
         links: &links,
@@ -478,17 +507,23 @@ pub fn import(text: &str, tip: Option<&str>) -> Result<Imported, String> {
         }
         // The body so far is the previous moving link's (or, before the first moving joint, the
         // base's: fixed to the world, its mass moves nothing, and its frame is the base pose).
+        // The file's own xyz / rpy where no fixed joint folds into this joint's origin (exact),
+        // else the product's, taken apart by a well-conditioned formula.
         let origin = match base {
             None => {
                 base = Some(t_body_link);
-                joint.t_parent_joint
+                joint.origin
             }
             Some(_) => {
                 set_body(design_links.last_mut(), &body);
-                t_body_joint
+                if t_body_link == Pose::identity() {
+                    joint.origin
+                } else {
+                    origin_of(&t_body_joint)
+                }
             }
         };
-        let mut link = Link::general(joint.name, joint_type, origin_of(&origin), joint.axis);
+        let mut link = Link::general(joint.name, joint_type, origin, joint.axis);
         link.qlim = match (joint.kind, joint.limit) {
             ("continuous", _) => [-DEFAULT_CONTINUOUS_LIMIT_RAD, DEFAULT_CONTINUOUS_LIMIT_RAD],
             (_, Some(l)) => l,
@@ -621,11 +656,17 @@ mod tests {
             }
             let name = robot.name.clone();
             let model = Model::new(robot).unwrap();
-            let text = crate::urdf::export(&model);
+            let text = crate::urdf::export(&model).text;
             let imported = import(&text, None).unwrap_or_else(|e| panic!("{name}: {e}"));
             assert_eq!(imported.chain.first().map(String::as_str), Some("world"));
             assert_eq!(imported.chain.last().map(String::as_str), Some("tool"));
-            assert_eq!(imported.warnings, Vec::<String>::new());
+            // The Toolbox's Puma 560 data breaks the triangle inequality: said, nothing else.
+            let others: Vec<&String> = imported
+                .warnings
+                .iter()
+                .filter(|w| !w.contains("breaks the triangle inequality"))
+                .collect();
+            assert_eq!(others, Vec::<&String>::new());
             let back = Model::new(imported.robot).unwrap_or_else(|e| panic!("{name}: {e}"));
             assert_eq!(back.dof(), model.dof());
             let n = model.dof();
@@ -788,11 +829,32 @@ mod tests {
                 r#"<robot name="r"><link name="a"/><link name="b"/><joint name="j" type="revolute"><parent link="a"/><child link="b"/><origin xyz="1 2"/></joint></robot>"#,
                 "xyz=\"1 2\" is not 3 numbers",
             ),
+            (
+                r#"<robot name="r"><link name="a"/>
+<link name="b"><inertial><mass value="-2"/><inertia ixx="1" iyy="1" izz="1" ixy="0" ixz="0" iyz="0"/></inertial></link>
+<joint name="j" type="revolute"><parent link="a"/><child link="b"/></joint></robot>"#,
+                "link \"b\" (line 2): <inertial><mass value=\"-2\"> is negative",
+            ),
+            (
+                r#"<robot name="r"><link name="a"/>
+<link name="b"><inertial><mass value="2"/><inertia ixx="1" iyy="-1" izz="1" ixy="0" ixz="0" iyz="0"/></inertial></link>
+<joint name="j" type="revolute"><parent link="a"/><child link="b"/></joint></robot>"#,
+                "link \"b\" (line 2): <inertial><inertia>: not positive semi-definite",
+            ),
         ];
         for (text, want) in cases {
             let e = import(text, None).unwrap_err();
             assert!(e.contains(want), "{text}\n→ {e}\n(wanted {want})");
         }
+        // An inertia no real body has (a moment above the other two together) is kept, named.
+        let odd = r#"<robot name="r"><link name="a"/>
+<link name="b"><inertial><mass value="2"/><inertia ixx="1" iyy="0.1" izz="0.1" ixy="0" ixz="0" iyz="0"/></inertial></link>
+<joint name="j" type="revolute"><parent link="a"/><child link="b"/></joint></robot>"#;
+        let imported = import(odd, None).unwrap();
+        assert!(imported.warnings[0].starts_with(
+            "link \"b\" (line 2): <inertial><inertia> breaks the triangle inequality"
+        ));
+        assert_eq!(imported.robot.links[0].inertia[0][0], 1.0);
         assert!(import(ARM, Some("nowhere"))
             .unwrap_err()
             .contains("no link named \"nowhere\""));

@@ -173,8 +173,8 @@ pub fn Library() -> impl IntoView {
             .with_untracked(|s| codec::robot_to_json(s.robot()));
         let file = file_name(extension);
         spawn_local(async move {
-            let text = if extension == "json" {
-                json
+            let (text, omitted) = if extension == "json" {
+                (json, Vec::new())
             } else {
                 match worker::run(
                     "export_file",
@@ -183,7 +183,9 @@ pub fn Library() -> impl IntoView {
                 )
                 .await
                 {
-                    Ok(r) if worker::issues(&r).is_none() => worker::string(&r, "text"),
+                    Ok(r) if worker::issues(&r).is_none() => {
+                        (worker::string(&r, "text"), worker::strings(&r, "omitted"))
+                    }
                     Ok(_) => {
                         return ctx.fail(format!("{file} was not written: the design is invalid"))
                     }
@@ -191,7 +193,14 @@ pub fn Library() -> impl IntoView {
                 }
             };
             if let Err(e) = browser::download(&file, &text, "text/plain") {
-                ctx.fail(e);
+                return ctx.fail(e);
+            }
+            if !omitted.is_empty() {
+                let mut notice = format!("{file} leaves out what its format cannot carry:");
+                for o in &omitted {
+                    notice.push_str(&format!(" {o}."));
+                }
+                ctx.notice.set(Some(notice));
             }
         });
     };
