@@ -13,7 +13,7 @@ set -euo pipefail
 PORT="${LINKLAB_PORT:-8080}"
 
 if [ "${LINKLAB_SKIP_SETUP:-0}" != 1 ]; then
-  bash scripts/setup.sh
+  bash scripts/setup.sh serve
 fi
 
 if [ "${LINKLAB_WATCH:-0}" = 1 ]; then

@@ -1,49 +1,160 @@
 #!/usr/bin/env bash
-# Install what building, serving and testing LinkLab needs. Idempotent: when all is
-# present it only checks and returns in a second or two.
+# Installs what LinkLab needs and is missing, and nothing else. Idempotent: with everything
+# present it only checks, in a second or two.
 #
-#   - the wasm32-unknown-unknown Rust target and the rust-src component (scripts/trunk.sh
-#     rebuilds the standard library for the web builds)
-#   - wasm-bindgen-cli (wasm-bindgen + wasm-bindgen-test-runner) at exactly the
-#     wasm-bindgen version in Cargo.lock
-#   - trunk at TRUNK_VERSION below (the one place it is pinned)
-#   - wasm-pack at WASM_PACK_VERSION below (scripts/build-js.sh, the JavaScript API)
-#   - Debian's chromium + chromium-driver and Mesa's lavapipe Vulkan driver (apt)
-#   - tests/e2e npm packages: binaryen (wasm-opt 132), terser (the JS glue), playwright-core, pngjs
+#   bash scripts/setup.sh serve   what building and serving the site needs:
+#                                   - the wasm32-unknown-unknown target and rust-src (the web builds
+#                                     rebuild the standard library: scripts/trunk.sh)
+#                                   - wasm-bindgen-cli at the wasm-bindgen version in Cargo.lock
+#                                   - trunk at TRUNK_VERSION below (the one place it is pinned)
+#                                   - tests/e2e's npm packages (binaryen's wasm-opt 132, terser for
+#                                     the JS glue; playwright-core and pngjs come along, 5 s)
+#   bash scripts/setup.sh test    (the default) all of that, and what the tests add:
+#                                   - Debian's chromium + chromium-driver and Mesa's lavapipe (apt)
 #
-# Nothing is downloaded from outside crates.io, Debian's apt mirrors and the npm
-# registry. Needs root (or sudo) only when the apt packages are missing.
+# Each step says what it installs, why, and how long it took; a step that takes more than 30 s
+# says so before it starts. Downloads run while cargo compiles: the apt and npm installs start
+# first, in the background, and wasm-bindgen-cli and trunk compile side by side (two cargo
+# installs keep both cores busy through each other's serial stretches: linking, build scripts).
+#
+# The cargo tools are built for what LinkLab uses and for a quick first install
+# (scripts/bench/fresh-setup.sh measures it): --no-default-features (no TLS stack: Trunk runs
+# offline, wasm-bindgen-test-runner talks to a local chromedriver), no LTO, 16 codegen units, no
+# debug info, and trunk at opt-level 0 (it only runs cargo, wasm-bindgen and wasm-opt and copies
+# files: 2 min 48 s to compile here against 11 min for the default install), wasm-bindgen at
+# opt-level 1 (it rewrites each wasm; 1 min 50 s against 5 min 20 s).
+#
+# Nothing is downloaded from outside crates.io, Debian's apt mirrors and the npm registry.
+# Needs root (or sudo) only when the apt packages are missing.
 set -euo pipefail
 
 # shellcheck source=scripts/env.sh
 . "$(dirname "${BASH_SOURCE[0]}")/env.sh"
 
+MODE="${1:-test}"
+case "$MODE" in
+  serve | test) ;;
+  *)
+    echo "usage: bash scripts/setup.sh [serve|test]" >&2
+    exit 2
+    ;;
+esac
+
 # Trunk 0.22 needs a newer rustc than the machines have (1.95).
 TRUNK_VERSION="0.21.14"
-WASM_PACK_VERSION="0.15.1"
 
-say() { printf 'setup: %s\n' "$*"; }
-die() { printf 'setup: error: %s\n' "$*" >&2; exit 1; }
+T0=$SECONDS
+say() { printf 'setup [%3ss]: %s\n' "$((SECONDS - T0))" "$*"; }
+die() {
+  printf 'setup: error: %s\n' "$*" >&2
+  exit 1
+}
 have() { command -v "$1" >/dev/null 2>&1; }
 
-have cargo || die "cargo not found (install Rust with rustup first)"
+have cargo || die "cargo not found (install Rust with rustup first: https://rustup.rs)"
 have rustup || die "rustup not found (needed for the wasm32 target)"
 
-# --- Rust wasm target ---------------------------------------------------------
+LOGS="$(mktemp -d "${TMPDIR:-/tmp}/linklab-setup.XXXXXX")"
+declare -A JOB_PID=() JOB_START=() JOB_WHAT=()
+cleanup() {
+  local name
+  for name in "${!JOB_PID[@]}"; do kill "${JOB_PID[$name]}" 2>/dev/null || true; done
+  rm -rf "$LOGS"
+}
+trap cleanup EXIT
+
+# start NAME "what and why" "about how long" COMMAND...: runs COMMAND in the background, its
+# output in a log that is shown if it fails.
+start() {
+  local name=$1 what=$2 eta=$3
+  shift 3
+  say "$name: $what${eta:+ — $eta}"
+  JOB_WHAT[$name]=$what
+  JOB_START[$name]=$SECONDS
+  "$@" >"$LOGS/$name.log" 2>&1 &
+  JOB_PID[$name]=$!
+}
+
+# finish NAME: waits for the job, then says how long it took (or shows its log and stops).
+finish() {
+  local name=$1
+  if wait "${JOB_PID[$name]}"; then
+    unset 'JOB_PID[$name]'
+    say "$name: done in $((SECONDS - JOB_START[$name])) s"
+  else
+    unset 'JOB_PID[$name]'
+    tail -n 40 "$LOGS/$name.log" >&2
+    die "$name failed (${JOB_WHAT[$name]}); its log is above"
+  fi
+}
+
+tool_version() { # prints the version a tool reports, or nothing
+  "$1" --version 2>/dev/null | awk '{ print $2; exit }' || true
+}
+
+# fast_install OPT_LEVEL ARGS...: `cargo install ARGS` with a quick-to-compile release profile
+# (see the header).
+fast_install() {
+  local opt_level=$1
+  shift
+  CARGO_PROFILE_RELEASE_OPT_LEVEL=$opt_level CARGO_PROFILE_RELEASE_LTO=false \
+    CARGO_PROFILE_RELEASE_CODEGEN_UNITS=16 CARGO_PROFILE_RELEASE_DEBUG=0 \
+    CARGO_PROFILE_RELEASE_INCREMENTAL=false CARGO_PROFILE_RELEASE_STRIP=true \
+    cargo install --quiet --no-default-features "$@"
+}
+
+# --- apt (tests only), first: its download runs while cargo compiles -------------
+lavapipe_icd() { compgen -G '/usr/share/vulkan/icd.d/lvp_icd.*.json' >/dev/null; }
+apt_install() {
+  local sudo=()
+  if [ "$(id -u)" -ne 0 ]; then sudo=(sudo); fi
+  "${sudo[@]}" env DEBIAN_FRONTEND=noninteractive apt-get update -q
+  "${sudo[@]}" env DEBIAN_FRONTEND=noninteractive apt-get install -y -q \
+    chromium chromium-driver mesa-vulkan-drivers libvulkan1
+  [ -x /usr/bin/chromium ] && [ -x /usr/bin/chromedriver ] && lavapipe_icd
+}
+if [ "$MODE" = test ]; then
+  if [ -x /usr/bin/chromium ] && [ -x /usr/bin/chromedriver ] && lavapipe_icd; then
+    say "chromium, chromedriver, lavapipe: ok"
+  else
+    have apt-get || die "chromium/chromedriver/lavapipe missing and no apt-get to install them"
+    if [ "$(id -u)" -ne 0 ] && ! have sudo; then
+      die "need root or sudo to apt-get install chromium chromium-driver mesa-vulkan-drivers libvulkan1"
+    fi
+    start apt "installing Debian's chromium, chromium-driver and Mesa's lavapipe (the browser tests and the native render tests)" \
+      "about 1 minute" apt_install
+  fi
+fi
+
+# --- npm packages: wasm-opt and terser for the site, the e2e driver ----------------
+have node || die "node not found (Node.js 20+ builds the site's JS and runs the e2e tests)"
+have npm || die "npm not found"
+STAMP="$E2E_DIR/node_modules/.linklab-setup-stamp"
+want_stamp="$(cat "$E2E_DIR/package.json" "$E2E_DIR/package-lock.json" | sha256sum | awk '{ print $1 }')"
+if [ -d "$E2E_DIR/node_modules" ] && [ -f "$STAMP" ] && [ "$(cat "$STAMP")" = "$want_stamp" ]; then
+  say "npm packages in $E2E_DIR: ok"
+else
+  npm_install() {
+    (cd "$E2E_DIR" && npm ci --no-audit --no-fund --loglevel=error) && printf '%s\n' "$want_stamp" >"$STAMP"
+  }
+  start npm "npm ci in $E2E_DIR (binaryen's wasm-opt and terser shrink the site; playwright-core drives the e2e tests)" "" npm_install
+fi
+
+# --- Rust targets ----------------------------------------------------------------
 if rustup target list --installed | grep -qx 'wasm32-unknown-unknown'; then
   say "wasm32-unknown-unknown target: ok"
 else
-  say "adding the wasm32-unknown-unknown target"
+  say "adding the wasm32-unknown-unknown target (the app is WebAssembly)"
   rustup target add wasm32-unknown-unknown
 fi
 if rustup component list --installed | grep -qx 'rust-src'; then
   say "rust-src component: ok"
 else
-  say "adding the rust-src component"
+  say "adding the rust-src component (the web builds rebuild the standard library for size)"
   rustup component add rust-src
 fi
 
-# --- wasm-bindgen-cli, pinned to Cargo.lock ----------------------------------
+# --- cargo tools, side by side -----------------------------------------------------
 [ -f Cargo.lock ] || die "Cargo.lock missing: the wasm-bindgen version is read from it"
 WB_VERSION="$(awk '
   /^\[\[package\]\]/ { in_wb = 0 }
@@ -51,89 +162,23 @@ WB_VERSION="$(awk '
   in_wb && /^version = / { gsub(/"/, "", $3); print $3; exit }
 ' Cargo.lock)"
 [ -n "$WB_VERSION" ] || die "no wasm-bindgen package in Cargo.lock"
-
-tool_version() { # prints the version a tool reports, or nothing
-  "$1" --version 2>/dev/null | awk '{ print $2; exit }' || true
-}
-wb_have="$(tool_version wasm-bindgen)"
-wbt_have="$(tool_version wasm-bindgen-test-runner)"
-if [ "$wb_have" = "$WB_VERSION" ] && [ "$wbt_have" = "$WB_VERSION" ]; then
+if [ "$(tool_version wasm-bindgen)" = "$WB_VERSION" ] && [ "$(tool_version wasm-bindgen-test-runner)" = "$WB_VERSION" ]; then
   say "wasm-bindgen-cli $WB_VERSION: ok"
 else
-  say "installing wasm-bindgen-cli $WB_VERSION (have: ${wb_have:-none}; takes a few minutes)"
-  cargo install --force "wasm-bindgen-cli@$WB_VERSION"
-fi
-
-# --- trunk ------------------------------------------------------------------
-trunk_installing() { # another `cargo install ... trunk` (e.g. started by hand) running?
-  have pgrep && pgrep -f 'cargo install.*trunk' >/dev/null 2>&1
-}
-# Wait at most this long (s) for someone else's install before installing here anyway.
-TRUNK_WAIT_S="${LINKLAB_TRUNK_WAIT_S:-900}"
-if [ "$(tool_version trunk)" != "$TRUNK_VERSION" ] && trunk_installing; then
-  say "a cargo install of trunk is already running; waiting for it (at most ${TRUNK_WAIT_S} s)"
-  waited=0
-  while trunk_installing && [ "$waited" -lt "$TRUNK_WAIT_S" ]; do
-    sleep 10
-    waited=$((waited + 10))
-  done
-  if trunk_installing; then say "still running after ${TRUNK_WAIT_S} s; installing trunk here"; fi
+  # No --locked: its lock file asks for crates this registry copy lacks (shared/TOOLCHAIN.md).
+  start wasm-bindgen "compiling wasm-bindgen-cli $WB_VERSION (the app's JS glue; its test runner drives the browser tests)" \
+    "about 2 minutes on 2 cores" fast_install 1 --force "wasm-bindgen-cli@$WB_VERSION"
 fi
 if [ "$(tool_version trunk)" = "$TRUNK_VERSION" ]; then
   say "trunk $TRUNK_VERSION: ok"
 else
-  say "installing trunk $TRUNK_VERSION (takes ~8 minutes)"
-  cargo install --locked "trunk@$TRUNK_VERSION"
+  start trunk "compiling trunk $TRUNK_VERSION (builds the site)" "about 3 minutes on 2 cores" \
+    fast_install 0 --locked --force "trunk@$TRUNK_VERSION"
 fi
 
-# --- wasm-pack (the JavaScript API's build) -------------------------------------
-if [ "$(tool_version wasm-pack)" = "$WASM_PACK_VERSION" ]; then
-  say "wasm-pack $WASM_PACK_VERSION: ok"
-else
-  say "installing wasm-pack $WASM_PACK_VERSION (takes ~3 minutes)"
-  cargo install --locked "wasm-pack@$WASM_PACK_VERSION"
-fi
-
-# --- Debian packages: chromium, chromedriver, lavapipe -------------------------
-lavapipe_icd() { compgen -G '/usr/share/vulkan/icd.d/lvp_icd.*.json' >/dev/null; }
-if [ -x /usr/bin/chromium ] && [ -x /usr/bin/chromedriver ] && lavapipe_icd; then
-  say "chromium, chromedriver, lavapipe: ok"
-else
-  have apt-get || die "chromium/chromedriver/lavapipe missing and no apt-get to install them"
-  SUDO=()
-  if [ "$(id -u)" -ne 0 ]; then
-    have sudo || die "need root or sudo to apt-get install chromium chromium-driver mesa-vulkan-drivers libvulkan1"
-    SUDO=(sudo)
-  fi
-  say "installing chromium chromium-driver mesa-vulkan-drivers libvulkan1 (apt)"
-  "${SUDO[@]}" env DEBIAN_FRONTEND=noninteractive apt-get update -q
-  "${SUDO[@]}" env DEBIAN_FRONTEND=noninteractive apt-get install -y -q \
-    chromium chromium-driver mesa-vulkan-drivers libvulkan1
-  if ! { [ -x /usr/bin/chromium ] && [ -x /usr/bin/chromedriver ] && lavapipe_icd; }; then
-    die "apt-get finished but chromium/chromedriver/lavapipe are still missing"
-  fi
-fi
-
-# --- npm packages for e2e + wasm-opt ------------------------------------------
-have node || die "node not found (Node.js 20+ is needed for the e2e tests and wasm-opt)"
-have npm || die "npm not found"
-STAMP="$E2E_DIR/node_modules/.linklab-setup-stamp"
-want_stamp="$(cat "$E2E_DIR/package.json" "$E2E_DIR/package-lock.json" 2>/dev/null | sha256sum | awk '{ print $1 }')"
-if [ -d "$E2E_DIR/node_modules" ] && [ -f "$STAMP" ] && [ "$(cat "$STAMP")" = "$want_stamp" ]; then
-  say "npm packages in $E2E_DIR: ok"
-else
-  if [ -f "$E2E_DIR/package-lock.json" ]; then
-    say "npm ci in $E2E_DIR"
-    (cd "$E2E_DIR" && npm ci --no-audit --no-fund --loglevel=error)
-  else
-    say "npm install in $E2E_DIR (no package-lock.json)"
-    (cd "$E2E_DIR" && npm install --no-audit --no-fund --loglevel=error)
-    want_stamp="$(cat "$E2E_DIR/package.json" "$E2E_DIR/package-lock.json" 2>/dev/null | sha256sum | awk '{ print $1 }')"
-  fi
-  printf '%s\n' "$want_stamp" >"$STAMP"
-fi
-WASM_OPT="$E2E_DIR/node_modules/.bin/wasm-opt"
-[ -x "$E2E_DIR/node_modules/.bin/terser" ] || die "terser missing after npm install"
-[ -x "$WASM_OPT" ] || die "$WASM_OPT missing after npm install"
-say "wasm-opt: $("$WASM_OPT" --version 2>/dev/null | head -n1)"
-say "done (scripts that build put $E2E_DIR/node_modules/.bin first on PATH for trunk's wasm-opt)"
+for name in apt npm wasm-bindgen trunk; do
+  if [ -n "${JOB_PID[$name]:-}" ]; then finish "$name"; fi
+done
+[ -x "$E2E_DIR/node_modules/.bin/terser" ] || die "terser missing after npm ci"
+[ -x "$E2E_DIR/node_modules/.bin/wasm-opt" ] || die "wasm-opt missing after npm ci"
+say "ready to $MODE in $((SECONDS - T0)) s"

@@ -79,7 +79,7 @@ if [ "${LINKLAB_SKIP_SETUP:-0}" = 1 ]; then
   banner "setup: skipped (LINKLAB_SKIP_SETUP=1)"
 else
   banner "setup"
-  bash scripts/setup.sh
+  bash scripts/setup.sh test
 fi
 
 # --- 1. native ----------------------------------------------------------------
@@ -148,7 +148,7 @@ else
   check_size webgpu "$GZIP_BUDGET" 'linklab-web-[0-9a-f]*'
   check_size webgl2 "$GZIP_BUDGET_GL" 'linklab-web-gl-[0-9a-f]*'
 
-  banner "e2e: the JavaScript API (scripts/build-js.sh: wasm-pack, pkg/)"
+  banner "e2e: the JavaScript API (scripts/build-js.sh: cargo + wasm-bindgen, pkg/)"
   LINKLAB_SKIP_SETUP=1 bash scripts/build-js.sh
 
   banner "e2e: serving dist/ on 127.0.0.1"

@@ -87,7 +87,13 @@ for (const mode of ['webgpu', 'webgl2']) {
       await page.getByRole('button', { name: 'Export URDF', exact: true }).click();
       urdfPath = join(dir, 'puma.urdf');
       await (await download).saveAs(urdfPath);
-      assert.match(readFileSync(urdfPath, 'utf8'), /<robot name="Puma 560">/);
+      const written = readFileSync(urdfPath, 'utf8');
+      assert.match(written, /<robot name="Puma 560">/);
+      // The Puma's motor inertia and asymmetric Coulomb friction: named in the notice and the file.
+      const left = await notice(page, /leaves out what its format cannot carry/);
+      assert.match(left, /^Puma 560\.urdf leaves out what its format cannot carry: joint 1 "L1": the motor inertia .* kg·m² \(gear ratio .*\) is left out: URDF has no armature\./);
+      assert.match(left, /the Coulomb friction \+.* is written as its mean/);
+      assert.match(written, /<!-- Not carried by URDF: joint 1 "L1": the motor inertia/);
       await pick('Import URDF', urdfPath);
       assert.match(await notice(page, /Imported puma\.urdf/), /Imported puma\.urdf: 6 joints, from world to tool\./);
       assert.equal(await convention(page), 'general');

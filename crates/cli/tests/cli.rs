@@ -505,6 +505,33 @@ fn urdf_export_writes_the_chain_of_the_design() {
 }
 
 #[test]
+fn exports_name_what_their_format_leaves_out_on_stderr_and_in_the_file() {
+    // The Puma 560 has motor inertia and an asymmetric Coulomb friction: URDF carries neither.
+    let out = linklab(&["urdf", "export", "--robot", "preset:puma560"], "");
+    assert!(out.status.success());
+    let (urdf, stderr) = (
+        String::from_utf8(out.stdout).unwrap(),
+        String::from_utf8(out.stderr).unwrap(),
+    );
+    let omitted: Vec<&str> = stderr
+        .lines()
+        .filter_map(|l| l.strip_prefix("linklab: not carried: "))
+        .collect();
+    assert!(omitted.iter().any(|o| o.contains("motor inertia")), "{stderr}");
+    assert!(omitted.iter().any(|o| o.contains("Coulomb friction")), "{stderr}");
+    for o in &omitted {
+        assert!(urdf.contains(&format!("<!-- Not carried by URDF: {o}. -->")), "{o}");
+    }
+    // The UR5 has neither: nothing said.
+    let ur5 = linklab(&["urdf", "export", "--robot", "preset:ur5"], "");
+    assert!(!String::from_utf8_lossy(&ur5.stderr).contains("not carried"));
+    // The Toolbox script carries both, and says nothing of them.
+    let rtb = linklab(&["export", "rtb", "--robot", "preset:puma560"], "");
+    assert!(rtb.status.success());
+    assert!(!String::from_utf8_lossy(&rtb.stderr).contains("not carried"));
+}
+
+#[test]
 fn urdf_import_reads_back_an_exported_design_with_the_same_fk() {
     let dir = TempDir::new("urdf");
     let urdf = linklab(&["urdf", "export", "--robot", "preset:puma560"], "").stdout;

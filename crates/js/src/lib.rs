@@ -1,5 +1,5 @@
-//! LinkLab's core as a JavaScript ES module (built by wasm-pack: `bash scripts/build-js.sh`
-//! writes `pkg/`). Units are SI and radians; matrices are `Float64Array`s, row-major.
+//! LinkLab's core as a JavaScript ES module (`bash scripts/build-js.sh` writes it to
+//! `pkg/`). Units are SI and radians; matrices are `Float64Array`s, row-major.
 //!
 //! ```js
 //! import init, { Robot } from './pkg/linklab.js';

@@ -168,6 +168,25 @@ fn every_arm_has_pinocchios_fk_and_torques() {
     }
 }
 
+#[test]
+fn every_arm_is_drawn_at_its_real_size() {
+    for arm in arms() {
+        // The farthest tool position of Pinocchio's poses from the base.
+        let base = arm.model.t_world_base().translation.vector;
+        let farthest = reference_poses(&arm)
+            .iter()
+            .map(|(_, t)| (Vector3::new(t[(0, 3)], t[(1, 3)], t[(2, 3)]) - base).norm())
+            .fold(0.0f64, f64::max);
+        let reach = linklab_kin::scene::arm_reach(&arm.model);
+        assert_eq!(reach, arm.model.reach_bound_m(true).max(0.1), "{}", arm.name);
+        assert!(
+            reach >= farthest && reach <= 3.0 * farthest.max(0.1),
+            "{}: drawn at a reach of {reach} m, its tool goes {farthest} m from the base",
+            arm.name
+        );
+    }
+}
+
 /// What the IK did on one arm's targets.
 #[derive(Default)]
 struct Tally {

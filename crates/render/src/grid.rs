@@ -14,7 +14,8 @@ pub(crate) fn scene_scale(scene: &Scene) -> f32 {
     }
 }
 
-/// The ground grid of a scene: square cells of `spacing_m` (a 1-2-5 step near scale / 4),
+/// The ground grid of a scene: square cells of `spacing_m` (a 1-2-5 step near a tenth of the
+/// scale, the arm's reach),
 /// `cells` of them on each side of the world origin, wide enough for the bounds, at height
 /// `z_m`, the scene's ground.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -27,7 +28,7 @@ pub struct Grid {
 impl Grid {
     pub fn of(scene: &Scene) -> Grid {
         let scale = scene_scale(scene);
-        let spacing_m = nice_step(scale / 4.0);
+        let spacing_m = nice_step(scale / 10.0);
         let (lo, hi) = scene.bounds;
         let reach = [lo[0], lo[1], hi[0], hi[1]]
             .iter()
@@ -112,7 +113,8 @@ mod tests {
         };
         let grid = Grid::of(&scene);
         assert_eq!(grid.z_m, -0.3);
-        assert_eq!(grid.spacing_m, 0.2);
+        // A tenth of the 1 m scale.
+        assert_eq!(grid.spacing_m, 0.1);
         assert!(grid.half_m() >= 2.0);
         let mut lines = Vec::new();
         grid.lines([0.5, 0.5, 0.5, 1.0], &mut lines);
