@@ -1,8 +1,9 @@
 // End-to-end: a real arm imported from a public URDF file — the UR10 of
 // tests/fixtures/urdf-corpus (example-robot-data, byte for byte) — is a first-class arm, in both
-// builds: it is drawn at its size, the drag-IK handle moves it, a program's MoveL runs on it and
-// an unreachable one is named as a sentence, the simulation and the workspace run on it, and the
-// share link reopens it.
+// builds: it is drawn at its size, the drag-IK handle moves it, a trajectory with each of the
+// three interpolations computes, the keyboard jogs it, the manipulability ellipsoid shows, a
+// program's MoveL runs on it and an unreachable one is named as a sentence, the simulation and
+// the workspace run on it, and the share link reopens it.
 
 import { describe, before, after } from 'node:test';
 import assert from 'node:assert/strict';
@@ -74,6 +75,45 @@ for (const mode of ['webgpu', 'webgl2']) {
       assert.ok(moved > 0.02, `the tool moved ${moved} m`);
       await button('Undo').click();
       assert.ok(near(await readEe(page), before, 1e-9), 'Undo puts the tool back');
+    });
+
+    step('a trajectory through three poses, one segment of each interpolation, computes and reaches each', async () => {
+      const poses = [[-60, 90, 45], [-45, 70, 30], [-70, 100, 60]];
+      for (const [i, [lift, elbow, wrist]] of poses.entries()) {
+        for (const [j, v] of [['shoulder_lift_joint', lift], ['elbow_joint', elbow], ['wrist_2_joint', wrist]]) await setSlider(page, j, v);
+        await button('Add way-point').click();
+        await page.getByLabel(`Way-point ${i + 1} x (m)`, { exact: true }).waitFor({ timeout: 5_000 });
+      }
+      const rows = page.locator('table[aria-label="Way-points"] tbody tr');
+      await rows.nth(1).locator('select[aria-label=Interpolation]').selectOption('joint_trapezoidal');
+      await rows.nth(2).locator('select[aria-label=Interpolation]').selectOption('cartesian_line');
+      const computes = () => page.evaluate(() => Number(document.querySelector('table[aria-label="Way-points"]').dataset.computes));
+      const n0 = await computes();
+      await button('Compute').click();
+      await page.waitForFunction((n) => Number(document.querySelector('table[aria-label="Way-points"]').dataset.computes) > n, n0, { timeout: 30_000 });
+      const statuses = await rows.evaluateAll((trs) => trs.map((tr) => tr.querySelector('td.status').textContent));
+      assert.deepEqual(statuses, ['converged', 'converged', 'converged']);
+      assert.equal(await page.getByTestId('segment-problems').textContent(), '', 'no segment problem');
+    });
+
+    step('the keyboard jogs the tool 5 mm up in the base frame', async () => {
+      await page.getByLabel('Jog mode', { exact: true }).selectOption('base');
+      const before = await readEe(page);
+      await page.locator('h1').click();
+      await page.keyboard.press('PageUp');
+      await page.waitForFunction((z) => Math.abs(Number(document.querySelector('[data-testid=ee-z]')?.textContent) - z - 0.005) < 2e-4, before[2], { timeout: 5_000 });
+      const after = await readEe(page);
+      assert.ok(Math.abs(after[0] - before[0]) < 2e-4 && Math.abs(after[1] - before[1]) < 2e-4, `${before} → ${after}`);
+    });
+
+    step('the manipulability ellipsoid is drawn at the tool', async () => {
+      await page.getByLabel('Manipulability ellipsoid').check();
+      await page.waitForFunction(() => /m\/s/.test(document.querySelector('[data-testid=ellipsoid]')?.textContent ?? ''), null, { timeout: 5_000 });
+      const axes = (await page.getByTestId('ellipsoid').textContent()).replace(/^.*: /, '').replace(/ m\/s.*$/, '').split(', ').map(Number);
+      assert.equal(axes.length, 3);
+      // About a metre per second per rad/s at the tool of a 1.3 m arm, not a hairline's.
+      assert.ok(axes[0] > 0.3 && axes[0] < 5, `semi-axes ${axes} m/s`);
+      await page.getByLabel('Manipulability ellipsoid').uncheck();
     });
 
     step('a program moves it along a straight line; an unreachable MoveL is named as a sentence', async () => {

@@ -158,9 +158,14 @@ for (const mode of ['webgpu', 'webgl2']) describe(`the trajectory panel (${mode}
     const path = await download('Export CSV', 'waypoints.csv');
     const text = readFileSync(path, 'utf8');
     assert.match(text.split('\n')[0], /^t_s,x_m,y_m,z_m,roll_rad,pitch_rad,yaw_rad,q1_rad/);
-    await page.locator('input[type=file][accept^=".csv"]').setInputFiles(path);
+    // Through the button, as a user picks the file: its click on the hidden input must not
+    // re-enter the toolbar's handler (that threw "closure invoked recursively" into the page).
+    const chooser = page.waitForEvent('filechooser', { timeout: 10_000 });
+    await page.getByRole('button', { name: 'Import CSV', exact: true }).click();
+    await (await chooser).setFiles(path);
     await page.waitForFunction(() => /Imported the way-points/.test(document.querySelector('[role=status]')?.textContent ?? ''), null, { timeout: 5_000 });
     assert.deepEqual((await readWaypoints(page)).map((r) => r.cells), before.map((r) => r.cells));
+    assert.deepEqual(errors.pageErrors, [], 'no error thrown into the page');
     const bad = join(dir, 'bad.csv');
     writeFileSync(bad, 't_s,x_m,y_m,z_m,roll_rad,pitch_rad,yaw_rad,interp\n0,0.4,0,0.3,0,0,0,joint_quintic\nsoon,0.4,0,0.3,0,0,0,spline\n');
     await page.locator('input[type=file][accept^=".csv"]').setInputFiles(bad);

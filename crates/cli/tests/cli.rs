@@ -517,10 +517,19 @@ fn exports_name_what_their_format_leaves_out_on_stderr_and_in_the_file() {
         .lines()
         .filter_map(|l| l.strip_prefix("linklab: not carried: "))
         .collect();
-    assert!(omitted.iter().any(|o| o.contains("motor inertia")), "{stderr}");
-    assert!(omitted.iter().any(|o| o.contains("Coulomb friction")), "{stderr}");
+    assert!(
+        omitted.iter().any(|o| o.contains("motor inertia")),
+        "{stderr}"
+    );
+    assert!(
+        omitted.iter().any(|o| o.contains("Coulomb friction")),
+        "{stderr}"
+    );
     for o in &omitted {
-        assert!(urdf.contains(&format!("<!-- Not carried by URDF: {o}. -->")), "{o}");
+        assert!(
+            urdf.contains(&format!("<!-- Not carried by URDF: {o}. -->")),
+            "{o}"
+        );
     }
     // The UR5 has neither: nothing said.
     let ur5 = linklab(&["urdf", "export", "--robot", "preset:ur5"], "");

@@ -178,7 +178,12 @@ fn every_arm_is_drawn_at_its_real_size() {
             .map(|(_, t)| (Vector3::new(t[(0, 3)], t[(1, 3)], t[(2, 3)]) - base).norm())
             .fold(0.0f64, f64::max);
         let reach = linklab_kin::scene::arm_reach(&arm.model);
-        assert_eq!(reach, arm.model.reach_bound_m(true).max(0.1), "{}", arm.name);
+        assert_eq!(
+            reach,
+            arm.model.reach_bound_m(true).max(0.1),
+            "{}",
+            arm.name
+        );
         assert!(
             reach >= farthest && reach <= 3.0 * farthest.max(0.1),
             "{}: drawn at a reach of {reach} m, its tool goes {farthest} m from the base",

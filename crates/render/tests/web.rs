@@ -2,7 +2,7 @@
 //! WebGL2 forced, and automatic detection (WebGPU where the browser gives an adapter).
 //! Each draws the Puma 560 and checks, through a 2-D canvas copy, that the arm is there and
 //! that the image matches the native golden `tests/golden/puma560_iso.png` within 2 % of
-//! pixels (colour handling on sRGB and non-sRGB canvases included).
+//! pixels (6 % without MSAA; colour handling on sRGB and non-sRGB canvases included).
 #![cfg(target_family = "wasm")]
 
 mod common;
@@ -86,12 +86,13 @@ fn share_differing_from_golden(data: &[u8]) -> f64 {
 }
 
 /// The share of pixels [`share_differing_from_golden`] allows: 2 % when the canvas draws with
-/// 4× MSAA like the golden, 4 % without it (a software renderer's aliased edges).
+/// 4× MSAA like the golden, 6 % without it (a software renderer's aliased edges: the grid's
+/// lines, a tenth of the reach apart, are most of them; the arm alone covers some 14 %).
 fn golden_tolerance(sample_count: u32) -> f64 {
     if sample_count == 4 {
         0.02
     } else {
-        0.04
+        0.06
     }
 }
 

@@ -319,16 +319,18 @@ pub fn Trajectory() -> impl IntoView {
             <button data-action="up">"Move up"</button>
             <button data-action="down">"Move down"</button>
             <button data-action="csv">"Import CSV"</button>
-            <input type="file" accept=".csv,text/csv" hidden node_ref=file_input aria-hidden="true" tabindex="-1"
-                on:change=move |ev| {
-                    let input: web_sys::HtmlInputElement = event_target(&ev);
-                    if let Some(file) = input.files().and_then(|f| f.get(0)) {
-                        import_csv(file);
-                    }
-                    input.set_value("");
-                } />
             <button on:click=export_csv>"Export CSV"</button>
         </div>
+        // Outside the toolbar: its programmatic click must not bubble into the toolbar's handler,
+        // which would re-enter itself ("closure invoked recursively").
+        <input type="file" accept=".csv,text/csv" hidden node_ref=file_input aria-hidden="true" tabindex="-1"
+            on:change=move |ev| {
+                let input: web_sys::HtmlInputElement = event_target(&ev);
+                if let Some(file) = input.files().and_then(|f| f.get(0)) {
+                    import_csv(file);
+                }
+                input.set_value("");
+            } />
         <div class="table-scroll">
             <table aria-label="Way-points" class="waypoints" data-computes=move || computes.get()>
                 <thead><tr>
