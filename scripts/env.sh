@@ -10,3 +10,19 @@ case ":$PATH:" in
   *) export PATH="$ROOT/$E2E_DIR/node_modules/.bin:$CARGO_BIN:$PATH" ;;
 esac
 export TRUNK_OFFLINE=true
+
+# Builds the site into dist/ (`trunk build --release` through scripts/trunk.sh), unless dist/ was
+# built after every source it is made from last changed: a second serve (or test run) with
+# nothing changed skips the three builds' wasm-bindgen, wasm-opt and minify passes (some 35 s).
+build_site() {
+  local stamp="${CARGO_TARGET_DIR:-$ROOT/target}/linklab-site.stamp"
+  if [ -f "$stamp" ] && [ -f dist/index.html ] && [ -z "$(find crates www index.html Trunk.toml \
+    Cargo.toml Cargo.lock .cargo scripts/trunk.sh scripts/postbuild.py -newer "$stamp" -print -quit)" ]; then
+    echo "site: dist/ was built after its sources last changed: not rebuilt"
+    return
+  fi
+  rm -f "$stamp"
+  mkdir -p "$(dirname "$stamp")"
+  bash scripts/trunk.sh build --release
+  touch "$stamp"
+}

@@ -21,7 +21,7 @@ if [ "${LINKLAB_WATCH:-0}" = 1 ]; then
   exec bash scripts/trunk.sh serve --release --address 127.0.0.1 --port "$PORT"
 fi
 
-echo "serve: trunk build --release (scripts/trunk.sh)"
-bash scripts/trunk.sh build --release
+echo "serve: trunk build --release (scripts/trunk.sh), where the sources changed"
+build_site
 echo "serve: serving dist/ on http://127.0.0.1:$PORT/ (Ctrl-C to stop)"
 exec node tests/e2e/serve.mjs --dir dist --host 127.0.0.1 --port "$PORT"

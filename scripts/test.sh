@@ -121,8 +121,8 @@ if [ "${LINKLAB_SKIP_E2E:-0}" = 1 ]; then
   skip e2e LINKLAB_SKIP_E2E
 else
   CURRENT=e2e
-  banner "e2e: trunk build --release (scripts/trunk.sh)"
-  bash scripts/trunk.sh build --release # fetches the crates first: trunk runs cargo --offline
+  banner "e2e: trunk build --release (scripts/trunk.sh), where the sources changed"
+  build_site # scripts/trunk.sh fetches the crates first: trunk runs cargo --offline
 
   # Two builds of the app (see index.html): a browser downloads one of them.
   gz() { local total=0 f; for f in "$@"; do total=$((total + $(gzip -9 -c "$f" | wc -c))); done; echo "$total"; }
