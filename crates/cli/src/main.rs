@@ -1,6 +1,7 @@
 //! `linklab`: batch kinematics and dynamics, one JSON object per line in and out, plus the
 //! share-link codec and an in-process benchmark. See `linklab --help`.
 
+mod args;
 mod bench;
 mod failure;
 mod ops;
@@ -13,6 +14,7 @@ use std::process::ExitCode;
 
 use linklab_kin::{codec, presets, share, Model};
 
+use args::{Args, Spec};
 use failure::Failure;
 
 const USAGE: &str = "\
@@ -55,7 +57,92 @@ usage:
                                           the general link form; says which joints cannot be)
                                           or in the general link form (origin, axis)
   linklab bench --robot FILE|preset:NAME [--json]
-  linklab presets                         list the built-in robots";
+  linklab presets                         list the built-in robots
+  linklab --version                       the version of linklab (and of its output formats)
+
+An unknown option, an option without its value or an argument too many is an error that
+names it, with the subcommand's usage (exit status 2).";
+
+/// `--robot FILE|preset:NAME`, the one option most subcommands take.
+const ROBOT: &[&str] = &["--robot"];
+
+const OP: Spec = Spec {
+    command: "OP",
+    flags: &[],
+    options: ROBOT,
+    max_positionals: 0,
+    usage: "usage: linklab OP --robot FILE|preset:NAME   (OP: fk | jacobian | ik | rne | inertia | gravload | coriolis | fdyn | jtraj | ctraj)",
+};
+const PLAN: Spec = Spec {
+    command: "plan",
+    flags: &["--csv"],
+    options: ROBOT,
+    max_positionals: 0,
+    usage: "usage: linklab plan --robot FILE [--csv]",
+};
+const PROGRAM: Spec = Spec {
+    command: "program",
+    flags: &["--csv"],
+    options: &["--robot", "--q0"],
+    max_positionals: 1,
+    usage: "usage: linklab program --robot FILE|preset:NAME [PROGRAM] [--q0 JSON] [--csv]",
+};
+const SIMULATE: Spec = Spec {
+    command: "simulate",
+    flags: &[],
+    options: ROBOT,
+    max_positionals: 0,
+    usage: "usage: linklab simulate --robot FILE|preset:NAME < request.json",
+};
+const EXPORT_RTB: Spec = Spec {
+    command: "export rtb",
+    flags: &[],
+    options: ROBOT,
+    max_positionals: 0,
+    usage: "usage: linklab export rtb --robot FILE|preset:NAME",
+};
+const URDF_EXPORT: Spec = Spec {
+    command: "urdf export",
+    flags: &[],
+    options: ROBOT,
+    max_positionals: 0,
+    usage: "usage: linklab urdf export --robot FILE|preset:NAME | linklab urdf import FILE [--tip LINK]",
+};
+const URDF_IMPORT: Spec = Spec {
+    command: "urdf import",
+    flags: &[],
+    options: &["--tip"],
+    max_positionals: 1,
+    usage: "usage: linklab urdf export --robot FILE|preset:NAME | linklab urdf import FILE [--tip LINK]",
+};
+const CONVERT: Spec = Spec {
+    command: "convert",
+    flags: &[],
+    options: ROBOT,
+    max_positionals: 1,
+    usage: "usage: linklab convert dh|general --robot FILE|preset:NAME",
+};
+const BENCH: Spec = Spec {
+    command: "bench",
+    flags: &["--json"],
+    options: ROBOT,
+    max_positionals: 0,
+    usage: "usage: linklab bench --robot FILE|preset:NAME [--json]",
+};
+const SHARE: Spec = Spec {
+    command: "share",
+    flags: &[],
+    options: &[],
+    max_positionals: 1,
+    usage: "usage: linklab share encode|decode",
+};
+const BARE: Spec = Spec {
+    command: "presets",
+    flags: &[],
+    options: &[],
+    max_positionals: 0,
+    usage: "usage: linklab presets | linklab --help | linklab --version",
+};
 
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
@@ -69,109 +156,132 @@ fn main() -> ExitCode {
             eprintln!("{msg}");
             ExitCode::FAILURE
         }
+        Err(Failure::Usage { message, usage }) => {
+            eprintln!("linklab: {message}\n{usage}");
+            ExitCode::from(2)
+        }
     }
 }
 
 fn run(args: &[String]) -> Result<(), Failure> {
     let Some(cmd) = args.first() else {
-        return Err(USAGE.into());
+        return Err(Failure::Usage {
+            message: "no command given".into(),
+            usage: USAGE,
+        });
     };
+    let rest = &args[1..];
     match cmd.as_str() {
         "-h" | "--help" | "help" => {
+            Args::parse(rest, &BARE)?;
             println!("{USAGE}");
             Ok(())
         }
+        "-V" | "--version" => {
+            Args::parse(rest, &BARE)?;
+            println!("linklab {}", env!("CARGO_PKG_VERSION"));
+            Ok(())
+        }
         "presets" => {
+            Args::parse(rest, &BARE)?;
             for p in presets::PRESETS {
                 println!("preset:{:<12} {}", p.key, p.label);
             }
             Ok(())
         }
-        "share" => Ok(share_cmd(args.get(1).map(String::as_str))?),
+        "share" => {
+            let a = Args::parse(rest, &SHARE)?;
+            match a.positional(0) {
+                Some(sub @ ("encode" | "decode")) => Ok(share_cmd(sub)?),
+                _ => Err(usage(&SHARE, "encode or decode?")),
+            }
+        }
         "plan" => {
-            let model = load_model(&robot_arg(&args[1..])?)?;
-            Ok(plan::run(&model, args.iter().any(|a| a == "--csv"))?)
+            let a = Args::parse(rest, &PLAN)?;
+            let model = load_model(a.required("--robot", &PLAN)?)?;
+            Ok(plan::run(&model, a.flag("--csv"))?)
         }
         "program" => {
-            let model = load_model(&robot_arg(&args[1..])?)?;
-            let path = positional(&args[1..], &["--robot", "--q0"]);
-            let q0 = option_value(&args[1..], "--q0")
+            let a = Args::parse(rest, &PROGRAM)?;
+            let model = load_model(a.required("--robot", &PROGRAM)?)?;
+            let q0 = a
+                .value("--q0")
                 .map(|text| {
-                    serde_json::from_str::<Vec<f64>>(&text)
+                    serde_json::from_str::<Vec<f64>>(text)
                         .map_err(|e| format!("--q0 is not a JSON array of numbers: {e}"))
                 })
                 .transpose()?;
-            program::run(
-                &model,
-                path.as_deref(),
-                q0,
-                args.iter().any(|a| a == "--csv"),
-            )
+            program::run(&model, a.positional(0), q0, a.flag("--csv"))
         }
-        "simulate" => Ok(simulate::run(
-            &load_model(&robot_arg(&args[1..])?)?.robot().clone(),
-        )?),
-        "export" => match args.get(1).map(String::as_str) {
+        "simulate" => {
+            let a = Args::parse(rest, &SIMULATE)?;
+            let model = load_model(a.required("--robot", &SIMULATE)?)?;
+            Ok(simulate::run(model.robot())?)
+        }
+        "export" => match rest.first().map(String::as_str) {
             Some("rtb") => {
-                let model = load_model(&robot_arg(&args[2..])?)?;
+                let a = Args::parse(&rest[1..], &EXPORT_RTB)?;
+                let model = load_model(a.required("--robot", &EXPORT_RTB)?)?;
                 Ok(write_export(linklab_kin::toolbox::script(&model))?)
             }
-            _ => Err("usage: linklab export rtb --robot FILE|preset:NAME".into()),
+            _ => Err(usage(&EXPORT_RTB, "export what? (rtb)")),
         },
-        "urdf" => match args.get(1).map(String::as_str) {
+        "urdf" => match rest.first().map(String::as_str) {
             Some("export") => {
-                let model = load_model(&robot_arg(&args[2..])?)?;
+                let a = Args::parse(&rest[1..], &URDF_EXPORT)?;
+                let model = load_model(a.required("--robot", &URDF_EXPORT)?)?;
                 Ok(write_export(linklab_kin::urdf::export(&model))?)
             }
-            Some("import") => Ok(urdf_import(&args[2..])?),
-            _ => Err(
-                "usage: linklab urdf export --robot FILE|preset:NAME | linklab urdf import FILE [--tip LINK]"
-                    .into(),
-            ),
+            Some("import") => {
+                let a = Args::parse(&rest[1..], &URDF_IMPORT)?;
+                let file = a
+                    .positional(0)
+                    .ok_or_else(|| usage(&URDF_IMPORT, "which URDF file?"))?;
+                Ok(urdf_import(file, a.value("--tip"))?)
+            }
+            _ => Err(usage(&URDF_EXPORT, "export or import?")),
         },
         "convert" => {
-            let usage = "usage: linklab convert dh|general --robot FILE|preset:NAME";
-            let to = args.get(1).map(String::as_str);
-            let model = load_model(&robot_arg(&args[2..])?)?;
-            let robot = match to {
-                Some("dh") => linklab_kin::general::to_dh(model.robot())?,
-                Some("general") => linklab_kin::general::from_dh(model.robot()),
-                _ => return Err(usage.to_string().into()),
+            let a = Args::parse(rest, &CONVERT)?;
+            let to = a.positional(0);
+            if !matches!(to, Some("dh" | "general")) {
+                return Err(usage(&CONVERT, "convert to what? (dh or general)"));
+            }
+            let model = load_model(a.required("--robot", &CONVERT)?)?;
+            let robot = if to == Some("dh") {
+                linklab_kin::general::to_dh(model.robot())?
+            } else {
+                linklab_kin::general::from_dh(model.robot())
             };
             Ok(plan::write_stdout(&(codec::robot_to_json(&robot) + "\n"))?)
         }
         "bench" => {
-            let model = load_model(&robot_arg(&args[1..])?)?;
-            bench::run(&model, args.iter().any(|a| a == "--json"));
+            let a = Args::parse(rest, &BENCH)?;
+            let model = load_model(a.required("--robot", &BENCH)?)?;
+            bench::run(&model, a.flag("--json"));
             Ok(())
         }
-        op if ops::OPS.contains(&op) => {
-            let model = load_model(&robot_arg(&args[1..])?)?;
+        other => {
+            let Some(op) = ops::OPS.iter().copied().find(|o| *o == other) else {
+                return Err(Failure::Usage {
+                    message: format!("unknown command {other:?}"),
+                    usage: USAGE,
+                });
+            };
+            let spec = Spec { command: op, ..OP };
+            let a = Args::parse(rest, &spec)?;
+            let model = load_model(a.required("--robot", &spec)?)?;
             Ok(batch(op, &model)?)
         }
-        other => Err(format!("unknown command {other:?}\n{USAGE}").into()),
     }
 }
 
-/// The value after the option `name`, if given.
-fn option_value(args: &[String], name: &str) -> Option<String> {
-    let i = args.iter().position(|a| a == name)?;
-    args.get(i + 1).cloned()
-}
-
-/// The first argument that is neither an option nor the value of one of `with_value`.
-fn positional(args: &[String], with_value: &[&str]) -> Option<String> {
-    let mut k = 0;
-    while k < args.len() {
-        if with_value.contains(&args[k].as_str()) {
-            k += 2;
-        } else if args[k].starts_with("--") {
-            k += 1;
-        } else {
-            return Some(args[k].clone());
-        }
+/// A usage error of `spec`'s subcommand.
+fn usage(spec: &Spec, message: &str) -> Failure {
+    Failure::Usage {
+        message: format!("{}: {message}", spec.command),
+        usage: spec.usage,
     }
-    None
 }
 
 /// An exported file on stdout, and each thing its format leaves out on stderr.
@@ -183,18 +293,7 @@ fn write_export(exported: linklab_kin::exported::Exported) -> Result<(), String>
 }
 
 /// `linklab urdf import FILE [--tip LINK]`.
-fn urdf_import(args: &[String]) -> Result<(), String> {
-    let usage = "usage: linklab urdf import FILE [--tip LINK]";
-    let (mut file, mut tip) = (None, None);
-    let mut rest = args.iter();
-    while let Some(a) = rest.next() {
-        match a.as_str() {
-            "--tip" => tip = Some(rest.next().ok_or(usage)?.as_str()),
-            _ if file.is_none() && !a.starts_with("--") => file = Some(a.as_str()),
-            _ => return Err(usage.into()),
-        }
-    }
-    let file = file.ok_or(usage)?;
+fn urdf_import(file: &str, tip: Option<&str>) -> Result<(), String> {
     let text = std::fs::read_to_string(file).map_err(|e| format!("cannot read {file}: {e}"))?;
     let imported = linklab_kin::urdf::import(&text, tip).map_err(|e| format!("{file}: {e}"))?;
     Model::new(imported.robot.clone())
@@ -208,13 +307,6 @@ fn urdf_import(args: &[String]) -> Result<(), String> {
         eprintln!("linklab: {file}: {w}");
     }
     plan::write_stdout(&(codec::robot_to_json(&imported.robot) + "\n"))
-}
-
-fn robot_arg(args: &[String]) -> Result<String, String> {
-    if !args.iter().any(|a| a == "--robot") {
-        return Err("missing --robot FILE|preset:NAME".into());
-    }
-    option_value(args, "--robot").ok_or_else(|| "--robot needs FILE or preset:NAME".into())
 }
 
 /// Loads `preset:NAME` or a design file; a bad file lists every validation message.
@@ -250,19 +342,19 @@ fn batch(op: &str, model: &Model) -> Result<(), String> {
     out.flush().map_err(|e| format!("writing stdout: {e}"))
 }
 
-fn share_cmd(sub: Option<&str>) -> Result<(), String> {
+fn share_cmd(sub: &str) -> Result<(), String> {
     let mut input = String::new();
     io::stdin()
         .read_to_string(&mut input)
         .map_err(|e| format!("reading stdin: {e}"))?;
     match sub {
-        Some("encode") => {
+        "encode" => {
             let robot =
                 codec::parse_robot(&input).map_err(|e| format!("not a valid design:\n{e}"))?;
             println!("{}", share::encode(&robot, None));
             Ok(())
         }
-        Some("decode") => {
+        _ => {
             let fragment = input.trim();
             let fragment = fragment
                 .rsplit_once("#d=")
@@ -272,6 +364,5 @@ fn share_cmd(sub: Option<&str>) -> Result<(), String> {
             println!("{}", codec::robot_to_json(&shared.robot));
             Ok(())
         }
-        _ => Err("usage: linklab share encode|decode".into()),
     }
 }

@@ -631,3 +631,82 @@ fn convert_to_general_and_back_to_dh_keeps_the_arm() {
     let bad = linklab(&["convert", "matlab", "--robot", "preset:stanford"], "");
     assert!(String::from_utf8_lossy(&bad.stderr).contains("usage: linklab convert dh|general"));
 }
+
+/// Every subcommand, as a working invocation (its words after `linklab`).
+const EVERY_SUBCOMMAND: &[&[&str]] = &[
+    &["fk", "--robot", "preset:puma560"],
+    &["jacobian", "--robot", "preset:puma560"],
+    &["ik", "--robot", "preset:puma560"],
+    &["rne", "--robot", "preset:puma560"],
+    &["inertia", "--robot", "preset:puma560"],
+    &["gravload", "--robot", "preset:puma560"],
+    &["coriolis", "--robot", "preset:puma560"],
+    &["fdyn", "--robot", "preset:puma560"],
+    &["jtraj", "--robot", "preset:puma560"],
+    &["ctraj", "--robot", "preset:puma560"],
+    &["plan", "--robot", "preset:puma560", "--csv"],
+    &["program", "--robot", "preset:puma560"],
+    &["simulate", "--robot", "preset:puma560"],
+    &["export", "rtb", "--robot", "preset:puma560"],
+    &["urdf", "export", "--robot", "preset:puma560"],
+    &["urdf", "import", "x.urdf", "--tip", "tool"],
+    &["convert", "general", "--robot", "preset:puma560"],
+    &["bench", "--robot", "preset:puma560", "--json"],
+    &["share", "encode"],
+    &["presets"],
+    &["--help"],
+    &["--version"],
+];
+
+#[test]
+fn an_unknown_option_or_a_stray_argument_is_a_usage_error_for_every_subcommand() {
+    for words in EVERY_SUBCOMMAND {
+        for (extra, names) in [
+            (&["--cvs"][..], "unknown option --cvs"),
+            (&["-q"][..], "unknown option -q"),
+            (&["stray1", "stray2"][..], "unexpected argument"),
+        ] {
+            let mut args: Vec<&str> = words.to_vec();
+            args.extend_from_slice(extra);
+            let out = linklab(&args, "");
+            let stderr = String::from_utf8_lossy(&out.stderr);
+            assert_eq!(out.status.code(), Some(2), "{args:?}: {stderr}");
+            assert!(stderr.contains(names), "{args:?}: {stderr}");
+            assert!(
+                stderr.contains("usage: linklab"),
+                "{args:?} prints its usage: {stderr}"
+            );
+            assert!(out.stdout.is_empty(), "{args:?} writes nothing");
+        }
+    }
+    // An option without its value, or a subcommand without its required option.
+    for args in [
+        &["fk", "--robot"][..],
+        &["plan"][..],
+        &["urdf", "import"][..],
+        &["urdf", "import", "x.urdf", "--tip"][..],
+        &["convert", "--robot", "preset:ur5"][..],
+        &["export"][..],
+        &["share"][..],
+        &["nonsense"][..],
+        &[][..],
+    ] {
+        let out = linklab(args, "");
+        assert_eq!(
+            out.status.code(),
+            Some(2),
+            "{args:?}: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+    }
+}
+
+#[test]
+fn version_names_the_package_version() {
+    let out = linklab(&["--version"], "");
+    assert!(out.status.success());
+    assert_eq!(
+        String::from_utf8(out.stdout).unwrap().trim(),
+        format!("linklab {}", env!("CARGO_PKG_VERSION"))
+    );
+}
