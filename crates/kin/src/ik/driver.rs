@@ -145,12 +145,12 @@ pub(crate) fn drive<S: Stepper>(
     let mut best_e = f64::INFINITY;
     let mut iterations = 0usize;
     let mut converged = false;
-    let mut evidence = Evidence::new();
     let mut unreachable = out_of_reach;
     let mut last_t = Pose::identity();
     let mut last_err = PoseErr::from_e(Vector6::zeros());
     // Cached after the first solve with this mask; computing it uses the frame buffers.
     let rank = cached_rank(model, data, &w);
+    let mut evidence = Evidence::new(rank, problem.rows);
     for a in 0..attempts {
         if a == 0 {
             data.ik.q.copy_from_slice(q0);

@@ -3,7 +3,8 @@
 //! Three kinds of evidence, from cheapest to costliest:
 //! * the reach bound: the masked target position is farther from the base than the sum of the
 //!   link translations ([`Model::reach_bound_m`]) — known before any iteration;
-//! * agreement: [`UNREACHABLE_AGREEMENT`] attempts in a row stall at the same regular interior
+//! * agreement: [`UNREACHABLE_AGREEMENT`] attempts in a row ([`UNDERACTUATED_AGREEMENT`] for an
+//!   arm that cannot move the tool in every masked direction) stall at the same regular interior
 //!   minimum (vanishing gradient `J_wᵀe`, well-conditioned `J_w`, no joint on a limit);
 //! * the exhausted budget: most attempts were heading for the best minimum found
 //!   ([`Evidence::most_ended_near`]), and that pose is a true minimum ([`confirm_minimum`]).
@@ -17,6 +18,12 @@ use crate::model::Model;
 /// Attempts in a row that must end at the same regular (non-singular) interior minimum before a
 /// target is declared unreachable early.
 pub(crate) const UNREACHABLE_AGREEMENT: usize = 4;
+/// The same for an arm that cannot move the tool in every masked direction (generic rank below
+/// the task rows: a 5-joint arm asked for a full pose). Its reachable poses form a thin set with
+/// non-zero local minima close by, whose basins can hold most restarts: the SO-101 (public URDF)
+/// turned to its mirror branch (base joint π off) on 22 of 5000 reachable targets with 4 in a
+/// row, 15 with 8, none with 16.
+pub(crate) const UNDERACTUATED_AGREEMENT: usize = 16;
 /// Relative spread of their errors `E` allowed.
 const AGREEMENT_REL: f64 = 1e-3;
 /// Below this cosine between the residual and the directions `J_w` can move the tool in, the
@@ -57,6 +64,9 @@ pub(crate) fn cached_reach(model: &Model, data: &mut Data, limits: bool) -> f64 
 pub(crate) struct Evidence {
     /// Consecutive attempts ending at the same regular minimum, and its error `E`.
     agree: usize,
+    /// How many make the early verdict ([`UNREACHABLE_AGREEMENT`] or
+    /// [`UNDERACTUATED_AGREEMENT`]).
+    needed: usize,
     agree_e: f64,
     /// Errors of attempts that were heading for a non-zero minimum (∞ for the others).
     recorded: [f64; RECORDED_ATTEMPTS],
@@ -73,9 +83,16 @@ pub(crate) struct StallKind {
 }
 
 impl Evidence {
-    pub(crate) fn new() -> Self {
+    /// No evidence yet, for an arm whose masked Jacobian has generic rank `rank` on `rows` task
+    /// rows.
+    pub(crate) fn new(rank: usize, rows: usize) -> Self {
         Evidence {
             agree: 0,
+            needed: if rank < rows {
+                UNDERACTUATED_AGREEMENT
+            } else {
+                UNREACHABLE_AGREEMENT
+            },
             agree_e: 0.0,
             recorded: [f64::INFINITY; RECORDED_ATTEMPTS],
             n_recorded: 0,
@@ -83,7 +100,8 @@ impl Evidence {
     }
 
     /// Records an attempt that ended (not converged) with error `e` and how it stalled; true
-    /// when [`UNREACHABLE_AGREEMENT`] attempts in a row have ended at the same regular minimum.
+    /// when enough attempts in a row (see [`Evidence::new`]) have ended at the same regular
+    /// minimum.
     pub(crate) fn record(&mut self, e: f64, kind: StallKind) -> bool {
         if self.n_recorded < RECORDED_ATTEMPTS {
             self.recorded[self.n_recorded] = if kind.near_min { e } else { f64::INFINITY };
@@ -99,7 +117,7 @@ impl Evidence {
             self.agree = 1;
             self.agree_e = e;
         }
-        self.agree >= UNREACHABLE_AGREEMENT
+        self.agree >= self.needed
     }
 
     /// Whether at least [`NEAR_MIN_SHARE`] of the recorded attempts ended within
@@ -264,13 +282,13 @@ mod tests {
 
     #[test]
     fn agreement_needs_consecutive_regular_minima_with_the_same_error() {
-        let mut ev = Evidence::new();
+        let mut ev = Evidence::new(6, 6);
         for _ in 0..UNREACHABLE_AGREEMENT - 1 {
             assert!(!ev.record(2.0, regular()));
         }
         assert!(ev.record(2.0 * (1.0 + 0.5 * AGREEMENT_REL), regular()));
         // A different minimum restarts the count, an irregular one clears it.
-        let mut ev = Evidence::new();
+        let mut ev = Evidence::new(6, 6);
         for e in [2.0, 2.0, 3.0, 3.0, 3.0] {
             assert!(!ev.record(e, regular()));
         }
@@ -282,12 +300,21 @@ mod tests {
     }
 
     #[test]
+    fn an_arm_that_cannot_move_the_tool_every_way_needs_more_agreement() {
+        let mut ev = Evidence::new(5, 6);
+        for _ in 0..UNDERACTUATED_AGREEMENT - 1 {
+            assert!(!ev.record(2.0, regular()));
+        }
+        assert!(ev.record(2.0, regular()));
+    }
+
+    #[test]
     fn an_exhausted_budget_counts_the_share_of_attempts_near_the_best_minimum() {
         let near = StallKind {
             near_min: true,
             regular_min: false,
         };
-        let mut ev = Evidence::new();
+        let mut ev = Evidence::new(6, 6);
         assert!(!ev.most_ended_near(1.0), "no attempt, no evidence");
         for _ in 0..3 {
             ev.record(1.05, near);
