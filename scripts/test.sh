@@ -104,8 +104,10 @@ else
   for args in "-p linklab-kin" "-p linklab-render" "-p linklab-render --no-default-features --features webgl" "-p linklab-web"; do
     log="$LOG_DIR/wasm-$(echo "$args" | tr -c 'a-z0-9\n' '_').log"
     banner "wasm: cargo test --target wasm32-unknown-unknown $args --tests (headless chromium)"
+    # No debug info in these builds (the panic messages stay): a cold build of linklab-render's
+    # wasm tests took 106 s so against 155 s with it, on 2 cores.
     # shellcheck disable=SC2086 # $args is a list of words
-    cargo test --target wasm32-unknown-unknown $args --tests 2>&1 | tee "$log"
+    CARGO_PROFILE_DEV_DEBUG=0 cargo test --target wasm32-unknown-unknown $args --tests 2>&1 | tee "$log"
     n="$(cargo_passed "$log")"
     PASSED[wasm]=$((PASSED[wasm] + n))
     if [ "$n" -eq 0 ]; then

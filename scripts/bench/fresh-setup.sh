@@ -83,7 +83,12 @@ if [ "$MODE" = serve ]; then
   serve_once "no change"
 else
   start=$SECONDS
-  bash scripts/test.sh 2>&1 | tee "$FRESH/test.log" | grep -E '^(setup \[|==> |ALL TESTS|FAILED)' || true
+  # Each step and layer with the time it started at, from the start of the command.
+  bash scripts/test.sh 2>&1 | tee "$FRESH/test.log" | while IFS= read -r line; do
+    case "$line" in
+      'setup ['* | '==> '* | 'ALL TESTS'* | FAILED*) printf '[%5s s] %s\n' "$((SECONDS - start))" "$line" ;;
+    esac
+  done
   took=$((SECONDS - start))
   grep -q '^ALL TESTS PASSED' "$FRESH/test.log" || {
     tail -n 60 "$FRESH/test.log" >&2
