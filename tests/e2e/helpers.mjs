@@ -85,6 +85,27 @@ export async function readEe(page) {
   });
 }
 
+/** The tool's image on the 3D view's canvas (page px), after the view has settled. */
+export async function toolOnCanvas(page) {
+  const canvas = page.getByTestId('viewport');
+  await canvas.scrollIntoViewIfNeeded();
+  await page.waitForTimeout(300);
+  const box = await canvas.boundingBox();
+  return [box.x + Number(await canvas.getAttribute('data-tool-x')), box.y + Number(await canvas.getAttribute('data-tool-y'))];
+}
+
+/** Drags the tool handle from the tool's image by (dx, dy) page px, as a user's drag-IK
+ * gesture; returns the end-effector readout before and after. */
+export async function dragToolHandle(page, dx = 40, dy = 25) {
+  const [tx, ty] = await toolOnCanvas(page);
+  const before = await readEe(page);
+  await page.mouse.move(tx, ty);
+  await page.mouse.down();
+  await page.mouse.move(tx + dx, ty + dy, { steps: 8 });
+  await page.mouse.up();
+  return { before, after: await readEe(page) };
+}
+
 /** A joint slider by its label (the link name). */
 export function slider(page, name) {
   return page.getByRole('slider', { name, exact: true });

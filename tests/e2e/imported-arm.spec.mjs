@@ -9,7 +9,7 @@ import { describe, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { fileURLToPath } from 'node:url';
 import pngjs from 'pngjs';
-import { WAIT_MS, openBrowser, openApp, readEe, setSlider, story } from './helpers.mjs';
+import { WAIT_MS, openBrowser, openApp, readEe, setSlider, story, dragToolHandle } from './helpers.mjs';
 import { colouredBox } from './image.mjs';
 
 const { PNG } = pngjs;
@@ -61,16 +61,7 @@ for (const mode of ['webgpu', 'webgl2']) {
     });
 
     step('the drag-IK handle moves the tool, and Undo puts it back', async () => {
-      const canvas = page.getByTestId('viewport');
-      const rect = await canvas.boundingBox();
-      const tx = rect.x + Number(await canvas.getAttribute('data-tool-x'));
-      const ty = rect.y + Number(await canvas.getAttribute('data-tool-y'));
-      const before = await readEe(page);
-      await page.mouse.move(tx, ty);
-      await page.mouse.down();
-      await page.mouse.move(tx + 40, ty + 25, { steps: 8 });
-      await page.mouse.up();
-      const after = await readEe(page);
+      const { before, after } = await dragToolHandle(page);
       const moved = Math.hypot(...after.map((v, k) => v - before[k]));
       assert.ok(moved > 0.02, `the tool moved ${moved} m`);
       await button('Undo').click();

@@ -5,7 +5,7 @@
 
 import { describe, test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { WAIT_MS, AUTOSAVE_WAIT_MS, metric, openBrowser, openApp, readEe, waitForAlert, frames, waitFramesAbove, story, setSlider } from './helpers.mjs';
+import { WAIT_MS, AUTOSAVE_WAIT_MS, metric, openBrowser, openApp, readEe, waitForAlert, frames, waitFramesAbove, story, setSlider, toolOnCanvas, dragToolHandle } from './helpers.mjs';
 
 describe('IK, moves and link properties', { timeout: 4 * WAIT_MS }, () => {
   let browser;
@@ -76,20 +76,10 @@ describe('IK, moves and link properties', { timeout: 4 * WAIT_MS }, () => {
     await page.getByRole('combobox', { name: 'Preset' }).selectOption('puma560');
     // A pose away from the wrist singularity of the home pose.
     for (const [name, v] of [['L2', 30], ['L3', -40], ['L5', 45]]) await setSlider(page, name, v);
-    const canvas = page.getByTestId('viewport');
-    await canvas.scrollIntoViewIfNeeded();
-    await page.waitForTimeout(500);
-    const box = await canvas.boundingBox();
-    const tx = box.x + Number(await canvas.getAttribute('data-tool-x'));
-    const ty = box.y + Number(await canvas.getAttribute('data-tool-y'));
+    const [tx, ty] = await toolOnCanvas(page);
     const hit = await page.evaluate(([x, y]) => document.elementFromPoint(x, y)?.getAttribute('data-testid'), [tx, ty]);
     assert.equal(hit, 'viewport', `the tool's image at ${tx}, ${ty} is on the canvas`);
-    const before = await readEe(page);
-    await page.mouse.move(tx, ty);
-    await page.mouse.down();
-    await page.mouse.move(tx + 40, ty + 25, { steps: 8 });
-    await page.mouse.up();
-    const after = await readEe(page);
+    const { before, after } = await dragToolHandle(page);
     const moved = Math.hypot(after[0] - before[0], after[1] - before[1], after[2] - before[2]);
     assert.ok(moved > 0.01, `the tool moved ${moved} m`);
     await button('Undo').click();
@@ -97,18 +87,10 @@ describe('IK, moves and link properties', { timeout: 4 * WAIT_MS }, () => {
     assert.ok(back.every((v, k) => Math.abs(v - before[k]) < 1e-9), `Undo puts the tool back: ${back} vs ${before}`);
   });
 
-  /** The tool's image on the canvas (page px), after the view has settled. */
-  async function toolOnCanvas() {
-    const canvas = page.getByTestId('viewport');
-    await canvas.scrollIntoViewIfNeeded();
-    await page.waitForTimeout(300);
-    const box = await canvas.boundingBox();
-    return [box.x + Number(await canvas.getAttribute('data-tool-x')), box.y + Number(await canvas.getAttribute('data-tool-y'))];
-  }
   const joints = (n) => Promise.all(Array.from({ length: n }, (_, j) => page.getByRole('slider', { name: `L${j + 1}`, exact: true }).inputValue().then(Number)));
 
   test('with Alt held the handle turns the tool about the view axis and keeps its position', async () => {
-    const [tx, ty] = await toolOnCanvas();
+    const [tx, ty] = await toolOnCanvas(page);
     const before = await readEe(page);
     const q0 = await joints(6);
     await page.mouse.move(tx, ty);
@@ -129,7 +111,7 @@ describe('IK, moves and link properties', { timeout: 4 * WAIT_MS }, () => {
     await page.getByRole('combobox', { name: 'Preset' }).selectOption('redundant7');
     await page.getByRole('slider', { name: 'L7', exact: true }).waitFor({ state: 'attached', timeout: 10_000 });
     for (const [name, v] of [['L2', 30], ['L4', -60], ['L6', 45]]) await setSlider(page, name, v);
-    const [tx, ty] = await toolOnCanvas();
+    const [tx, ty] = await toolOnCanvas(page);
     await page.mouse.move(tx, ty);
     await page.mouse.down();
     // Drag steps dispatched once per animation frame; each step's time runs from the event to

@@ -101,19 +101,21 @@ const EXPORT_RTB: Spec = Spec {
     max_positionals: 0,
     usage: "usage: linklab export rtb --robot FILE|preset:NAME",
 };
+const URDF_USAGE: &str =
+    "usage: linklab urdf export --robot FILE|preset:NAME | linklab urdf import FILE [--tip LINK]";
 const URDF_EXPORT: Spec = Spec {
     command: "urdf export",
     flags: &[],
     options: ROBOT,
     max_positionals: 0,
-    usage: "usage: linklab urdf export --robot FILE|preset:NAME | linklab urdf import FILE [--tip LINK]",
+    usage: URDF_USAGE,
 };
 const URDF_IMPORT: Spec = Spec {
     command: "urdf import",
     flags: &[],
     options: &["--tip"],
     max_positionals: 1,
-    usage: "usage: linklab urdf export --robot FILE|preset:NAME | linklab urdf import FILE [--tip LINK]",
+    usage: URDF_USAGE,
 };
 const CONVERT: Spec = Spec {
     command: "convert",

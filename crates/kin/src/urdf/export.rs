@@ -68,6 +68,12 @@ fn joint_names(links: &[Link]) -> Vec<String> {
         .collect()
 }
 
+/// The joint-side Coulomb friction URDF's `<dynamics friction>` carries for `l`: the mean of
+/// its two reflected values, |G|·(Tc+ − Tc−)/2 (N·m or N).
+fn urdf_friction(l: &Link) -> f64 {
+    l.gear_ratio.abs() * 0.5 * (l.coulomb[0] - l.coulomb[1])
+}
+
 /// What URDF cannot carry of `robot`, one sentence each: motor inertia (URDF has no armature),
 /// an asymmetric Coulomb friction (URDF has one value, written as the mean), and a payload
 /// (merged into the last link).
@@ -88,7 +94,7 @@ pub fn omissions(robot: &Robot) -> Vec<String> {
                 joint_label(i, l),
                 exact(l.coulomb[0]),
                 exact(l.coulomb[1]),
-                exact(l.gear_ratio.abs() * 0.5 * (l.coulomb[0] - l.coulomb[1]))
+                exact(urdf_friction(l))
             ));
         }
     }
@@ -157,7 +163,7 @@ pub fn export(model: &Model) -> Exported {
             exact(l.tau_max.unwrap_or(NO_LIMIT)),
             exact(NO_LIMIT),
             exact(g * g * l.viscous),
-            exact(g.abs() * 0.5 * (l.coulomb[0] - l.coulomb[1])),
+            exact(urdf_friction(l)),
         );
         // The model keeps the link's dynamics in its frame turned so that z is the joint axis.
         let r = Rotation3::from_matrix_unchecked(crate::model::z_onto(&axis.normalize()));
