@@ -7,8 +7,9 @@
 use serde_json::{Map, Value};
 
 use crate::robot::{
-    default_qlim, Convention, Goal, Interp, JointType, Link, LinkField, Origin, Payload, Robot,
-    SceneObject, Shape, TrajectorySpec, ViewSettings, Waypoint, DEFAULT_GRAVITY, DEFAULT_RATE_HZ,
+    default_qlim, Convention, Geometry, Goal, Interp, JointType, Link, LinkField, Origin, Payload,
+    Robot, SceneObject, Shape, TrajectorySpec, ViewSettings, Visual, Waypoint, DEFAULT_GRAVITY,
+    DEFAULT_RATE_HZ,
 };
 use crate::validate::{self, Issues, ValidationError};
 
@@ -33,16 +34,22 @@ const ROBOT_FIELDS: &[&str] = &[
     "payload",
     "objects",
     "program",
+    "visuals",
 ];
 
-/// The fields an object of `shape` may have.
-fn object_fields(shape: &str) -> &'static [&'static str] {
+/// The fields of an object, besides its shape's.
+const OBJECT_FIELDS: &[&str] = &["name", "shape", "xyz", "rpy", "color", "mass"];
+/// The fields of a visual with a solid shape, besides its shape's.
+const VISUAL_FIELDS: &[&str] = &["frame", "shape", "xyz", "rpy", "color"];
+/// The fields of a visual that is a mesh.
+const MESH_VISUAL_FIELDS: &[&str] = &["frame", "mesh", "scale", "xyz", "rpy", "color"];
+
+/// The size fields of a solid `shape`.
+fn shape_fields(shape: &str) -> &'static [&'static str] {
     match shape {
-        "box" => &["name", "shape", "size", "xyz", "rpy", "color", "mass"],
-        "cylinder" => &[
-            "name", "shape", "radius", "height", "xyz", "rpy", "color", "mass",
-        ],
-        _ => &["name", "shape", "radius", "xyz", "rpy", "color", "mass"],
+        "box" => &["size"],
+        "cylinder" => &["radius", "height"],
+        _ => &["radius"],
     }
 }
 
@@ -190,6 +197,21 @@ fn read_v1(obj: &Map<String, Value>) -> Result<Robot, ValidationError> {
         }
     };
     let program = r.string(obj, "", "program");
+    let visuals = match obj.get("visuals") {
+        None | Some(Value::Null) => Vec::new(),
+        Some(Value::Array(items)) => items
+            .iter()
+            .enumerate()
+            .filter_map(|(i, item)| r.visual(item, i))
+            .collect(),
+        Some(v) => {
+            r.0.push(
+                "visuals",
+                format!("expected an array of visuals, found {}", kind(v)),
+            );
+            Vec::new()
+        }
+    };
     let issues = r.0;
     let robot = Robot {
         name,
@@ -203,6 +225,7 @@ fn read_v1(obj: &Map<String, Value>) -> Result<Robot, ValidationError> {
         payload,
         objects,
         program,
+        visuals,
     };
     // Value checks run even when some fields had the wrong type, so every problem shows at
     // once; a field that failed to read was defaulted and is reported once, by its type error.
@@ -369,27 +392,35 @@ impl Reader {
             return stand_in;
         };
         let prefix = format!("{path}.");
-        let shape_name = self.string(obj, &prefix, "shape");
+        let Some(shape) = self.solid(obj, &prefix, OBJECT_FIELDS) else {
+            return stand_in;
+        };
+        SceneObject {
+            name: self.string(obj, &prefix, "name").unwrap_or(stand_in.name),
+            shape,
+            xyz: self.array::<3>(obj, &prefix, "xyz").unwrap_or([0.0; 3]),
+            rpy: self.array::<3>(obj, &prefix, "rpy").unwrap_or([0.0; 3]),
+            color: self.string(obj, &prefix, "color"),
+            mass: self.opt_number(obj, &prefix, "mass").unwrap_or(0.0),
+        }
+    }
+
+    /// The solid named by `shape` (`box` with `size`, `cylinder` with `radius` and `height`,
+    /// `sphere` with `radius`) of an object or visual whose other fields are `fields`.
+    fn solid(&mut self, obj: &Map<String, Value>, prefix: &str, fields: &[&str]) -> Option<Shape> {
+        let shape_name = self.string(obj, prefix, "shape");
+        let known = |shape: &str| [fields, shape_fields(shape)].concat();
         let shape = match shape_name.as_deref() {
-            Some("box") => {
-                self.unknown_fields(obj, &prefix, object_fields("box"));
-                Shape::Box {
-                    size: self.array::<3>(obj, &prefix, "size").unwrap_or([0.1; 3]),
-                }
-            }
-            Some("cylinder") => {
-                self.unknown_fields(obj, &prefix, object_fields("cylinder"));
-                Shape::Cylinder {
-                    radius: self.opt_number(obj, &prefix, "radius").unwrap_or(0.05),
-                    height: self.opt_number(obj, &prefix, "height").unwrap_or(0.1),
-                }
-            }
-            Some("sphere") => {
-                self.unknown_fields(obj, &prefix, object_fields("sphere"));
-                Shape::Sphere {
-                    radius: self.opt_number(obj, &prefix, "radius").unwrap_or(0.05),
-                }
-            }
+            Some("box") => Shape::Box {
+                size: self.array::<3>(obj, prefix, "size").unwrap_or([0.1; 3]),
+            },
+            Some("cylinder") => Shape::Cylinder {
+                radius: self.opt_number(obj, prefix, "radius").unwrap_or(0.05),
+                height: self.opt_number(obj, prefix, "height").unwrap_or(0.1),
+            },
+            Some("sphere") => Shape::Sphere {
+                radius: self.opt_number(obj, prefix, "radius").unwrap_or(0.05),
+            },
             other => {
                 self.0.push(
                     format!("{prefix}shape"),
@@ -401,17 +432,49 @@ impl Reader {
                         None => "missing (\"box\", \"cylinder\" or \"sphere\")".into(),
                     },
                 );
-                return stand_in;
+                return None;
             }
         };
-        SceneObject {
-            name: self.string(obj, &prefix, "name").unwrap_or(stand_in.name),
-            shape,
+        self.unknown_fields(obj, prefix, &known(shape.key()));
+        Some(shape)
+    }
+
+    /// Visual `i` of `visuals`: `{frame, shape, size | radius, height, xyz, rpy, color}` or
+    /// `{frame, mesh, scale, xyz, rpy, color}`; one that cannot be read is reported and left out.
+    fn visual(&mut self, v: &Value, i: usize) -> Option<Visual> {
+        let path = format!("visuals[{i}]");
+        let Some(obj) = v.as_object() else {
+            self.0
+                .push(path, format!("expected an object, found {}", kind(v)));
+            return None;
+        };
+        let prefix = format!("{path}.");
+        let geometry = if obj.contains_key("mesh") {
+            self.unknown_fields(obj, &prefix, MESH_VISUAL_FIELDS);
+            Geometry::Mesh {
+                mesh: self.string(obj, &prefix, "mesh").unwrap_or_default(),
+                scale: self.array::<3>(obj, &prefix, "scale").unwrap_or([1.0; 3]),
+            }
+        } else {
+            Geometry::Solid(self.solid(obj, &prefix, VISUAL_FIELDS)?)
+        };
+        let frame = match obj.get("frame") {
+            None => 0,
+            Some(f) => f.as_u64().map(|f| f as usize).unwrap_or_else(|| {
+                self.0.push(
+                    format!("{prefix}frame"),
+                    format!("expected a link number (0 for the base), found {f}"),
+                );
+                0
+            }),
+        };
+        Some(Visual {
+            frame,
+            geometry,
             xyz: self.array::<3>(obj, &prefix, "xyz").unwrap_or([0.0; 3]),
             rpy: self.array::<3>(obj, &prefix, "rpy").unwrap_or([0.0; 3]),
             color: self.string(obj, &prefix, "color"),
-            mass: self.opt_number(obj, &prefix, "mass").unwrap_or(0.0),
-        }
+        })
     }
 
     fn matrix4(&mut self, obj: &Map<String, Value>, key: &str) -> Option<[[f64; 4]; 4]> {

@@ -67,6 +67,9 @@ pub struct Model {
     links: Vec<LinkConst>,
     /// One per link for a general design; empty for DH.
     fixed: Vec<FixedPart>,
+    /// `R_k` of [`general_links`] for frames 1…n of a general design (frame k as the algorithms
+    /// use it is link k's own frame turned by `R_k`); empty for DH, whose frames are their own.
+    frame_turns: Vec<Matrix3<f64>>,
     t_world_base: Pose,
     t_flange_tool: Pose,
     /// `t_flange_tool` is exactly identity: FK skips multiplying by it.
@@ -112,10 +115,10 @@ impl Model {
                 }
             })
             .collect();
-        let (fixed, t_flange_tool) = if robot.convention == Convention::General {
+        let (fixed, frame_turns, t_flange_tool) = if robot.convention == Convention::General {
             general_links(&robot, &mut links, &t_flange_tool)
         } else {
-            (Vec::new(), t_flange_tool)
+            (Vec::new(), Vec::new(), t_flange_tool)
         };
         if let (Some(load), Some(last)) = (&robot.payload, links.last_mut()) {
             carry(last, load, &t_flange_tool);
@@ -129,6 +132,7 @@ impl Model {
             robot,
             links,
             fixed,
+            frame_turns,
             tool_is_identity: t_flange_tool == Pose::identity(),
             t_world_base,
             t_flange_tool,
@@ -154,6 +158,20 @@ impl Model {
     pub fn convention(&self) -> Convention {
         self.robot.convention
     }
+    /// Link `k`'s own frame (0 the base) in the world from frame `k` as [`crate::fk`] gives it,
+    /// `t_world_frame`. The same pose for DH; for a general design the frame its origin and axis
+    /// make (a URDF's link frame), where the algorithms' frame has z turned onto the joint axis.
+    pub fn t_world_link(&self, k: usize, t_world_frame: &Pose) -> Pose {
+        match k.checked_sub(1).and_then(|i| self.frame_turns.get(i)) {
+            Some(r_turn) => Pose::from_parts(
+                t_world_frame.translation,
+                t_world_frame.rotation
+                    * nalgebra::Rotation3::from_matrix_unchecked(r_turn.transpose()),
+            ),
+            None => *t_world_frame,
+        }
+    }
+
     /// World → base transform.
     pub fn t_world_base(&self) -> &Pose {
         &self.t_world_base
@@ -244,9 +262,10 @@ fn general_links(
     robot: &Robot,
     links: &mut [LinkConst],
     t_flange_tool: &Pose,
-) -> (Vec<FixedPart>, Pose) {
+) -> (Vec<FixedPart>, Vec<Matrix3<f64>>, Pose) {
     let mut r_prev = Matrix3::identity();
     let mut fixed = Vec::with_capacity(links.len());
+    let mut turns = Vec::with_capacity(links.len());
     for (link, design) in links.iter_mut().zip(&robot.links) {
         let origin = design.origin.unwrap_or_default();
         let axis = Vector3::from(design.joint_axis()).normalize();
@@ -259,12 +278,13 @@ fn general_links(
         link.com = r_align.transpose() * link.com;
         link.inertia = r_align.transpose() * link.inertia * r_align;
         r_prev = r_align;
+        turns.push(r_align);
     }
     let r_last = Pose::from_parts(
         nalgebra::Translation3::identity(),
         nalgebra::Rotation3::from_matrix_unchecked(r_prev.transpose()),
     );
-    (fixed, r_last * t_flange_tool)
+    (fixed, turns, r_last * t_flange_tool)
 }
 
 /// Adds a load held at the tool to the last link's mass, centre of mass and inertia (the tool

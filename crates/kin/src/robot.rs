@@ -251,6 +251,38 @@ pub struct Robot {
     /// The robot program ([`crate::program`]); `None` when the design has none.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub program: Option<String>,
+    /// What the links look like (a URDF's `<visual>`s); empty: drawn as solids between the
+    /// joint origins.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub visuals: Vec<Visual>,
+}
+
+/// A solid drawn with a body of the arm, as a URDF `<visual>` gives it.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Visual {
+    /// The frame it moves with: 0 the base, `k` link `k`'s (1-based, as in the link table).
+    pub frame: usize,
+    #[serde(flatten)]
+    pub geometry: Geometry,
+    /// Placement in that frame: origin (m) and roll, pitch, yaw (rad, `R = Rz Ry Rx`).
+    pub xyz: [f64; 3],
+    pub rpy: [f64; 3],
+    /// `#rrggbb`; `None` draws it in its link's colour.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub color: Option<String>,
+}
+
+/// A visual's geometry: a solid of its own (`shape`, about its centre) or a mesh file.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+#[serde(untagged)]
+pub enum Geometry {
+    Solid(Shape),
+    /// A triangle mesh (STL) named as the URDF names it (`package://…` or a path relative to
+    /// the URDF file), scaled per axis. The file itself is not part of the design.
+    Mesh {
+        mesh: String,
+        scale: [f64; 3],
+    },
 }
 
 /// A solid in the scene: a box, a cylinder or a sphere at a pose in the world.
@@ -348,6 +380,7 @@ impl Robot {
             payload: None,
             objects: Vec::new(),
             program: None,
+            visuals: Vec::new(),
         }
     }
 

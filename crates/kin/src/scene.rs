@@ -5,8 +5,8 @@
 use nalgebra::Vector3;
 
 use crate::model::Model;
-use crate::pose::Pose;
-use crate::robot::{Convention, SceneObject, Shape};
+use crate::pose::{pose_from_xyz_rpy, Pose};
+use crate::robot::{Convention, Geometry, Robot, SceneObject, Shape};
 
 /// RGBA, linear 0–1.
 pub type Rgba = [f32; 4];
@@ -37,6 +37,31 @@ pub struct Sphere {
     pub center: [f32; 3],
     pub radius: f32,
     pub color: Rgba,
+    pub link: Option<u32>,
+}
+
+/// A triangle mesh the renderer holds, as the scene needs to know it: the renderer's id for it
+/// and its bounds in its own coordinates (before the visual's scale).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct LoadedMesh {
+    pub id: u32,
+    pub lo: [f32; 3],
+    pub hi: [f32; 3],
+}
+
+/// A loaded mesh drawn at a pose.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct MeshPart {
+    /// The renderer's id of the mesh ([`LoadedMesh::id`]).
+    pub mesh: u32,
+    /// Mesh coordinates → world: the images of the mesh's x, y, z axes (rotation times scale)
+    /// and of its origin (m).
+    pub columns: [[f32; 3]; 4],
+    pub color: Rgba,
+    pub link: Option<u32>,
+    /// The mesh's bounding box in the world, for picking: centre and half-axes (m).
+    pub center: [f32; 3],
+    pub half_axes: [[f32; 3]; 3],
 }
 
 /// A coordinate frame drawn as x (red), y (green), z (blue) arrows of length `scale` (m).
@@ -58,6 +83,7 @@ pub struct Scene {
     pub cylinders: Vec<Cylinder>,
     pub cuboids: Vec<Cuboid>,
     pub spheres: Vec<Sphere>,
+    pub meshes: Vec<MeshPart>,
     pub triads: Vec<Triad>,
     /// End-effector path of the planned trajectory (world, m).
     pub path: Vec<[f32; 3]>,
@@ -98,6 +124,13 @@ pub struct SceneOptions {
     /// Where the design's objects are drawn (world), one per object, when not where the design
     /// puts them (a program playing, an object gripped).
     pub object_poses: Option<Vec<Pose>>,
+    /// The loaded mesh of each of the design's visuals (`None`: not a mesh, or its file not
+    /// loaded); missing entries count as `None`. A frame with nothing drawable among its visuals
+    /// is drawn as LinkLab's own solids.
+    pub meshes: Vec<Option<LoadedMesh>>,
+    /// Draw the links as LinkLab's solids between the joint origins even where the design has
+    /// visuals (the kinematic skeleton).
+    pub skeleton: bool,
 }
 
 /// The colour of an object that gives none.
@@ -168,6 +201,9 @@ pub fn arm_reach(model: &Model) -> f64 {
     model.reach_bound_m(true).max(0.1)
 }
 
+/// Colour of the base's pedestal (sRGB).
+const BASE_COLOR: Rgba = [0.45, 0.47, 0.52, 1.0];
+
 /// Colour of the ghost arm (sRGB): a pale blue that reads as "not there yet" on any background.
 pub const GHOST_COLOR: Rgba = [0.55, 0.7, 0.9, 1.0];
 
@@ -204,30 +240,107 @@ fn add_object(scene: &mut Scene, o: &SceneObject, t_world_object: &Pose) {
         .and_then(parse_color)
         .or_else(|| parse_color(OBJECT_COLOR))
         .unwrap_or([0.7; 4]);
-    let center = t_world_object.translation.vector;
-    let axes = axes32(t_world_object);
-    match o.shape {
+    add_solid(scene, &o.shape, t_world_object, color, None);
+}
+
+/// Draws `shape` centred at `t_world_solid` (a cylinder along its z).
+fn add_solid(
+    scene: &mut Scene,
+    shape: &Shape,
+    t_world_solid: &Pose,
+    color: Rgba,
+    link: Option<u32>,
+) {
+    let center = t_world_solid.translation.vector;
+    let axes = axes32(t_world_solid);
+    match *shape {
         Shape::Box { size } => scene.cuboids.push(Cuboid {
             center: v32(&center),
             half_axes: [0, 1, 2].map(|k| axes[k].map(|c| c * 0.5 * size[k] as f32)),
             color,
-            link: None,
+            link,
         }),
         Shape::Cylinder { radius, height } => {
-            let half = t_world_object.rotation.matrix().column(2) * (0.5 * height);
+            let half = t_world_solid.rotation.matrix().column(2) * (0.5 * height);
             scene.cylinders.push(Cylinder {
                 from: v32(&(center - half)),
                 to: v32(&(center + half)),
                 radius: radius as f32,
                 color,
-                link: None,
+                link,
             });
         }
         Shape::Sphere { radius } => scene.spheres.push(Sphere {
             center: v32(&center),
             radius: radius as f32,
             color,
+            link,
         }),
+    }
+}
+
+/// Which frames (0 the base, k link k's) have something to draw among the design's visuals:
+/// a solid, or a mesh that is loaded.
+fn frames_with_visuals(robot: &Robot, meshes: &[Option<LoadedMesh>]) -> Vec<bool> {
+    let mut drawn = vec![false; robot.links.len() + 1];
+    for (i, v) in robot.visuals.iter().enumerate() {
+        let drawable = match v.geometry {
+            Geometry::Solid(_) => true,
+            Geometry::Mesh { .. } => meshes.get(i).is_some_and(Option::is_some),
+        };
+        if drawable {
+            if let Some(d) = drawn.get_mut(v.frame) {
+                *d = true;
+            }
+        }
+    }
+    drawn
+}
+
+/// Draws the design's visuals at link frames `t_world_frames`, each in its own colour or else
+/// its frame's `frame_colors` (0 the base); a mesh that is not loaded is left out.
+fn add_visuals(
+    scene: &mut Scene,
+    model: &Model,
+    t_world_frames: &[Pose],
+    frame_colors: &[Rgba],
+    meshes: &[Option<LoadedMesh>],
+) {
+    for (i, v) in model.robot().visuals.iter().enumerate() {
+        let Some(t_world_frame) = t_world_frames.get(v.frame) else {
+            continue;
+        };
+        let t_world_visual =
+            model.t_world_link(v.frame, t_world_frame) * pose_from_xyz_rpy(v.xyz, v.rpy);
+        let color = v
+            .color
+            .as_deref()
+            .and_then(parse_color)
+            .unwrap_or(frame_colors[v.frame]);
+        let link = v.frame.checked_sub(1).map(|l| l as u32);
+        match &v.geometry {
+            Geometry::Solid(shape) => add_solid(scene, shape, &t_world_visual, color, link),
+            Geometry::Mesh { scale, .. } => {
+                let Some(Some(m)) = meshes.get(i) else {
+                    continue;
+                };
+                let axes = axes32(&t_world_visual);
+                let columns = [0, 1, 2].map(|k| axes[k].map(|c| c * scale[k] as f32));
+                let origin = v32(&t_world_visual.translation.vector);
+                let at = |p: [f32; 3]| {
+                    [0, 1, 2].map(|r| origin[r] + (0..3).map(|k| columns[k][r] * p[k]).sum::<f32>())
+                };
+                let mid = [0, 1, 2].map(|k| 0.5 * (m.lo[k] + m.hi[k]));
+                scene.meshes.push(MeshPart {
+                    mesh: m.id,
+                    columns: [columns[0], columns[1], columns[2], origin],
+                    color,
+                    link,
+                    center: at(mid),
+                    half_axes: [0, 1, 2].map(|k| columns[k].map(|c| c * 0.5 * (m.hi[k] - m.lo[k]))),
+                });
+            }
+        }
     }
 }
 
@@ -252,58 +365,81 @@ pub fn build(
     let base_z: Vector3<f64> = base.rotation.matrix().column(2).into_owned();
     let base_foot = base.translation.vector - base_z * default_radius * 1.5;
     scene.ground_z = base_foot.z.min(base.translation.vector.z) as f32;
-    scene.cylinders.push(Cylinder {
-        from: v32(&base_foot),
-        to: v32(&base.translation.vector),
-        radius: (default_radius * 3.0) as f32,
-        color: [0.45, 0.47, 0.52, 1.0],
-        link: None,
-    });
-    for (i, link) in model.robot().links.iter().enumerate() {
+    let robot = model.robot();
+    let visual_frames = if opts.skeleton {
+        vec![false; robot.links.len() + 1]
+    } else {
+        frames_with_visuals(robot, &opts.meshes)
+    };
+    let frame_colors: Vec<Rgba> = std::iter::once(BASE_COLOR)
+        .chain(robot.links.iter().enumerate().map(|(i, link)| {
+            link.color
+                .as_deref()
+                .and_then(parse_color)
+                .unwrap_or_else(|| parse_color(PALETTE[i % PALETTE.len()]).unwrap_or([0.8; 4]))
+        }))
+        .collect();
+    if !visual_frames[0] {
+        scene.cylinders.push(Cylinder {
+            from: v32(&base_foot),
+            to: v32(&base.translation.vector),
+            radius: (default_radius * 3.0) as f32,
+            color: BASE_COLOR,
+            link: None,
+        });
+    }
+    if !opts.skeleton {
+        add_visuals(
+            &mut scene,
+            model,
+            t_world_frames,
+            &frame_colors,
+            &opts.meshes,
+        );
+    }
+    for (i, link) in robot.links.iter().enumerate() {
         let r = link.radius.unwrap_or(default_radius);
-        let color = link
-            .color
-            .as_deref()
-            .and_then(parse_color)
-            .unwrap_or_else(|| parse_color(PALETTE[i % PALETTE.len()]).unwrap_or([0.8; 4]));
+        let color = frame_colors[i + 1];
         let (prev, next) = (&t_world_frames[i], &t_world_frames[i + 1]);
         let (o_prev, o_next) = (prev.translation.vector, next.translation.vector);
         let (corner, axis_origin, axis_pose) = link_corner(model.convention(), link.a, prev, next);
         let id = Some(i as u32);
-        for (a, b) in [(o_prev, corner), (corner, o_next)] {
-            if (b - a).norm() > 1e-9 {
+        if !visual_frames[i + 1] {
+            for (a, b) in [(o_prev, corner), (corner, o_next)] {
+                if (b - a).norm() > 1e-9 {
+                    scene.cylinders.push(Cylinder {
+                        from: v32(&a),
+                        to: v32(&b),
+                        radius: r as f32,
+                        color,
+                        link: id,
+                    });
+                }
+            }
+            let z: Vector3<f64> = axis_pose.rotation.matrix().column(2).into_owned();
+            let joint_color = [color[0] * 0.7, color[1] * 0.7, color[2] * 0.7, 1.0];
+            if link.is_revolute() {
+                let h = z * r * 1.6;
                 scene.cylinders.push(Cylinder {
-                    from: v32(&a),
-                    to: v32(&b),
-                    radius: r as f32,
-                    color,
+                    from: v32(&(axis_origin - h)),
+                    to: v32(&(axis_origin + h)),
+                    radius: (r * 1.4) as f32,
+                    color: joint_color,
+                    link: id,
+                });
+            } else {
+                let mut half_axes = axes32(axis_pose);
+                for (k, ax) in half_axes.iter_mut().enumerate() {
+                    let s = if k == 2 { r * 1.2 } else { r * 1.5 };
+                    *ax = ax.map(|c| c * s as f32);
+                }
+                scene.cuboids.push(Cuboid {
+                    center: v32(&corner),
+                    half_axes,
+                    color: joint_color,
                     link: id,
                 });
             }
-        }
-        let z: Vector3<f64> = axis_pose.rotation.matrix().column(2).into_owned();
-        let joint_color = [color[0] * 0.7, color[1] * 0.7, color[2] * 0.7, 1.0];
-        if link.is_revolute() {
-            let h = z * r * 1.6;
-            scene.cylinders.push(Cylinder {
-                from: v32(&(axis_origin - h)),
-                to: v32(&(axis_origin + h)),
-                radius: (r * 1.4) as f32,
-                color: joint_color,
-                link: id,
-            });
-        } else {
-            let mut half_axes = axes32(axis_pose);
-            for (k, ax) in half_axes.iter_mut().enumerate() {
-                let s = if k == 2 { r * 1.2 } else { r * 1.5 };
-                *ax = ax.map(|c| c * s as f32);
-            }
-            scene.cuboids.push(Cuboid {
-                center: v32(&corner),
-                half_axes,
-                color: joint_color,
-                link: id,
-            });
         }
         if opts.show_frames || opts.selected == Some(i) {
             scene.triads.push(Triad {
@@ -318,7 +454,8 @@ pub fn build(
     // The tool: a short flange cylinder and its frame.
     let t_last = &t_world_frames[t_world_frames.len() - 1];
     let tool_origin = t_world_tool.translation.vector;
-    if (tool_origin - t_last.translation.vector).norm() > 1e-9 {
+    if (tool_origin - t_last.translation.vector).norm() > 1e-9 && !visual_frames[robot.links.len()]
+    {
         scene.cylinders.push(Cylinder {
             from: v32(&t_last.translation.vector),
             to: v32(&tool_origin),

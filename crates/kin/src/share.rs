@@ -796,6 +796,8 @@ fn read_payload(payload: &str, layout: Layout) -> Result<Shared, Bad> {
         payload,
         objects,
         program,
+        // Not carried: a link holds the arm, not how its links look (the app says so).
+        visuals: Vec::new(),
     };
     Ok(Shared { robot, q })
 }

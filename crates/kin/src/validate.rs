@@ -6,7 +6,8 @@ use nalgebra::Matrix3;
 
 use crate::pose::{has_affine_last_row, has_rotation_block, matrix3_from_rows};
 use crate::robot::{
-    Convention, Goal, Link, LinkField, Payload, Robot, SceneObject, Shape, TrajectorySpec,
+    Convention, Geometry, Goal, Link, LinkField, Payload, Robot, SceneObject, Shape,
+    TrajectorySpec, Visual,
 };
 
 /// The most links a design may have; far past any real arm, small enough to stay responsive.
@@ -169,6 +170,19 @@ pub fn check(robot: &Robot) -> Result<(), ValidationError> {
     } else {
         for (i, object) in robot.objects.iter().enumerate() {
             check_object(&mut issues, i, object);
+        }
+    }
+    if robot.visuals.len() > MAX_VISUALS {
+        issues.push(
+            "visuals",
+            format!(
+                "{} visuals is more than the {MAX_VISUALS} supported",
+                robot.visuals.len()
+            ),
+        );
+    } else {
+        for (i, visual) in robot.visuals.iter().enumerate() {
+            check_visual(&mut issues, i, visual, robot.links.len());
         }
     }
     if let Some(program) = &robot.program {
@@ -349,36 +363,84 @@ fn check_object(issues: &mut Issues, i: usize, o: &SceneObject) {
     if o.name.trim().is_empty() || o.name.chars().count() > 100 {
         issues.push(path("name"), "give a name of 1 to 100 characters");
     }
+    check_shape(issues, &path(""), &o.shape);
+    check_placement(issues, &path(""), &o.xyz, &o.rpy, o.color.as_deref());
+    issues.non_negative(|| path("mass"), o.mass, MAX_MASS_KG, "kg");
+}
+
+/// A solid's sizes (m): finite, more than 0 and at most [`MAX_LENGTH_M`]; `prefix` ends in `.`.
+fn check_shape(issues: &mut Issues, prefix: &str, shape: &Shape) {
     let mut size = |field: String, v: f64| {
         if issues.number(|| field.clone(), v, MAX_LENGTH_M, "m") && v <= 0.0 {
             issues.push(field, format!("must be more than 0 (got {v})"));
         }
     };
-    match o.shape {
+    match *shape {
         Shape::Box { size: edges } => {
             for (k, v) in edges.iter().enumerate() {
-                size(path(&format!("size[{k}]")), *v);
+                size(format!("{prefix}size[{k}]"), *v);
             }
         }
         Shape::Cylinder { radius, height } => {
-            size(path("radius"), radius);
-            size(path("height"), height);
+            size(format!("{prefix}radius"), radius);
+            size(format!("{prefix}height"), height);
         }
-        Shape::Sphere { radius } => size(path("radius"), radius),
+        Shape::Sphere { radius } => size(format!("{prefix}radius"), radius),
     }
+}
+
+/// A placement `xyz` (m), `rpy` (rad) and colour of an object or visual.
+fn check_placement(
+    issues: &mut Issues,
+    prefix: &str,
+    xyz: &[f64; 3],
+    rpy: &[f64; 3],
+    color: Option<&str>,
+) {
     for k in 0..3 {
-        issues.number(|| path(&format!("xyz[{k}]")), o.xyz[k], MAX_LENGTH_M, "m");
-        issues.number(
-            || path(&format!("rpy[{k}]")),
-            o.rpy[k],
-            MAX_ANGLE_RAD,
-            "rad",
+        issues.number(|| format!("{prefix}xyz[{k}]"), xyz[k], MAX_LENGTH_M, "m");
+        issues.number(|| format!("{prefix}rpy[{k}]"), rpy[k], MAX_ANGLE_RAD, "rad");
+    }
+    if let Some(color) = color {
+        check_color(issues, &format!("{prefix}color"), color);
+    }
+}
+
+/// The most visuals a design may hold.
+pub const MAX_VISUALS: usize = 4096;
+/// The longest mesh file name (characters).
+const MAX_MESH_NAME_CHARS: usize = 1000;
+
+fn check_visual(issues: &mut Issues, i: usize, v: &Visual, n_links: usize) {
+    let prefix = format!("visuals[{i}].");
+    if v.frame > n_links {
+        issues.push(
+            format!("{prefix}frame"),
+            format!(
+                "{} is not a frame of this arm: 0 is the base, 1 to {n_links} its links",
+                v.frame
+            ),
         );
     }
-    issues.non_negative(|| path("mass"), o.mass, MAX_MASS_KG, "kg");
-    if let Some(color) = &o.color {
-        check_color(issues, &path("color"), color);
+    match &v.geometry {
+        Geometry::Solid(shape) => check_shape(issues, &prefix, shape),
+        Geometry::Mesh { mesh, scale } => {
+            let chars = mesh.chars().count();
+            if mesh.trim().is_empty() || chars > MAX_MESH_NAME_CHARS {
+                issues.push(
+                    format!("{prefix}mesh"),
+                    format!("give the mesh file's name (1 to {MAX_MESH_NAME_CHARS} characters)"),
+                );
+            }
+            for (k, s) in scale.iter().enumerate() {
+                let field = format!("{prefix}scale[{k}]");
+                if issues.number(|| field.clone(), *s, 1.0e3, "times") && *s == 0.0 {
+                    issues.push(field, "must not be 0 (it would flatten the mesh)");
+                }
+            }
+        }
     }
+    check_placement(issues, &prefix, &v.xyz, &v.rpy, v.color.as_deref());
 }
 
 /// The most way-points a trajectory may have.

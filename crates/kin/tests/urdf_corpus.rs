@@ -363,3 +363,170 @@ fn corpus_ik_protocol_table() {
     );
     assert_eq!(all.false_reached + all.far_reached, 0);
 }
+
+/// Every `<visual>` of a URDF placed in the root link's frame at joint values `q_by_joint`
+/// (joints not named there at zero) by walking the file's own tree: no folding of fixed joints,
+/// an independent reading of where the import puts each visual. Each visual as its geometry's
+/// tag and size numbers, and its pose.
+fn walked_visuals(
+    text: &str,
+    q_by_joint: &std::collections::HashMap<String, f64>,
+) -> Vec<(String, Pose)> {
+    use linklab_kin::pose::pose_from_xyz_rpy;
+    let doc = roxmltree::Document::parse(text).expect("the URDF parses");
+    let root = doc.root_element();
+    let nums = |n: Option<roxmltree::Node>, attr: &str, default: &str| -> Vec<f64> {
+        n.and_then(|n| n.attribute(attr))
+            .unwrap_or(default)
+            .split_ascii_whitespace()
+            .map(|x| x.parse().expect("a number"))
+            .collect()
+    };
+    let origin = |n: roxmltree::Node| {
+        let o = tag(n, "origin");
+        let (x, r) = (nums(o, "xyz", "0 0 0"), nums(o, "rpy", "0 0 0"));
+        pose_from_xyz_rpy([x[0], x[1], x[2]], [r[0], r[1], r[2]])
+    };
+    let joints: Vec<roxmltree::Node> = root
+        .children()
+        .filter(|c| c.has_tag_name("joint"))
+        .collect();
+    let link_of =
+        |j: &roxmltree::Node, t: &str| tag(*j, t).unwrap().attribute("link").unwrap().to_string();
+    let children: std::collections::HashSet<String> =
+        joints.iter().map(|j| link_of(j, "child")).collect();
+    let root_link = root
+        .children()
+        .filter(|c| c.has_tag_name("link"))
+        .map(|l| l.attribute("name").unwrap().to_string())
+        .find(|n| !children.contains(n))
+        .expect("a root link");
+    let mut world = std::collections::HashMap::from([(root_link.clone(), Pose::identity())]);
+    let mut stack = vec![root_link];
+    while let Some(parent) = stack.pop() {
+        for j in joints.iter().filter(|j| link_of(j, "parent") == parent) {
+            let q = q_by_joint
+                .get(j.attribute("name").unwrap())
+                .copied()
+                .unwrap_or(0.0);
+            let a = nums(tag(*j, "axis"), "xyz", "1 0 0");
+            let axis = nalgebra::Unit::new_normalize(Vector3::new(a[0], a[1], a[2]));
+            let motion = match j.attribute("type").unwrap() {
+                "revolute" | "continuous" => Pose::from_parts(
+                    nalgebra::Translation3::identity(),
+                    Rotation3::from_axis_angle(&axis, q),
+                ),
+                "prismatic" => Pose::from_parts((axis.into_inner() * q).into(), Default::default()),
+                _ => Pose::identity(),
+            };
+            let child = link_of(j, "child");
+            world.insert(child.clone(), world[&parent] * origin(*j) * motion);
+            stack.push(child);
+        }
+    }
+    let mut out = Vec::new();
+    for link in root.children().filter(|c| c.has_tag_name("link")) {
+        for v in link.children().filter(|c| c.has_tag_name("visual")) {
+            let Some(g) = tag(v, "geometry").and_then(|g| g.children().find(|c| c.is_element()))
+            else {
+                continue;
+            };
+            let n = |attr: &str| {
+                nums(Some(g), attr, "")
+                    .iter()
+                    .map(f64::to_string)
+                    .collect::<Vec<_>>()
+                    .join(" ")
+            };
+            let key = match g.tag_name().name() {
+                "box" => n("size"),
+                "cylinder" => format!("{} {}", n("radius"), n("length")),
+                "sphere" => n("radius"),
+                _ => g.attribute("filename").unwrap_or("").to_string(),
+            };
+            let world_link = world[link.attribute("name").unwrap()];
+            out.push((
+                format!("{} {key}", g.tag_name().name()),
+                world_link * origin(v),
+            ));
+        }
+    }
+    out
+}
+
+fn tag<'a, 'i>(n: roxmltree::Node<'a, 'i>, t: &str) -> Option<roxmltree::Node<'a, 'i>> {
+    n.children().find(|c| c.has_tag_name(t))
+}
+
+/// The key [`walked_visuals`] gives a design visual's geometry.
+fn visual_key(v: &linklab_kin::robot::Visual) -> String {
+    use linklab_kin::robot::{Geometry, Shape};
+    let n = |x: &[f64]| x.iter().map(f64::to_string).collect::<Vec<_>>();
+    match &v.geometry {
+        Geometry::Solid(Shape::Box { size }) => format!("box {}", n(size).join(" ")),
+        Geometry::Solid(Shape::Cylinder { radius, height }) => {
+            format!("cylinder {radius} {height}")
+        }
+        Geometry::Solid(Shape::Sphere { radius }) => format!("sphere {radius}"),
+        Geometry::Mesh { mesh, .. } => format!("mesh {mesh}"),
+    }
+}
+
+#[test]
+fn every_visual_of_every_arm_is_where_the_file_puts_it() {
+    let corpus = read_json("corpus.json");
+    let mut rng = SplitMix64::new(41);
+    let mut total = 0;
+    for a in corpus["arms"].as_array().unwrap() {
+        let name = a["name"].as_str().unwrap();
+        let text = std::fs::read_to_string(corpus_dir().join(a["urdf"].as_str().unwrap())).unwrap();
+        let robot = urdf::import(&text, a["tip"].as_str()).unwrap().robot;
+        let model = Model::new(robot.clone()).unwrap();
+        for _ in 0..5 {
+            let q: Vec<f64> = robot
+                .links
+                .iter()
+                .map(|l| l.qlim[0] + rng.next_f64() * (l.qlim[1] - l.qlim[0]))
+                .collect();
+            let by_joint = robot
+                .links
+                .iter()
+                .map(|l| l.name.clone())
+                .zip(q.iter().copied())
+                .collect();
+            let mut walked = walked_visuals(&text, &by_joint);
+            // Visuals with a geometry the format does not have are not drawn; none in the corpus.
+            assert_eq!(
+                walked.len(),
+                robot.visuals.len(),
+                "{name}: every visual imported"
+            );
+            let (frames, _) = fk::all_frames(&model, &q);
+            for v in &robot.visuals {
+                let t_world_visual = model.t_world_link(v.frame, &frames[v.frame])
+                    * linklab_kin::pose::pose_from_xyz_rpy(v.xyz, v.rpy);
+                let key = visual_key(v);
+                let err = |t: &Pose| {
+                    (t.translation.vector - t_world_visual.translation.vector).norm()
+                        + (t.rotation.matrix() - t_world_visual.rotation.matrix())
+                            .abs()
+                            .max()
+                };
+                let best = walked
+                    .iter()
+                    .enumerate()
+                    .filter(|(_, (k, _))| *k == key)
+                    .min_by(|x, y| err(&x.1 .1).total_cmp(&err(&y.1 .1)))
+                    .unwrap_or_else(|| panic!("{name}: no {key} in the file"));
+                assert!(
+                    err(&best.1 .1) < 1e-12,
+                    "{name}: {key} is {} off where the file puts it",
+                    err(&best.1 .1)
+                );
+                walked.remove(best.0);
+                total += 1;
+            }
+        }
+    }
+    assert!(total > 5 * 250, "{total} visuals placed");
+}

@@ -270,9 +270,7 @@ fn snake_scene() -> Scene {
         path,
         waypoints,
         target: Some(target),
-        ghost: None,
-        ellipsoid: None,
-        object_poses: None,
+        ..SceneOptions::default()
     };
     scene_for(snake12(), Some(q), &opts)
 }

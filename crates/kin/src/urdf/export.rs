@@ -1,8 +1,8 @@
 //! The design as a URDF (Unified Robot Description Format) file, for ROS, Pinocchio, PyBullet
 //! and urdf-loaders: a serial chain `world` → `base` (fixed, the design's base transform) →
 //! `link1` … `linkN` (one revolute or prismatic joint each) → `tool` (fixed, the tool
-//! transform), with each joint's limits and each link's mass, centre of mass and inertia (a
-//! payload merged into the last link, as LinkLab merges it).
+//! transform), with each joint's limits, each link's mass, centre of mass and inertia (a
+//! payload merged into the last link, as LinkLab merges it) and its visuals.
 //!
 //! The links are written in the general form ([`crate::general::from_dh`] for a DH design),
 //! which is URDF's: joint i's origin is the link's origin followed by its joint offset (URDF
@@ -21,7 +21,7 @@ use crate::exported::{joint_label, payload_merged, Exported};
 use crate::human::exact;
 use crate::model::Model;
 use crate::pose::Pose;
-use crate::robot::{JointType, Link, Robot};
+use crate::robot::{Geometry, JointType, Link, Robot, Shape};
 
 /// The `effort` and `velocity` written where the design gives no limit.
 const NO_LIMIT: f64 = 1e6;
@@ -41,6 +41,46 @@ fn origin(t: &Pose) -> String {
         exact(pitch),
         exact(yaw)
     )
+}
+
+/// The `<visual>` elements of design frame `frame` (0 the base), one line each.
+fn visuals_xml(robot: &Robot, frame: usize) -> String {
+    let mut out = String::new();
+    for v in robot.visuals.iter().filter(|v| v.frame == frame) {
+        let n = |x: &[f64]| x.iter().map(|c| exact(*c)).collect::<Vec<_>>().join(" ");
+        let geometry = match &v.geometry {
+            Geometry::Solid(Shape::Box { size }) => format!(r#"<box size="{}"/>"#, n(size)),
+            Geometry::Solid(Shape::Cylinder { radius, height }) => format!(
+                r#"<cylinder radius="{}" length="{}"/>"#,
+                exact(*radius),
+                exact(*height)
+            ),
+            Geometry::Solid(Shape::Sphere { radius }) => {
+                format!(r#"<sphere radius="{}"/>"#, exact(*radius))
+            }
+            Geometry::Mesh { mesh, scale } => {
+                format!(r#"<mesh filename="{}" scale="{}"/>"#, attr(mesh), n(scale))
+            }
+        };
+        let material = v
+            .color
+            .as_deref()
+            .and_then(crate::scene::parse_color)
+            .map(|c| {
+                format!(
+                    r#"<material name=""><color rgba="{} {} {} 1"/></material>"#,
+                    c[0], c[1], c[2]
+                )
+            })
+            .unwrap_or_default();
+        let _ = write!(
+            out,
+            "\n    <visual><origin xyz=\"{}\" rpy=\"{}\"/><geometry>{geometry}</geometry>{material}</visual>",
+            n(&v.xyz),
+            n(&v.rpy)
+        );
+    }
+    out
 }
 
 /// `s` for an XML attribute value.
@@ -122,9 +162,10 @@ pub fn export(model: &Model) -> Exported {
     }
     let _ = writeln!(
         out,
-        "<robot name=\"{}\">\n  <link name=\"world\"/>\n  <joint name=\"base_joint\" type=\"fixed\">\n    <parent link=\"world\"/>\n    <child link=\"base\"/>\n    {}\n  </joint>\n  <link name=\"base\"/>",
+        "<robot name=\"{}\">\n  <link name=\"world\"/>\n  <joint name=\"base_joint\" type=\"fixed\">\n    <parent link=\"world\"/>\n    <child link=\"base\"/>\n    {}\n  </joint>\n  <link name=\"base\">{}\n  </link>",
         attr(&robot.name),
         origin(&robot.t_world_base()),
+        visuals_xml(robot, 0),
     );
     let names = joint_names(&robot.links);
     // The same arm in the general form, and its model (for a payload merged into the last link).
@@ -172,7 +213,7 @@ pub fn export(model: &Model) -> Exported {
         let m = c.inertia;
         let _ = writeln!(
             out,
-            "  <link name=\"{child}\">\n    <inertial>\n      {}\n      <mass value=\"{}\"/>\n      <inertia ixx=\"{}\" ixy=\"{}\" ixz=\"{}\" iyy=\"{}\" iyz=\"{}\" izz=\"{}\"/>\n    </inertial>\n  </link>",
+            "  <link name=\"{child}\">\n    <inertial>\n      {}\n      <mass value=\"{}\"/>\n      <inertia ixx=\"{}\" ixy=\"{}\" ixz=\"{}\" iyy=\"{}\" iyz=\"{}\" izz=\"{}\"/>\n    </inertial>{}\n  </link>",
             origin(&inertial),
             exact(c.mass),
             exact(m[(0, 0)]),
@@ -181,6 +222,7 @@ pub fn export(model: &Model) -> Exported {
             exact(m[(1, 1)]),
             exact(m[(1, 2)]),
             exact(m[(2, 2)]),
+            visuals_xml(robot, i + 1),
         );
         parent = child;
     }

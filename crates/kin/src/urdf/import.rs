@@ -9,8 +9,9 @@
 //! base transform, those after the last into the tool transform, the others into the next
 //! joint's origin. A link's `<inertial>` joins the body it is rigidly part of (mass, centre of
 //! mass and inertia combined about the body's frame); so do the links of branches off the chain,
-//! with their joints held at zero (each one named in the warnings). Meshes are not read: the
-//! app draws links as solids between joint origins, in the link's `<material>` colour.
+//! with their joints held at zero (each one named in the warnings). Every `<visual>` (box,
+//! cylinder, sphere or mesh, with its material's colour) becomes a design visual of the frame
+//! its link moves with; the mesh files themselves are named, not read (the app loads them).
 //!
 //! Refused, with the element named and nothing made: malformed XML, a DTD (no entity is ever
 //! expanded), a file over [`crate::codec::MAX_FILE_BYTES`], a joint whose parent or child link is
@@ -26,7 +27,7 @@ use crate::codec::MAX_FILE_BYTES;
 use crate::general::origin_of;
 use crate::human::quoted;
 use crate::pose::{pose_from_xyz_rpy, pose_to_rows, Pose};
-use crate::robot::{Convention, JointType, Link, Origin, Robot};
+use crate::robot::{Convention, Geometry, JointType, Link, Origin, Robot, Shape, Visual};
 
 /// The limits of a continuous joint (rad): one turn, centred on zero.
 pub const DEFAULT_CONTINUOUS_LIMIT_RAD: f64 = std::f64::consts::PI;
@@ -121,6 +122,16 @@ struct Inertial {
 struct UrdfLink<'a> {
     name: &'a str,
     inertial: Option<Inertial>,
+    color: Option<String>,
+    visuals: Vec<UrdfVisual>,
+}
+
+/// A `<visual>` in its link's frame.
+struct UrdfVisual {
+    t_link_visual: Pose,
+    /// `t_link_visual` as the file writes it (kept where the link is its body's frame).
+    origin: Origin,
+    geometry: Geometry,
     color: Option<String>,
 }
 
@@ -237,17 +248,13 @@ fn hex(rgba: [f64; 4]) -> String {
     )
 }
 
-/// A link's colour: its first visual's material, given there or by name at the top level.
-fn color(
-    link: Node,
+/// The colour of `<visual>` `visual`'s material, given there or by name at the top level.
+fn material_color(
+    visual: Node,
     materials: &HashMap<&str, String>,
     at: &str,
 ) -> Result<Option<String>, String> {
-    let Some(material) = link
-        .children()
-        .filter(|c| c.has_tag_name("visual"))
-        .find_map(|v| child(v, "material"))
-    else {
+    let Some(material) = child(visual, "material") else {
         return Ok(None);
     };
     if let Some(c) = child(material, "color") {
@@ -261,6 +268,73 @@ fn color(
     Ok(material
         .attribute("name")
         .and_then(|n| materials.get(n).cloned()))
+}
+
+/// The `<visual>`s of `link`; one whose geometry LinkLab cannot draw is left out with a
+/// warning.
+fn visuals(
+    link: Node,
+    materials: &HashMap<&str, String>,
+    at: &str,
+    warnings: &mut Vec<String>,
+) -> Result<Vec<UrdfVisual>, String> {
+    let mut out = Vec::new();
+    for v in link.children().filter(|c| c.has_tag_name("visual")) {
+        let at = format!(
+            "{at}, <visual> (line {})",
+            v.document().text_pos_at(v.range().start).row
+        );
+        let Some(g) = child(v, "geometry").and_then(|g| g.children().find(Node::is_element)) else {
+            warnings.push(format!("{at} has no <geometry>: not drawn"));
+            continue;
+        };
+        let one = |attr: &str| numbers::<1>(g, attr, [0.0], &at).map(|v| v[0]);
+        let geometry = match g.tag_name().name() {
+            "box" => Geometry::Solid(Shape::Box {
+                size: numbers::<3>(g, "size", [0.0; 3], &at)?,
+            }),
+            "cylinder" => Geometry::Solid(Shape::Cylinder {
+                radius: one("radius")?,
+                height: one("length")?,
+            }),
+            "sphere" => Geometry::Solid(Shape::Sphere {
+                radius: one("radius")?,
+            }),
+            "mesh" => Geometry::Mesh {
+                mesh: g.attribute("filename").unwrap_or("").to_string(),
+                scale: numbers::<3>(g, "scale", [1.0; 3], &at)?,
+            },
+            other => {
+                warnings.push(format!(
+                    "{at}: a <{other}> is not a URDF geometry: not drawn"
+                ));
+                continue;
+            }
+        };
+        let degenerate = match &geometry {
+            Geometry::Solid(Shape::Box { size }) => size.iter().any(|s| !(*s > 0.0)),
+            Geometry::Solid(Shape::Cylinder { radius, height }) => {
+                !(*radius > 0.0 && *height > 0.0)
+            }
+            Geometry::Solid(Shape::Sphere { radius }) => !(*radius > 0.0),
+            Geometry::Mesh { mesh, scale } => mesh.is_empty() || scale.contains(&0.0),
+        };
+        if degenerate {
+            warnings.push(format!(
+                "{at}: its <{}> has no size: not drawn",
+                g.tag_name().name()
+            ));
+            continue;
+        }
+        let origin = origin_numbers(v, &at)?;
+        out.push(UrdfVisual {
+            t_link_visual: pose_from_xyz_rpy(origin.xyz, origin.rpy),
+            origin,
+            geometry,
+            color: material_color(v, materials, &at)?,
+        });
+    }
+    Ok(out)
 }
 
 fn read_joint<'a>(node: Node<'a, 'a>) -> Result<UrdfJoint<'a>, String> {
@@ -364,10 +438,13 @@ pub fn import(text: &str, tip: Option<&str>) -> Result<Imported, String> {
                 "{at}: <inertial><inertia> {problem}; kept as written, but no real body has such an inertia"
             ));
         }
+        let visuals = visuals(node, &materials, &at, &mut warnings)?;
         links.push(UrdfLink {
             name,
             inertial,
-            color: color(node, &materials, &at)?,
+            // The link's colour: its first visual's material.
+            color: visuals.iter().find_map(|v| v.color.clone()),
+            visuals,
         });
     }
     let joint_nodes: Vec<Node> = root
@@ -476,10 +553,12 @@ pub fn import(text: &str, tip: Option<&str>) -> Result<Imported, String> {
     };
     let mut design_links: Vec<Link> = Vec::new();
     // The transform from the current body's frame (the root's, then each moving link's) to the
-    // link reached through fixed joints, and that body's mass so far about its frame.
+    // link reached through fixed joints, and the links of that body so far, each with its
+    // transform from the body's frame.
     let mut t_body_link = Pose::identity();
-    let mut body = tree.branch_mass(root_link, &mut held_still);
+    let mut parts = tree.rigid_links(root_link, &Pose::identity(), &mut held_still);
     let mut base: Option<Pose> = None;
+    let mut visuals = Vec::new();
     for &j in &chain_joints {
         let (joint, _, c, node) = &joints[j];
         let at = place(*node, "joint", joint.name);
@@ -487,7 +566,7 @@ pub fn import(text: &str, tip: Option<&str>) -> Result<Imported, String> {
         let joint_type = match joint.kind {
             "fixed" => {
                 t_body_link = t_body_joint;
-                body = body.add(tree.branch_mass(*c, &mut held_still).moved(&t_body_link));
+                parts.extend(tree.rigid_links(*c, &t_body_link, &mut held_still));
                 continue;
             }
             "revolute" | "continuous" => JointType::Revolute,
@@ -512,10 +591,12 @@ pub fn import(text: &str, tip: Option<&str>) -> Result<Imported, String> {
         let origin = match base {
             None => {
                 base = Some(t_body_link);
+                tree.add_visuals(&mut visuals, 0, &parts, &t_body_link.inverse());
                 joint.origin
             }
             Some(_) => {
-                set_body(design_links.last_mut(), &body);
+                set_body(design_links.last_mut(), &tree.mass(&parts));
+                tree.add_visuals(&mut visuals, design_links.len(), &parts, &Pose::identity());
                 if t_body_link == Pose::identity() {
                     joint.origin
                 } else {
@@ -541,7 +622,7 @@ pub fn import(text: &str, tip: Option<&str>) -> Result<Imported, String> {
         link.color = links[*c].color.clone();
         design_links.push(link);
         t_body_link = Pose::identity();
-        body = tree.branch_mass(*c, &mut held_still);
+        parts = tree.rigid_links(*c, &Pose::identity(), &mut held_still);
     }
     if design_links.is_empty() {
         return Err(format!(
@@ -550,7 +631,8 @@ pub fn import(text: &str, tip: Option<&str>) -> Result<Imported, String> {
             quoted(links[tip_link].name)
         ));
     }
-    set_body(design_links.last_mut(), &body);
+    set_body(design_links.last_mut(), &tree.mass(&parts));
+    tree.add_visuals(&mut visuals, design_links.len(), &parts, &Pose::identity());
     for name in &held_still {
         warnings.push(format!(
             "joint {} is off the chain: held at zero, its links' mass carried by the chain",
@@ -563,6 +645,7 @@ pub fn import(text: &str, tip: Option<&str>) -> Result<Imported, String> {
         .filter(|b| *b != Pose::identity())
         .map(|b| pose_to_rows(&b));
     robot.tool = (t_body_link != Pose::identity()).then(|| pose_to_rows(&t_body_link));
+    robot.visuals = visuals;
     let mut chain = vec![links[root_link].name.to_string()];
     chain.extend(
         chain_joints
@@ -594,15 +677,19 @@ struct Tree<'t, 'a> {
 }
 
 impl Tree<'_, '_> {
-    /// The mass of link `l` and of every branch hanging off the chain from it, about `l`'s frame
-    /// (the branches' joints at zero, their names added to `held_still`).
-    fn branch_mass(&self, l: usize, held_still: &mut Vec<String>) -> Mass {
-        let mut total = Mass::ZERO;
-        let mut stack = vec![(l, Pose::identity())];
-        while let Some((link, t_l_link)) = stack.pop() {
-            if let Some(i) = &self.links[link].inertial {
-                total = total.add(Mass::of(i, &t_l_link));
-            }
+    /// Link `l` at `t_body_l` and every link of the branches hanging off the chain from it,
+    /// each with its transform from the body's frame (the branches' joints at zero, their names
+    /// added to `held_still`).
+    fn rigid_links(
+        &self,
+        l: usize,
+        t_body_l: &Pose,
+        held_still: &mut Vec<String>,
+    ) -> Vec<(usize, Pose)> {
+        let mut out = Vec::new();
+        let mut stack = vec![(l, *t_body_l)];
+        while let Some((link, t_body_link)) = stack.pop() {
+            out.push((link, t_body_link));
             for &j in &self.children[link] {
                 let (joint, _, c, _) = &self.joints[j];
                 if self.on_chain[*c] {
@@ -611,10 +698,49 @@ impl Tree<'_, '_> {
                 if joint.kind != "fixed" {
                     held_still.push(joint.name.to_string());
                 }
-                stack.push((*c, t_l_link * joint.t_parent_joint));
+                stack.push((*c, t_body_link * joint.t_parent_joint));
             }
         }
-        total
+        out
+    }
+
+    /// The mass of a body made of `parts` (links with their transforms from the body's frame).
+    fn mass(&self, parts: &[(usize, Pose)]) -> Mass {
+        parts.iter().fold(Mass::ZERO, |total, (link, t_body_link)| {
+            match &self.links[*link].inertial {
+                Some(i) => total.add(Mass::of(i, t_body_link)),
+                None => total,
+            }
+        })
+    }
+
+    /// Appends the visuals of a body made of `parts` as visuals of design frame `frame`, whose
+    /// pose in the body's frame is `t_frame_body`. A visual keeps the file's own xyz / rpy
+    /// where its link is the frame itself.
+    fn add_visuals(
+        &self,
+        out: &mut Vec<Visual>,
+        frame: usize,
+        parts: &[(usize, Pose)],
+        t_frame_body: &Pose,
+    ) {
+        for (link, t_body_link) in parts {
+            let t_frame_link = t_frame_body * t_body_link;
+            for v in &self.links[*link].visuals {
+                let origin = if t_frame_link == Pose::identity() {
+                    v.origin
+                } else {
+                    origin_of(&(t_frame_link * v.t_link_visual))
+                };
+                out.push(Visual {
+                    frame,
+                    geometry: v.geometry.clone(),
+                    xyz: origin.xyz,
+                    rpy: origin.rpy,
+                    color: v.color.clone(),
+                });
+            }
+        }
     }
 }
 
