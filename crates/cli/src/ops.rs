@@ -104,7 +104,10 @@ impl<'m> Ops<'m> {
             "fk" => {
                 let q = vector(input, "q", Some(n))?;
                 let t = fk::link_frames(model, &mut self.data, &q);
-                let frames: Vec<_> = self.data.t_world_frames.iter().map(pose_to_rows).collect();
+                // Each link's own frame (for an imported arm, the URDF's link frame).
+                let frames: Vec<_> = (self.data.t_world_frames.iter().enumerate())
+                    .map(|(k, t)| pose_to_rows(&model.t_world_link(k, t)))
+                    .collect();
                 Ok(json!({ "T": pose_to_rows(&t), "frames": frames }))
             }
             "jacobian" => {

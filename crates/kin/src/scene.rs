@@ -279,6 +279,22 @@ fn add_solid(
     }
 }
 
+/// [`SceneOptions::meshes`] for `robot`: each mesh visual's [`LoadedMesh`] as `loaded` gives it
+/// for the visual's mesh `filename` (`None` where that mesh is not loaded).
+pub fn visual_meshes(
+    robot: &Robot,
+    loaded: impl Fn(&str) -> Option<LoadedMesh>,
+) -> Vec<Option<LoadedMesh>> {
+    robot
+        .visuals
+        .iter()
+        .map(|v| match &v.geometry {
+            Geometry::Mesh { mesh, .. } => loaded(mesh),
+            Geometry::Solid(_) => None,
+        })
+        .collect()
+}
+
 /// Which frames (0 the base, k link k's) have something to draw among the design's visuals:
 /// a solid, or a mesh that is loaded.
 fn frames_with_visuals(robot: &Robot, meshes: &[Option<LoadedMesh>]) -> Vec<bool> {
@@ -444,7 +460,8 @@ pub fn build(
         if opts.show_frames || opts.selected == Some(i) {
             scene.triads.push(Triad {
                 origin: v32(&o_next),
-                axes: axes32(next),
+                // The link's own frame (for an imported arm, the URDF's link frame).
+                axes: axes32(&model.t_world_link(i + 1, next)),
                 scale: (reach * 0.12) as f32,
                 highlighted: opts.selected == Some(i),
                 ghost: false,

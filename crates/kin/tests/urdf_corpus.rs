@@ -367,11 +367,11 @@ fn corpus_ik_protocol_table() {
 /// Every `<visual>` of a URDF placed in the root link's frame at joint values `q_by_joint`
 /// (joints not named there at zero) by walking the file's own tree: no folding of fixed joints,
 /// an independent reading of where the import puts each visual. Each visual as its geometry's
-/// tag and size numbers, and its pose.
+/// tag and size numbers, and its pose; and each joint's child link's pose, by the joint's name.
 fn walked_visuals(
     text: &str,
     q_by_joint: &std::collections::HashMap<String, f64>,
-) -> Vec<(String, Pose)> {
+) -> (Vec<(String, Pose)>, std::collections::HashMap<String, Pose>) {
     use linklab_kin::pose::pose_from_xyz_rpy;
     let doc = roxmltree::Document::parse(text).expect("the URDF parses");
     let root = doc.root_element();
@@ -402,6 +402,7 @@ fn walked_visuals(
         .find(|n| !children.contains(n))
         .expect("a root link");
     let mut world = std::collections::HashMap::from([(root_link.clone(), Pose::identity())]);
+    let mut joint_child = std::collections::HashMap::new();
     let mut stack = vec![root_link];
     while let Some(parent) = stack.pop() {
         for j in joints.iter().filter(|j| link_of(j, "parent") == parent) {
@@ -420,7 +421,9 @@ fn walked_visuals(
                 _ => Pose::identity(),
             };
             let child = link_of(j, "child");
-            world.insert(child.clone(), world[&parent] * origin(*j) * motion);
+            let t_root_child = world[&parent] * origin(*j) * motion;
+            world.insert(child.clone(), t_root_child);
+            joint_child.insert(j.attribute("name").unwrap().to_string(), t_root_child);
             stack.push(child);
         }
     }
@@ -451,7 +454,7 @@ fn walked_visuals(
             ));
         }
     }
-    out
+    (out, joint_child)
 }
 
 fn tag<'a, 'i>(n: roxmltree::Node<'a, 'i>, t: &str) -> Option<roxmltree::Node<'a, 'i>> {
@@ -473,7 +476,7 @@ fn visual_key(v: &linklab_kin::robot::Visual) -> String {
 }
 
 #[test]
-fn every_visual_of_every_arm_is_where_the_file_puts_it() {
+fn every_link_frame_and_visual_of_every_arm_is_where_the_file_puts_it() {
     let corpus = read_json("corpus.json");
     let mut rng = SplitMix64::new(41);
     let mut total = 0;
@@ -494,7 +497,7 @@ fn every_visual_of_every_arm_is_where_the_file_puts_it() {
                 .map(|l| l.name.clone())
                 .zip(q.iter().copied())
                 .collect();
-            let mut walked = walked_visuals(&text, &by_joint);
+            let (mut walked, joint_child) = walked_visuals(&text, &by_joint);
             // Visuals with a geometry the format does not have are not drawn; none in the corpus.
             assert_eq!(
                 walked.len(),
@@ -502,6 +505,14 @@ fn every_visual_of_every_arm_is_where_the_file_puts_it() {
                 "{name}: every visual imported"
             );
             let (frames, _) = fk::all_frames(&model, &q);
+            // Each link's own frame is the URDF's frame of its joint's child link.
+            for (k, link) in robot.links.iter().enumerate() {
+                let t = model.t_world_link(k + 1, &frames[k + 1]);
+                let file = joint_child[&link.name];
+                let d = (t.translation.vector - file.translation.vector).norm()
+                    + (t.rotation.matrix() - file.rotation.matrix()).abs().max();
+                assert!(d < 1e-12, "{name}: link {} frame {d} off the file's", k + 1);
+            }
             for v in &robot.visuals {
                 let t_world_visual = model.t_world_link(v.frame, &frames[v.frame])
                     * linklab_kin::pose::pose_from_xyz_rpy(v.xyz, v.rpy);

@@ -360,22 +360,30 @@ impl Camera {
 }
 
 /// Everything `scene` draws except the grid, as balls (world centre (m), radius (m)) for
-/// [`Camera::fit_balls`]: cylinder ends (their radius), cuboids (their half diagonal), triad
-/// origins and tips, path points and way-points.
+/// [`Camera::fit_balls`]: cylinder ends (their radius), cuboids and meshes' boxes (their half
+/// diagonal), spheres, triad origins and tips, path points and way-points.
 pub fn scene_balls(scene: &Scene) -> Vec<([f32; 3], f32)> {
     let mut balls = Vec::new();
     for c in &scene.cylinders {
         balls.push((c.from, c.radius.abs()));
         balls.push((c.to, c.radius.abs()));
     }
-    for b in &scene.cuboids {
-        let half_diagonal = b
-            .half_axes
+    let half_diagonal = |half_axes: &[[f32; 3]; 3]| {
+        half_axes
             .iter()
             .map(|a| a.iter().map(|v| v * v).sum::<f32>())
             .sum::<f32>()
-            .sqrt();
-        balls.push((b.center, half_diagonal));
+            .sqrt()
+    };
+    for b in &scene.cuboids {
+        balls.push((b.center, half_diagonal(&b.half_axes)));
+    }
+    for s in &scene.spheres {
+        balls.push((s.center, s.radius.abs()));
+    }
+    // A mesh by its bounding box.
+    for m in &scene.meshes {
+        balls.push((m.center, half_diagonal(&m.half_axes)));
     }
     for t in &scene.triads {
         balls.push((t.origin, 0.0));

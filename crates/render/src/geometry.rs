@@ -31,12 +31,14 @@ const GHOST_KEEP: f32 = 0.4;
 /// Way-point marker half-size as a fraction of the scene scale.
 const WAYPOINT_HALF: f32 = 0.012;
 
-/// One frame's instances (all cylinders, then all cubes, then all spheres) and line vertices;
-/// the Vecs are reused from frame to frame.
+/// One frame's instances (all cylinders, then all cubes, then all spheres, then one per mesh
+/// part) and line vertices; the Vecs are reused from frame to frame.
 #[derive(Debug, Default)]
 pub(crate) struct Geometry {
     pub instances: Vec<InstanceRaw>,
     pub lines: Vec<LineVertex>,
+    /// The mesh id of each mesh-part instance, in order (the last `mesh_ids.len()` instances).
+    pub mesh_ids: Vec<u32>,
 }
 
 impl Geometry {
@@ -45,6 +47,7 @@ impl Geometry {
     pub(crate) fn fill(&mut self, scene: &Scene) -> (u32, u32) {
         self.instances.clear();
         self.lines.clear();
+        self.mesh_ids.clear();
         let scale = scene_scale(scene);
         let highlight = |color: Rgba, link: Option<u32>| {
             if link.is_some() && link == scene.selected {
@@ -97,7 +100,13 @@ impl Geometry {
         for s in &scene.spheres {
             let cols = [Vector3::x(), Vector3::y(), Vector3::z()].map(|a| a * s.radius);
             self.instances
-                .push(instance(s.center.into(), cols, s.color));
+                .push(instance(s.center.into(), cols, highlight(s.color, s.link)));
+        }
+        for m in &scene.meshes {
+            let [x, y, z, origin] = m.columns.map(Vector3::from);
+            self.instances
+                .push(instance(origin, [x, y, z], highlight(m.color, m.link)));
+            self.mesh_ids.push(m.mesh);
         }
         Grid::of(scene).lines(scene.grid, &mut self.lines);
         let strips = std::iter::once((&scene.path, PATH_COLOR))

@@ -28,7 +28,7 @@ fn layout_of<T>(
     }
 }
 
-/// A vertex of the unit meshes.
+/// A vertex of the unit meshes and of loaded meshes.
 #[repr(C)]
 #[derive(Clone, Copy, Debug, Pod, Zeroable)]
 pub(crate) struct MeshVertex {

@@ -2,7 +2,8 @@
 //! [`Camera`] into any `wgpu::TextureView` — a canvas surface in the browser ([`web`], wasm
 //! only) or an offscreen texture in native tests.
 //!
-//! - [`Renderer`]: instanced unit cylinders and cubes (Lambert + ambient), frame triads as
+//! - [`Renderer`]: instanced unit cylinders, cubes and spheres and loaded triangle meshes
+//!   ([`Renderer::load_meshes`]) (Lambert + ambient), frame triads as
 //!   thin cylinders, a ground grid and the trajectory path as lines, way-point cubes, depth
 //!   buffer and 4× MSAA where the format allows ([`supported_sample_count`]) and the adapter is
 //!   not a software renderer ([`preferred_sample_count`]).
@@ -35,4 +36,6 @@ pub use geometry::{AXIS_COLORS, PATH_COLOR, WAYPOINT_COLOR};
 pub use grid::Grid;
 pub use layout::{Layout, Pane, MAX_VIEWS};
 pub use pick::{nearest_hit, pick, Hit};
-pub use renderer::{preferred_sample_count, supported_sample_count, Renderer, DEPTH_FORMAT};
+pub use renderer::{
+    preferred_sample_count, supported_sample_count, Renderer, DEPTH_FORMAT, MESH_VERTEX_FLOATS,
+};

@@ -1,6 +1,6 @@
 //! CPU picking: which link is under the pointer. The ray from the camera through the pixel is
-//! tested against every solid of the scene (capped cylinders and oriented boxes); the nearest
-//! hit wins. Triads, the grid and the path are not pickable.
+//! tested against every solid of the scene (capped cylinders, oriented boxes, spheres, and a
+//! mesh's bounding box); the nearest hit wins. Triads, the grid and the path are not pickable.
 
 use linklab_kin::scene::Scene;
 use nalgebra::Vector3;
@@ -50,6 +50,14 @@ pub fn nearest_hit(scene: &Scene, ray: &Ray) -> Option<Hit> {
     for b in &scene.cuboids {
         let axes = b.half_axes.map(Vector3::from);
         consider(ray_obb(ray, b.center.into(), &axes), b.link);
+    }
+    for s in &scene.spheres {
+        consider(ray_sphere(ray, s.center.into(), s.radius), s.link);
+    }
+    // A mesh by its bounding box: a part's box is close to its shape.
+    for m in &scene.meshes {
+        let axes = m.half_axes.map(Vector3::from);
+        consider(ray_obb(ray, m.center.into(), &axes), m.link);
     }
     best
 }

@@ -12,6 +12,10 @@ use crate::shader::{self, Program};
 // The cloud's vertices arrive as plain numbers ([`Renderer::append_cloud`]).
 const _: () = assert!(std::mem::size_of::<LineVertex>() == 4 * LINE_VERTEX_FLOATS);
 
+/// Numbers in a vertex of a loaded mesh: position (3) then normal (3).
+pub const MESH_VERTEX_FLOATS: usize = 6;
+const _: () = assert!(std::mem::size_of::<MeshVertex>() == 4 * MESH_VERTEX_FLOATS);
+
 /// Depth buffer format (available on WebGPU and WebGL2).
 pub const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth24Plus;
 
@@ -49,6 +53,12 @@ struct Mesh {
     vertices: wgpu::Buffer,
     indices: wgpu::Buffer,
     index_count: u32,
+}
+
+/// A loaded triangle mesh: three vertices a triangle, drawn without indices.
+struct TriangleBuffer {
+    vertices: wgpu::Buffer,
+    vertex_count: u32,
 }
 
 impl Mesh {
@@ -133,6 +143,8 @@ pub struct Renderer {
     cylinder: Mesh,
     cube: Mesh,
     sphere: Mesh,
+    /// The meshes of [`Renderer::load_meshes`], by id.
+    meshes: Vec<TriangleBuffer>,
     instance_buffer: GrowBuffer,
     line_buffer: GrowBuffer,
     /// The point cloud's dashes ([`Renderer::append_cloud`]): uploaded when it changes, not per
@@ -262,6 +274,7 @@ impl Renderer {
             cylinder: Mesh::new(device, "linklab unit cylinder", mesh::unit_cylinder()),
             cube: Mesh::new(device, "linklab unit cube", mesh::unit_cube()),
             sphere: Mesh::new(device, "linklab unit sphere", mesh::unit_sphere()),
+            meshes: Vec::new(),
             instance_buffer: GrowBuffer::new(device, "linklab instances", 128 * instance_stride),
             line_buffer: GrowBuffer::new(device, "linklab lines", 512 * line_stride),
             cloud_buffer: GrowBuffer::new(device, "linklab cloud", 256),
@@ -269,6 +282,7 @@ impl Renderer {
             geometry: Geometry {
                 instances: Vec::with_capacity(128),
                 lines: Vec::with_capacity(512),
+                mesh_ids: Vec::new(),
             },
             globals_bytes: vec![0; (globals_stride * MAX_VIEWS as u64) as usize],
             attachments: None,
@@ -342,7 +356,8 @@ impl Renderer {
         }
 
         let (n_cyl, n_cube) = self.geometry.fill(scene);
-        let n_sphere = self.geometry.instances.len() as u32 - n_cyl - n_cube;
+        let n_sphere =
+            (self.geometry.instances.len() - self.geometry.mesh_ids.len()) as u32 - n_cyl - n_cube;
         let n_lines = self.geometry.lines.len() as u32;
         self.instance_buffer.upload(
             device,
@@ -428,7 +443,7 @@ impl Renderer {
         let instance_size = std::mem::size_of::<InstanceRaw>() as u64;
         let cube_offset = n_cyl as u64 * instance_size;
         let sphere_offset = (n_cyl + n_cube) as u64 * instance_size;
-        if n_cyl + n_cube + n_sphere > 0 {
+        if n_cyl + n_cube + n_sphere > 0 || !self.geometry.mesh_ids.is_empty() {
             pass.set_pipeline(&self.mesh_pipeline);
             // Instance ranges start at 0 and the buffer is bound at an offset: WebGL2 has no
             // base instance.
@@ -445,6 +460,16 @@ impl Renderer {
                 pass.set_index_buffer(mesh.indices.slice(..), wgpu::IndexFormat::Uint16);
                 pass.draw_indexed(0..mesh.index_count, 0, 0..count);
             }
+            let first_part = n_cyl + n_cube + n_sphere;
+            for (k, id) in self.geometry.mesh_ids.iter().enumerate() {
+                let Some(mesh) = self.meshes.get(*id as usize) else {
+                    continue;
+                };
+                let offset = (first_part as u64 + k as u64) * instance_size;
+                pass.set_vertex_buffer(0, mesh.vertices.slice(..));
+                pass.set_vertex_buffer(1, self.instance_buffer.buffer.slice(offset..));
+                pass.draw(0..mesh.vertex_count, 0..1);
+            }
         }
         if n_lines > 0 {
             pass.set_pipeline(&self.line_pipeline);
@@ -459,6 +484,28 @@ impl Renderer {
             pass.set_vertex_buffer(0, self.cloud_buffer.buffer.slice(..written));
             pass.draw(0..self.cloud_vertices, 0..1);
         }
+    }
+
+    /// Replaces the meshes the scene's [`linklab_kin::scene::MeshPart`]s name: mesh `k` of
+    /// `meshes` gets id `k`. Each is a triangle list, [`MESH_VERTEX_FLOATS`] numbers a vertex:
+    /// position (mesh coordinates) then unit normal; a trailing partial vertex is ignored. A
+    /// part naming an id not loaded is not drawn.
+    pub fn load_meshes(&mut self, device: &wgpu::Device, meshes: &[&[f32]]) {
+        self.meshes = meshes
+            .iter()
+            .map(|m| {
+                let vertex_count = (m.len() / MESH_VERTEX_FLOATS) as u32;
+                let floats = &m[..vertex_count as usize * MESH_VERTEX_FLOATS];
+                TriangleBuffer {
+                    vertices: device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+                        label: Some("linklab mesh"),
+                        contents: bytemuck::cast_slice(floats),
+                        usage: wgpu::BufferUsages::VERTEX,
+                    }),
+                    vertex_count,
+                }
+            })
+            .collect();
     }
 
     /// Empties the point cloud drawn with every frame (the workspace) and makes room for

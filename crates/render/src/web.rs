@@ -285,6 +285,11 @@ impl CanvasView {
         (self.backend == "webgl2" && self.software).then_some(SOFTWARE_GL_CLOUD_VERTICES)
     }
 
+    /// Replaces the loaded meshes ([`Renderer::load_meshes`]).
+    pub fn load_meshes(&mut self, meshes: &[&[f32]]) {
+        self.renderer.load_meshes(&self.device, meshes);
+    }
+
     /// Empties the point cloud, with room for `n_vertices` ([`Renderer::clear_cloud`]).
     pub fn clear_cloud(&mut self, n_vertices: usize) {
         self.renderer.clear_cloud(&self.device, n_vertices);

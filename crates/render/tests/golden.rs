@@ -471,6 +471,59 @@ fn selection_brightens_and_scene_is_visible() {
     );
 }
 
+/// The SO-100 as published (its URDF and 13 STL meshes, tests/fixtures/urdf-meshes/so100.zip)
+/// drawn with its meshes, bent so that every part shows; without the meshes loaded it is drawn
+/// as LinkLab's solids, a different picture of the same size.
+#[test]
+fn so100_meshes_iso() {
+    let zip = std::fs::read(
+        PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+            .join("../../tests/fixtures/urdf-meshes/so100.zip"),
+    )
+    .expect("the so100.zip fixture");
+    let package = linklab_package::read(vec![("so100.zip".into(), zip)], None).expect("reads");
+    let robot = package.imported.robot;
+    let loaded = |name: &str| {
+        let id = package.meshes.iter().position(|(n, _)| n == name)?;
+        let m = &package.meshes[id].1;
+        Some(scene::LoadedMesh {
+            id: id as u32,
+            lo: m.lo,
+            hi: m.hi,
+        })
+    };
+    let opts = SceneOptions {
+        meshes: scene::visual_meshes(&robot, loaded),
+        ..SceneOptions::default()
+    };
+    let q = vec![0.6, -0.8, 1.0, 0.7, 0.3, 0.4];
+    let with = scene_for(robot.clone(), Some(q.clone()), &opts);
+    assert_eq!(with.meshes.len(), 13);
+    let without = scene_for(robot, Some(q), &SceneOptions::default());
+    let cam = camera(StandardView::Iso, &with);
+    let mut renderer = Renderer::new(&gpu().device, FORMAT, gpu().sample_count);
+    let meshes: Vec<&[f32]> = package
+        .meshes
+        .iter()
+        .map(|(_, m)| m.vertices.as_slice())
+        .collect();
+    renderer.load_meshes(&gpu().device, &meshes);
+    let img = render_with(&mut renderer, &with, &cam);
+    let solids = render_with(&mut renderer, &without, &cam);
+    let drawn = |img: &[u8]| foreground(img, CHANNEL_TOLERANCE).differing;
+    assert!(
+        drawn(&img) > (WIDTH * HEIGHT / 25) as usize,
+        "the meshes cover only {} pixels",
+        drawn(&img)
+    );
+    let changed = compare(&img, &solids, CHANNEL_TOLERANCE).differing;
+    assert!(
+        changed > (WIDTH * HEIGHT / 50) as usize,
+        "meshes and solids differ in only {changed} pixels"
+    );
+    check_golden("so100_meshes_iso", &img);
+}
+
 fn lum(p: &[u8]) -> f32 {
     0.3 * p[0] as f32 + 0.59 * p[1] as f32 + 0.11 * p[2] as f32
 }

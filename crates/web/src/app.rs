@@ -53,6 +53,30 @@ fn mount() {
 
 /// The whole app; or, embedded (`?embed=1`, see [`browser::embed_requested`]), only the 3D view
 /// and the joint sliders, filling the frame, keeping nothing in storage.
+/// Draws the working design's meshes as last kept (IndexedDB), where its visuals name them.
+fn restore_meshes(ctx: Ctx) {
+    let wants = ctx.store.with_untracked(|s| {
+        s.robot()
+            .visuals
+            .iter()
+            .any(|v| matches!(v.geometry, linklab_kin::robot::Geometry::Mesh { .. }))
+    });
+    if !wants {
+        return;
+    }
+    leptos::task::spawn_local(async move {
+        match crate::mesh_store::load().await {
+            Ok(meshes) if ctx.store.with_untracked(|s| meshes.serve(s.robot())) => {
+                ctx.meshes.set(std::sync::Arc::new(meshes))
+            }
+            Ok(_) => {}
+            Err(e) => ctx.notice.set(Some(format!(
+                "The design's meshes could not be read back ({e}): its links are drawn as LinkLab's solids; import the URDF with its meshes again to see them."
+            ))),
+        }
+    });
+}
+
 #[component]
 pub fn App() -> impl IntoView {
     let embed = browser::embed_requested();
@@ -83,6 +107,8 @@ pub fn App() -> impl IntoView {
         first_frame_shown: RwSignal::new(false),
         plan: RwSignal::new(None),
         cloud: RwSignal::new(None),
+        meshes: RwSignal::new(Default::default()),
+        skeleton: RwSignal::new(false),
         cloud_limit: RwSignal::new(None),
         object_poses: RwSignal::new(None),
         gripped: RwSignal::new(None),
@@ -103,6 +129,7 @@ pub fn App() -> impl IntoView {
     if !embed {
         install_drop_target(ctx);
         autosave(ctx);
+        restore_meshes(ctx);
     }
 
     // The panels around the view, once its first frame is on the screen: mounted into the layout

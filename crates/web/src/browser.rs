@@ -293,3 +293,90 @@ pub fn select_all(root: &web_sys::Element, selector: &str) -> Vec<web_sys::Eleme
         })
         .unwrap_or_default()
 }
+
+/// A picked or dropped file with its path in what was given: `webkitRelativePath` for a picked
+/// folder's files (`SO100/assets/Base.stl`), else its name.
+pub fn file_path(file: &web_sys::File) -> String {
+    js_sys::Reflect::get(file, &"webkitRelativePath".into())
+        .ok()
+        .and_then(|p| p.as_string())
+        .filter(|p| !p.is_empty())
+        .unwrap_or_else(|| file.name())
+}
+
+/// The files of a drop, each with its path: a dropped folder is walked (every file under it,
+/// its path from the folder's name down); dropped files are themselves. The entries are taken
+/// at once (a drop's data is gone after its event), their files read later.
+pub fn dropped(
+    data: &web_sys::DataTransfer,
+) -> impl std::future::Future<Output = Vec<(String, web_sys::File)>> {
+    let items = data.items();
+    let entries: Vec<web_sys::FileSystemEntry> = (0..items.length())
+        .filter_map(|i| items.get(i))
+        .filter_map(|item| item.webkit_get_as_entry().ok().flatten())
+        .collect();
+    let files: Vec<web_sys::File> = data
+        .files()
+        .map(|list| (0..list.length()).filter_map(|i| list.get(i)).collect())
+        .unwrap_or_default();
+    async move {
+        if !entries.iter().any(|e| e.is_directory()) {
+            return files.into_iter().map(|f| (f.name(), f)).collect();
+        }
+        let mut out = Vec::new();
+        let mut stack = entries;
+        while let Some(entry) = stack.pop() {
+            if entry.is_directory() {
+                let reader = entry
+                    .unchecked_ref::<web_sys::FileSystemDirectoryEntry>()
+                    .create_reader();
+                // readEntries gives a batch a call, and an empty one at the end.
+                loop {
+                    let batch = callback_result(|ok, bad| {
+                        reader.read_entries_with_callback_and_callback(ok, bad)
+                    })
+                    .await;
+                    let batch = js_sys::Array::from(&batch.unwrap_or(JsValue::UNDEFINED));
+                    if batch.length() == 0 {
+                        break;
+                    }
+                    stack.extend(batch.iter().map(|e| e.unchecked_into()));
+                }
+            } else if let Ok(file) = callback_result(|ok, bad| {
+                entry
+                    .unchecked_ref::<web_sys::FileSystemFileEntry>()
+                    .file_with_callback_and_callback(ok, bad);
+                Ok(())
+            })
+            .await
+            {
+                let path = entry.full_path().trim_start_matches('/').to_string();
+                out.push((path, file.unchecked_into()));
+            }
+        }
+        out
+    }
+}
+
+/// The value an old-style callback API passes to its success callback, or its error.
+async fn callback_result(
+    call: impl FnOnce(&js_sys::Function, &js_sys::Function) -> Result<(), JsValue>,
+) -> Result<JsValue, JsValue> {
+    let mut call = Some(call);
+    let promise = js_sys::Promise::new(&mut |resolve, reject| {
+        if let Some(call) = call.take() {
+            if let Err(e) = call(&resolve, &reject) {
+                let _ = reject.call1(&JsValue::NULL, &e);
+            }
+        }
+    });
+    wasm_bindgen_futures::JsFuture::from(promise).await
+}
+
+/// A file's bytes.
+pub async fn file_bytes(file: &web_sys::File) -> Result<js_sys::Uint8Array, String> {
+    let buffer = wasm_bindgen_futures::JsFuture::from(file.array_buffer())
+        .await
+        .map_err(|_| format!("{}: the file could not be read", file.name()))?;
+    Ok(js_sys::Uint8Array::new(&buffer))
+}

@@ -7,6 +7,7 @@ use leptos::prelude::*;
 use linklab_kin::trajectory::plan::PlannedTrajectory;
 use linklab_kin::{Pose, Robot, ValidationError};
 
+use crate::meshes::Meshes;
 use crate::readout::Readout;
 use crate::state::{names_field, Store};
 use crate::units::Units;
@@ -67,6 +68,10 @@ pub struct Ctx {
     pub cloud_limit: RwSignal<Option<usize>>,
     /// The sampled workspace the viewport draws (`None`: none).
     pub cloud: RwSignal<Option<Arc<Cloud>>>,
+    /// The meshes of an arm imported with its mesh files (empty: none loaded).
+    pub meshes: RwSignal<Arc<Meshes>>,
+    /// Draw LinkLab's own solids even where the design has visuals.
+    pub skeleton: RwSignal<bool>,
 }
 
 /// The workspace cloud the viewport draws (components::workspace).

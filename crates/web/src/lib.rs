@@ -6,6 +6,7 @@
 pub mod grab;
 pub mod handle;
 pub mod labels;
+pub mod meshes;
 pub mod plan;
 pub mod playback;
 pub mod plot;
@@ -24,5 +25,7 @@ pub mod browser;
 pub mod components;
 #[cfg(target_family = "wasm")]
 pub mod ctx;
+#[cfg(target_family = "wasm")]
+pub mod mesh_store;
 #[cfg(target_family = "wasm")]
 pub mod worker;

@@ -42,13 +42,21 @@ pub fn compute(store: &Store) -> (Readout, Vec<Pose>, Pose) {
     let t_tool = jacobian::jacob0(model, &mut data, store.q());
     let j0 = &data.jacob0;
     let sel = store.selected().min(n - 1);
-    let a_sel = dh::link_transform(model, sel, store.q()[sel]);
+    // Each link's own frame (for an imported arm, the URDF's link frame).
+    let frames = &data.t_world_frames;
+    let t_world_sel = model.t_world_link(sel + 1, &frames[sel + 1]);
+    let a_sel = match model.convention() {
+        linklab_kin::Convention::General => {
+            model.t_world_link(sel, &frames[sel]).inverse() * t_world_sel
+        }
+        _ => dh::link_transform(model, sel, store.q()[sel]),
+    };
     let cond = jacobian::conditioning(j0);
     let (roll, pitch, yaw) = t_tool.rotation.euler_angles();
     let p = t_tool.translation.vector;
     let readout = Readout {
         t_prev_sel: pose_to_rows(&a_sel),
-        t_world_sel: pose_to_rows(&data.t_world_frames[sel + 1]),
+        t_world_sel: pose_to_rows(&t_world_sel),
         t_world_tool: pose_to_rows(&t_tool),
         position_m: [p.x, p.y, p.z],
         rpy_rad: [roll, pitch, yaw],

@@ -12,7 +12,7 @@ mod cloud;
 
 #[cfg(target_family = "wasm")]
 mod exports {
-    use js_sys::{Array, Float64Array, Function, Object, Reflect};
+    use js_sys::{Array, Float32Array, Float64Array, Function, Object, Reflect, Uint32Array};
     use linklab_kin::sim::{pack, samples_csv, SimJob, SimRequest};
     use linklab_kin::trajectory::plan::PlanJob;
     use linklab_kin::{codec, program, Model, ValidationError};
@@ -263,6 +263,13 @@ mod exports {
         out.into()
     }
 
+    /// An import's `design` (JSON), `chain` and `warnings` into `out`.
+    fn set_imported(out: &Object, imported: &linklab_kin::urdf::Imported) {
+        set(out, "design", &codec::robot_to_json(&imported.robot).into());
+        set(out, "chain", &strings(&imported.chain));
+        set(out, "warnings", &strings(&imported.warnings));
+    }
+
     /// `linklab urdf import` of a URDF file's text, ending the chain at link `tip` (empty: the
     /// default). Returns `{design (JSON), chain: [link names], warnings: [sentences]}`, or
     /// `{error}`.
@@ -270,17 +277,57 @@ mod exports {
     pub fn urdf_import(text: &str, tip: &str, _progress: &Function) -> JsValue {
         let out = Object::new();
         match linklab_kin::urdf::import(text, (!tip.is_empty()).then_some(tip)) {
-            Ok(imported) => {
-                set(
-                    &out,
-                    "design",
-                    &codec::robot_to_json(&imported.robot).into(),
-                );
-                set(&out, "chain", &strings(&imported.chain));
-                set(&out, "warnings", &strings(&imported.warnings));
-            }
+            Ok(imported) => set_imported(&out, &imported),
             Err(e) => set(&out, "error", &e.into()),
         }
+        out.into()
+    }
+
+    /// "Import URDF" of a folder's files or a `.zip` ([`linklab_package::read`]): `names` the
+    /// files' paths, `blobs` their bytes (`Uint8Array`s), `tip` the chain's last link (empty: the
+    /// default). Returns `{urdf (its path), design (JSON), chain, warnings, missing: [sentences],
+    /// mesh_names, mesh_bounds (Float32Array, lo then hi a mesh), mesh_floats (Uint32Array, the
+    /// length of each mesh's part of mesh_vertices), mesh_vertices (Float32Array)}`, or
+    /// `{error}`.
+    #[wasm_bindgen]
+    pub fn urdf_package(names: Array, blobs: Array, tip: &str, _progress: &Function) -> JsValue {
+        let out = Object::new();
+        let files = names
+            .iter()
+            .zip(blobs.iter())
+            .map(|(n, b)| {
+                let bytes = js_sys::Uint8Array::new(&b).to_vec();
+                (n.as_string().unwrap_or_default(), bytes)
+            })
+            .collect();
+        let package = match linklab_package::read(files, (!tip.is_empty()).then_some(tip)) {
+            Ok(p) => p,
+            Err(e) => {
+                set(&out, "error", &e.into());
+                return out.into();
+            }
+        };
+        set_imported(&out, &package.imported);
+        set(&out, "urdf", &package.urdf.as_str().into());
+        set(&out, "missing", &strings(&package.missing));
+        let meshes = &package.meshes;
+        let names: Vec<String> = meshes.iter().map(|(n, _)| n.clone()).collect();
+        let bounds: Vec<f32> = meshes
+            .iter()
+            .flat_map(|(_, m)| m.lo.into_iter().chain(m.hi))
+            .collect();
+        let sizes: Vec<u32> = meshes
+            .iter()
+            .map(|(_, m)| m.vertices.len() as u32)
+            .collect();
+        let all: Vec<f32> = meshes
+            .iter()
+            .flat_map(|(_, m)| m.vertices.clone())
+            .collect();
+        set(&out, "mesh_names", &strings(&names));
+        set(&out, "mesh_bounds", &Float32Array::from(&bounds[..]));
+        set(&out, "mesh_floats", &Uint32Array::from(&sizes[..]));
+        set(&out, "mesh_vertices", &Float32Array::from(&all[..]));
         out.into()
     }
 

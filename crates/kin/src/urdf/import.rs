@@ -284,8 +284,8 @@ fn visuals(
             "{at}, <visual> (line {})",
             v.document().text_pos_at(v.range().start).row
         );
+        // A visual without geometry draws nothing (its material may still colour the link).
         let Some(g) = child(v, "geometry").and_then(|g| g.children().find(Node::is_element)) else {
-            warnings.push(format!("{at} has no <geometry>: not drawn"));
             continue;
         };
         let one = |attr: &str| numbers::<1>(g, attr, [0.0], &at).map(|v| v[0]);
@@ -438,13 +438,19 @@ pub fn import(text: &str, tip: Option<&str>) -> Result<Imported, String> {
                 "{at}: <inertial><inertia> {problem}; kept as written, but no real body has such an inertia"
             ));
         }
-        let visuals = visuals(node, &materials, &at, &mut warnings)?;
+        // The link's colour: its first visual's material.
+        let color = match node
+            .children()
+            .find(|c| c.has_tag_name("visual") && child(*c, "material").is_some())
+        {
+            Some(v) => material_color(v, &materials, &at)?,
+            None => None,
+        };
         links.push(UrdfLink {
             name,
             inertial,
-            // The link's colour: its first visual's material.
-            color: visuals.iter().find_map(|v| v.color.clone()),
-            visuals,
+            color,
+            visuals: visuals(node, &materials, &at, &mut warnings)?,
         });
     }
     let joint_nodes: Vec<Node> = root

@@ -7,73 +7,174 @@ use leptos::task::spawn_local;
 use linklab_kin::codec;
 use linklab_kin::Convention;
 
+use std::sync::Arc;
+
+use linklab_kin::Robot;
+
 use crate::browser::{self, LocalStorage};
 use crate::ctx::Ctx;
+use crate::mesh_store;
+use crate::meshes::{self, Meshes};
 use crate::plot::escape;
 use crate::storage::{self, Stored};
 use crate::worker;
 
-/// Reads a picked or dropped file and replaces the design with it, or shows every message.
-pub fn import_file(ctx: Ctx, file: web_sys::File) {
-    let name = file.name();
+/// Whether a file of a folder or a drop is one a URDF import reads: the URDF, a mesh, a zip.
+fn read_in_package(path: &str) -> bool {
+    let lower = path.to_ascii_lowercase();
+    [".urdf", ".stl", ".zip"].iter().any(|e| lower.ends_with(e))
+}
+
+/// Reads picked or dropped files and replaces the design with what they hold, or shows every
+/// message: a design file; a URDF alone; or a URDF with its meshes (a folder's files, several
+/// files, or a `.zip`). Each file comes with its path in what was given.
+pub fn import_files(ctx: Ctx, files: Vec<(String, web_sys::File)>) {
     spawn_local(async move {
-        let text = match wasm_bindgen_futures::JsFuture::from(file.text()).await {
-            Ok(t) => t.as_string().unwrap_or_default(),
-            Err(_) => {
-                ctx.fail(format!("{name}: the file could not be read"));
-                return;
+        match files.as_slice() {
+            [] => {}
+            [(name, file)] if !name.to_ascii_lowercase().ends_with(".zip") => {
+                import_one(ctx, name.clone(), file.clone()).await
             }
-        };
-        // A URDF is XML: read in the compute worker (its parser stays out of the page's wasm).
-        let lower = name.to_ascii_lowercase();
-        if lower.ends_with(".urdf") || lower.ends_with(".xml") || text.trim_start().starts_with('<')
-        {
-            return import_urdf(ctx, name, text).await;
-        }
-        match codec::parse_robot(&text) {
-            Ok(robot) => {
-                ctx.act(|s| s.replace(robot, None));
-                ctx.notice.set(Some(format!("Imported {name}.")));
-            }
-            Err(e) => ctx.fail(format!("{name} was not imported; nothing changed:\n{e}")),
+            _ => import_package(ctx, files).await,
         }
     });
 }
 
+/// One file: a design (JSON) or a URDF without its meshes.
+async fn import_one(ctx: Ctx, name: String, file: web_sys::File) {
+    let text = match wasm_bindgen_futures::JsFuture::from(file.text()).await {
+        Ok(t) => t.as_string().unwrap_or_default(),
+        Err(_) => {
+            ctx.fail(format!("{name}: the file could not be read"));
+            return;
+        }
+    };
+    // A URDF is XML: read in the compute worker (its parser stays out of the page's wasm).
+    let lower = name.to_ascii_lowercase();
+    if lower.ends_with(".urdf") || lower.ends_with(".xml") || text.trim_start().starts_with('<') {
+        return import_urdf(ctx, name, text).await;
+    }
+    match codec::parse_robot(&text) {
+        Ok(robot) => {
+            ctx.act(|s| s.replace(robot, None));
+            ctx.notice.set(Some(format!("Imported {name}.")));
+        }
+        Err(e) => ctx.fail(format!("{name} was not imported; nothing changed:\n{e}")),
+    }
+}
+
+/// The notice after a URDF import: joints and chain, the import's warnings, and what of the
+/// visuals is drawn.
+fn urdf_notice(name: &str, robot: &Robot, result: &wasm_bindgen::JsValue, visuals: &str) -> String {
+    let chain = worker::strings(result, "chain");
+    let mut notice = format!(
+        "Imported {name}: {} joints, from {} to {}.",
+        robot.links.len(),
+        chain.first().map(String::as_str).unwrap_or("?"),
+        chain.last().map(String::as_str).unwrap_or("?"),
+    );
+    for w in worker::strings(result, "warnings") {
+        notice.push(' ');
+        notice.push_str(&w);
+        notice.push('.');
+    }
+    if !visuals.is_empty() {
+        notice.push(' ');
+        notice.push_str(visuals);
+    }
+    notice
+}
+
+/// Keeps the working design's meshes (`ctx.meshes`) in IndexedDB; says so in the notice where
+/// they cannot be kept.
+async fn keep_meshes(ctx: Ctx) {
+    let meshes = ctx.meshes.get_untracked();
+    if let Err(e) = mesh_store::save(&meshes).await {
+        if !meshes.0.is_empty() {
+            ctx.notice.update(|n| {
+                let text = n.get_or_insert_with(String::new);
+                text.push_str(&format!(" The meshes are not kept: {e}."));
+            });
+        }
+    }
+}
+
+/// The design a URDF import job of the compute worker (`op` with `args`) made, and its result;
+/// or why there is none.
+async fn imported(op: &str, args: js_sys::Array) -> Result<(Robot, wasm_bindgen::JsValue), String> {
+    let result = worker::run(op, args, |_| {}).await?;
+    if let Some(e) = worker::text_at(&result, "error") {
+        return Err(e);
+    }
+    let robot =
+        codec::parse_robot(&worker::string(&result, "design")).map_err(|e| e.to_string())?;
+    Ok((robot, result))
+}
+
 /// "Import URDF": the URDF `text` of file `name` read into a design in the general link form.
 async fn import_urdf(ctx: Ctx, name: String, text: String) {
-    let refused = |e: String| ctx.fail(format!("{name} was not imported; nothing changed:\n{e}"));
-    let result = match worker::run(
-        "urdf_import",
-        js_sys::Array::of2(&text.into(), &"".into()),
-        |_| {},
+    let args = js_sys::Array::of2(&text.into(), &"".into());
+    match imported("urdf_import", args).await {
+        Ok((robot, result)) => {
+            let mut visuals = meshes::import_notice(&robot, &Meshes::default(), &[]);
+            if robot
+                .visuals
+                .iter()
+                .any(|v| matches!(v.geometry, linklab_kin::robot::Geometry::Mesh { .. }))
+            {
+                visuals = format!("Its meshes are not drawn (LinkLab's solids stand in): import the URDF with its mesh files, a folder or a .zip, to see them.{}", meshes::SHARE_LINK_LEAVES_OUT);
+            }
+            let notice = urdf_notice(&name, &robot, &result, &visuals);
+            ctx.meshes.set(Arc::default());
+            ctx.act(|s| s.replace(robot, None));
+            ctx.notice.set(Some(notice));
+            keep_meshes(ctx).await;
+        }
+        Err(e) => ctx.fail(format!("{name} was not imported; nothing changed:\n{e}")),
+    }
+}
+
+/// "Import URDF" of a URDF with its meshes: a folder's files, several files, or a `.zip`, read
+/// in the compute worker ([`linklab_package::read`]).
+async fn import_package(ctx: Ctx, files: Vec<(String, web_sys::File)>) {
+    let label = match files.as_slice() {
+        [(name, _)] => name.clone(),
+        _ => format!("{} files", files.len()),
+    };
+    let refused = |e: String| ctx.fail(format!("{label} was not imported; nothing changed:\n{e}"));
+    let (names, blobs) = (js_sys::Array::new(), js_sys::Array::new());
+    for (path, file) in &files {
+        // Only what the import reads is read (a package's textures and sources are not).
+        let bytes = if read_in_package(path) {
+            match browser::file_bytes(file).await {
+                Ok(b) => b,
+                Err(e) => return refused(e),
+            }
+        } else {
+            js_sys::Uint8Array::new_with_length(0)
+        };
+        names.push(&path.into());
+        blobs.push(&bytes);
+    }
+    match imported(
+        "urdf_package",
+        js_sys::Array::of3(&names, &blobs, &"".into()),
     )
     .await
     {
-        Ok(r) => r,
-        Err(e) => return refused(e),
-    };
-    if let Some(e) = worker::text_at(&result, "error") {
-        return refused(e);
-    }
-    match codec::parse_robot(&worker::string(&result, "design")) {
-        Ok(robot) => {
-            let chain = worker::strings(&result, "chain");
-            let mut notice = format!(
-                "Imported {name}: {} joints, from {} to {}.",
-                robot.links.len(),
-                chain.first().map(String::as_str).unwrap_or("?"),
-                chain.last().map(String::as_str).unwrap_or("?"),
-            );
-            for w in worker::strings(&result, "warnings") {
-                notice.push(' ');
-                notice.push_str(&w);
-                notice.push('.');
-            }
+        Ok((robot, result)) => {
+            let meshes = mesh_store::from_js(&result);
+            let visuals =
+                meshes::import_notice(&robot, &meshes, &worker::strings(&result, "missing"));
+            let urdf = worker::string(&result, "urdf");
+            let notice = urdf_notice(&urdf, &robot, &result, &visuals);
+            // The meshes first: the view frames the arm with them.
+            ctx.meshes.set(Arc::new(meshes));
             ctx.act(|s| s.replace(robot, None));
             ctx.notice.set(Some(notice));
+            keep_meshes(ctx).await;
         }
-        Err(e) => refused(e.to_string()),
+        Err(e) => refused(e),
     }
 }
 
@@ -217,20 +318,27 @@ pub fn Library() -> impl IntoView {
                 Err(e) => return ctx.fail(format!("The link could not be made: {e}")),
             };
             let url = format!("{}#d={fragment}", browser::page_url());
+            let leaves_out = if ctx.store.with_untracked(|s| s.robot().visuals.is_empty()) {
+                ""
+            } else {
+                meshes::SHARE_LINK_LEAVES_OUT
+            };
             let Some(window) = web_sys::window() else {
                 return;
             };
             let written = window.navigator().clipboard().write_text(&url);
             match wasm_bindgen_futures::JsFuture::from(written).await {
                 Ok(_) => {
-                    ctx.notice
-                        .set(Some(format!("Link copied ({} characters).", url.len())));
+                    ctx.notice.set(Some(format!(
+                        "Link copied ({} characters).{leaves_out}",
+                        url.len()
+                    )));
                     share_url.set(Some(url));
                 }
                 Err(_) => {
-                    ctx.notice.set(Some(
-                        "The clipboard was refused: copy the link from the field below.".into(),
-                    ));
+                    ctx.notice.set(Some(format!(
+                        "The clipboard was refused: copy the link from the field below.{leaves_out}"
+                    )));
                     share_url.set(Some(url));
                 }
             }
@@ -286,13 +394,17 @@ pub fn Library() -> impl IntoView {
         };
         match action.as_str() {
             "save" => save(),
-            "import" | "import-urdf" => {
+            "import" | "import-urdf" | "import-urdf-folder" => {
                 if let Some(i) = file_input.get() {
-                    i.set_accept(if action == "import" {
-                        ".json,application/json"
-                    } else {
-                        ".urdf,.xml,application/xml,text/xml"
+                    i.set_accept(match action.as_str() {
+                        "import" => ".json,application/json",
+                        "import-urdf" => {
+                            ".urdf,.xml,.zip,.stl,application/xml,text/xml,application/zip"
+                        }
+                        _ => "",
                     });
+                    i.set_multiple(action == "import-urdf");
+                    i.set_webkitdirectory(action == "import-urdf-folder");
                     i.click();
                 }
             }
@@ -315,7 +427,8 @@ pub fn Library() -> impl IntoView {
             <button data-action="py">"Export Python"</button>
             <button data-action="urdf">"Export URDF"</button>
             <button data-action="import">"Import JSON"</button>
-            <button data-action="import-urdf">"Import URDF"</button>
+            <button data-action="import-urdf" title="A .urdf file; with its meshes: the .urdf and its .stl files, or a .zip of its folder">"Import URDF"</button>
+            <button data-action="import-urdf-folder" title="A folder holding a .urdf file and its meshes">"Import URDF folder"</button>
             <button data-action="to-dh" hidden=move || ctx.with_robot(|r| r.convention != Convention::General)>"Convert to DH"</button>
             <button data-action="link">"Copy link"</button>
         </div>
@@ -323,8 +436,14 @@ pub fn Library() -> impl IntoView {
         <input type="file" accept=".json,application/json" hidden node_ref=file_input aria-hidden="true" tabindex="-1"
                 on:change=move |ev| {
                     let input: web_sys::HtmlInputElement = event_target(&ev);
-                    if let Some(file) = input.files().and_then(|f| f.get(0)) {
-                        import_file(ctx, file);
+                    let files = input.files().map(|list| {
+                        (0..list.length())
+                            .filter_map(|i| list.get(i))
+                            .map(|f| (browser::file_path(&f), f))
+                            .collect()
+                    });
+                    if let Some(files) = files {
+                        import_files(ctx, files);
                     }
                     input.set_value("");
                 } />
@@ -348,17 +467,14 @@ pub fn Library() -> impl IntoView {
     }
 }
 
-/// Accepts a design file dropped anywhere on the page.
+/// Accepts a design file, a URDF, or a URDF's folder or .zip dropped anywhere on the page.
 pub fn install_drop_target(ctx: Ctx) {
     let over = window_event_listener(leptos::ev::dragover, |ev| ev.prevent_default());
     let drop = window_event_listener(leptos::ev::drop, move |ev| {
         ev.prevent_default();
-        let file = ev
-            .data_transfer()
-            .and_then(|d| d.files())
-            .and_then(|f| f.get(0));
-        if let Some(file) = file {
-            import_file(ctx, file);
+        if let Some(data) = ev.data_transfer() {
+            let files = browser::dropped(&data);
+            spawn_local(async move { import_files(ctx, files.await) });
         }
     });
     on_cleanup(move || {

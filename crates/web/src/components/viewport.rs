@@ -41,8 +41,8 @@ struct ViewState {
     /// The standard view each view looks from, until it is orbited (its label).
     looks: [Option<StandardView>; MAX_VIEWS],
     scene: Scene,
-    /// Design revision the camera was last fitted to.
-    fitted: Option<u64>,
+    /// Design revision and number of meshes loaded the camera was last fitted to.
+    fitted: Option<(u64, usize)>,
     frames_drawn: u64,
     frame_pending: bool,
     /// Pointer down: start and last position, pan instead of orbit, the view.
@@ -298,6 +298,12 @@ fn outline_html(&(layout, _, active, looks): &OutlineKey) -> String {
         .collect()
 }
 
+/// Puts `meshes` on the GPU, in place of those there.
+fn load_meshes(view: &mut CanvasView, meshes: &crate::meshes::Meshes) {
+    let all: Vec<&[f32]> = meshes.0.iter().map(|m| m.vertices.as_slice()).collect();
+    view.load_meshes(&all);
+}
+
 /// Asks for a redraw on the next animation frame (coalescing repeated requests).
 fn schedule(shared: &Shared) {
     {
@@ -360,8 +366,15 @@ pub fn Viewport() -> impl IntoView {
                         .with(|(r, ..)| r.ellipsoid.map(nalgebra::Vector3::from))
                 }),
                 object_poses: crate::components::objects::drawn_poses(ctx),
+                meshes: ctx
+                    .meshes
+                    .with(|m| ctx.with_robot(|r| scene::visual_meshes(r, |name| m.loaded(name)))),
+                skeleton: ctx.skeleton.get(),
             });
-            let revision = ctx.store.with(|s| s.revision());
+            let revision = (
+                ctx.store.with(|s| s.revision()),
+                ctx.meshes.with(|m| m.0.len()),
+            );
             ctx.kin.with(|(_, frames, tool)| {
                 let mut st = shared.borrow_mut();
                 st.tool = tool.translation.vector.map(|c| c as f32).into();
@@ -385,6 +398,20 @@ pub fn Viewport() -> impl IntoView {
         }
     };
     Effect::new(rebuild.clone());
+
+    // The meshes go to the GPU when they change, and when the view starts.
+    {
+        let shared = shared.clone();
+        Effect::new(move |_| {
+            let meshes = ctx.meshes.get();
+            let mut st = shared.borrow_mut();
+            if let Some(view) = st.view.as_mut() {
+                load_meshes(view, &meshes);
+            }
+            drop(st);
+            schedule(&shared);
+        });
+    }
 
     // The workspace cloud goes to the GPU when it changes, not with every frame, and a slice a
     // frame, so that no upload blocks the page (WebGL2 copies buffers through the GPU process
@@ -478,6 +505,7 @@ pub fn Viewport() -> impl IntoView {
                         view.resize(canvas.width().max(1), canvas.height().max(1));
                         ctx.cloud_limit.set(view.cloud_limit());
                         status.set(String::new());
+                        ctx.meshes.with_untracked(|m| load_meshes(&mut view, m));
                         shared.borrow_mut().view = Some(view);
                         shared.borrow_mut().fitted = None;
                         rebuild();
@@ -811,6 +839,7 @@ pub fn Viewport() -> impl IntoView {
             "grid" => ctx.act(|s| s.set_view_colors(None, Some(&value))),
             "frames" => show_frames.set(checked),
             "ellipsoid" => show_ellipsoid.set(checked),
+            "skeleton" => ctx.skeleton.set(checked),
             _ => {}
         }
     };
@@ -850,4 +879,4 @@ pub fn Viewport() -> impl IntoView {
 /// The view toolbar: "Views", the standard view buttons (acting on the active view), the
 /// background and grid colours, "Show frames" and "Manipulability ellipsoid" (events delegated
 /// by data-view and data-field).
-const VIEW_TOOLS_HTML: &str = r#"<label>Views <select aria-label="Views" data-field="views"><option value="1" selected>1</option><option value="2">2 (iso + top)</option><option value="4">4 (iso, front, side, top)</option></select></label> <button data-view="fit">Fit arm</button> <button data-view="front">Front</button> <button data-view="side">Side</button> <button data-view="top">Top</button> <button data-view="iso">Iso</button> <label>Background <input type="color" aria-label="Background colour" data-field="background"></label> <label>Grid <input type="color" aria-label="Grid colour" data-field="grid"></label> <label><input type="checkbox" data-field="frames" checked> Show frames</label> <label><input type="checkbox" data-field="ellipsoid"> Manipulability ellipsoid</label>"#;
+const VIEW_TOOLS_HTML: &str = r#"<label>Views <select aria-label="Views" data-field="views"><option value="1" selected>1</option><option value="2">2 (iso + top)</option><option value="4">4 (iso, front, side, top)</option></select></label> <button data-view="fit">Fit arm</button> <button data-view="front">Front</button> <button data-view="side">Side</button> <button data-view="top">Top</button> <button data-view="iso">Iso</button> <label>Background <input type="color" aria-label="Background colour" data-field="background"></label> <label>Grid <input type="color" aria-label="Grid colour" data-field="grid"></label> <label><input type="checkbox" data-field="frames" checked> Show frames</label> <label><input type="checkbox" data-field="ellipsoid"> Manipulability ellipsoid</label> <label title="Draw the links as solids between the joint origins, not as the imported visuals"><input type="checkbox" data-field="skeleton"> Skeleton</label>"#;
