@@ -3,8 +3,9 @@
 // both builds: "Import URDF" of the .zip draws the arm with its meshes, at its size (a grid in
 // a round size near a tenth of its 0.50 m reach: 50 mm), differently from LinkLab's own solids
 // ("Skeleton"); the drag-IK handle moves it; a reload draws the meshes again (kept in
-// IndexedDB); "Import URDF folder" of the unpacked folder with a mesh taken out names that mesh
-// and draws the rest; and the share link says it carries no meshes.
+// IndexedDB), and so does "Open" of the design saved in the library; "Import URDF folder" of
+// the unpacked folder with a mesh taken out names that mesh and draws the rest; a storage too
+// full for the meshes says so; and the share link says it carries no meshes.
 
 import { describe, before, after } from 'node:test';
 import assert from 'node:assert/strict';
@@ -19,6 +20,7 @@ import { colouredBox, diffFraction } from './image.mjs';
 
 const { PNG } = pngjs;
 const ZIP = fileURLToPath(new URL('../fixtures/urdf-meshes/so100.zip', import.meta.url));
+const UR10 = fileURLToPath(new URL('../fixtures/urdf-corpus/ur10.urdf', import.meta.url));
 
 /** Share of the view's pixels in the SO-100's yellow (its URDF's material, about #ffd100). */
 function yellowFraction(png) {
@@ -122,6 +124,27 @@ for (const mode of ['webgpu', 'webgl2']) {
       assert.match(await status(), /A share link carries the arm, not its visuals or meshes/);
     });
 
+    step('a design saved in the library keeps its meshes: opened after another arm, it is drawn with them', async () => {
+      await page.getByLabel('Design name').fill('SO-100 with meshes');
+      await button('Save design').click();
+      await page.waitForFunction(() => /Saved “SO-100 with meshes”/.test(document.querySelector('[role=status]')?.textContent ?? ''), null, { timeout: WAIT_MS });
+      await page.waitForTimeout(1000); // its meshes written beside it
+      const chooser = page.waitForEvent('filechooser', { timeout: 10_000 });
+      await button('Import URDF').click();
+      await (await chooser).setFiles(UR10);
+      await page.waitForFunction(() => /Imported ur10\.urdf/.test(document.querySelector('[role=status]')?.textContent ?? ''), null, { timeout: WAIT_MS });
+      assert.match(await status(), /Its meshes are not drawn \(LinkLab's solids stand in\): import the URDF with its mesh files/);
+      await settle();
+      assert.ok(yellowFraction(await shot()) < 0.01, 'the UR10 is not drawn in SO-100 yellow');
+      await button('Open SO-100 with meshes').click();
+      let yellow = 0;
+      for (let k = 0; k < 20 && yellow <= 0.03; k++) {
+        await settle();
+        yellow = yellowFraction(await shot());
+      }
+      assert.ok(yellow > 0.03, `the opened design's yellow covers ${yellow} of the view`);
+    });
+
     step('"Import URDF folder" with a mesh taken out names it and draws the others', async () => {
       const chooser = page.waitForEvent('filechooser', { timeout: 10_000 });
       await button('Import URDF folder').click();
@@ -132,6 +155,22 @@ for (const mode of ['webgpu', 'webgl2']) {
       assert.match(text, /One mesh is not drawn \(its link is shown as LinkLab's solids\): assets\/Upper_Arm\.stl \(link 2\) is not among the files\./);
       await settle();
       assert.ok(yellowFraction(await shot()) > 0.02, 'the other meshes are drawn');
+      assert.deepEqual(errors.pageErrors, []);
+    });
+
+    step('a browser storage too full for the meshes says so, and the arm is still drawn with them', async () => {
+      const cdp = await context.newCDPSession(page);
+      const origin = new URL(page.url()).origin;
+      await cdp.send('Storage.clearDataForOrigin', { origin, storageTypes: 'indexeddb' });
+      await cdp.send('Storage.overrideQuotaForOrigin', { origin, quotaSize: 200_000 });
+      const chooser = page.waitForEvent('filechooser', { timeout: 10_000 });
+      await button('Import URDF').click();
+      await (await chooser).setFiles(ZIP);
+      await page.waitForFunction(() => /The meshes are not kept/.test(document.querySelector('[role=status]')?.textContent ?? ''), null, { timeout: WAIT_MS });
+      assert.match(await status(), /The meshes are not kept: the browser's storage is full: the meshes \([\d.]+ MB\) show until this page is closed/);
+      await settle();
+      assert.ok(yellowFraction(await shot()) > 0.03, 'drawn with its meshes all the same');
+      await cdp.send('Storage.overrideQuotaForOrigin', { origin });
       assert.deepEqual(errors.pageErrors, []);
     });
   });

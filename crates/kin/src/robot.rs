@@ -399,6 +399,13 @@ impl Robot {
         pose_or_identity(&self.base)
     }
 
+    /// Whether some of its visuals are meshes (drawn only where their files are loaded).
+    pub fn has_mesh_visuals(&self) -> bool {
+        self.visuals
+            .iter()
+            .any(|v| matches!(v.geometry, Geometry::Mesh { .. }))
+    }
+
     /// The tool transform (last link frame → tool) as a pose; identity when the design has none.
     pub fn t_flange_tool(&self) -> crate::pose::Pose {
         pose_or_identity(&self.tool)

@@ -55,17 +55,11 @@ fn mount() {
 /// and the joint sliders, filling the frame, keeping nothing in storage.
 /// Draws the working design's meshes as last kept (IndexedDB), where its visuals name them.
 fn restore_meshes(ctx: Ctx) {
-    let wants = ctx.store.with_untracked(|s| {
-        s.robot()
-            .visuals
-            .iter()
-            .any(|v| matches!(v.geometry, linklab_kin::robot::Geometry::Mesh { .. }))
-    });
-    if !wants {
+    if !ctx.store.with_untracked(|s| s.robot().has_mesh_visuals()) {
         return;
     }
     leptos::task::spawn_local(async move {
-        match crate::mesh_store::load().await {
+        match crate::mesh_store::load(crate::mesh_store::WORKING).await {
             Ok(meshes) if ctx.store.with_untracked(|s| meshes.serve(s.robot())) => {
                 ctx.meshes.set(std::sync::Arc::new(meshes))
             }

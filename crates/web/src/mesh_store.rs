@@ -1,5 +1,6 @@
-//! The meshes of the working design kept in the browser's IndexedDB (they are far too big for
-//! localStorage), so that a reload draws the imported arm as it was; and their JS form, which
+//! The meshes of the working design, and of each design saved in the library, kept in the
+//! browser's IndexedDB (they are far too big for localStorage), so that a reload or "Open"
+//! draws the imported arm as it was; and their JS form, which
 //! the compute worker sends them in and IndexedDB stores them in:
 //! `{mesh_names: [..], mesh_bounds: Float32Array (lo, hi a mesh), mesh_floats: Uint32Array
 //! (floats a mesh), mesh_vertices: Float32Array (all, one after another)}`.
@@ -13,8 +14,8 @@ use crate::meshes::{Mesh, Meshes};
 
 const DATABASE: &str = "linklab";
 const STORE: &str = "meshes";
-/// The one record: the working design's meshes.
-const KEY: &str = "working";
+/// The record of the working design's meshes (a saved design's is its library id).
+pub const WORKING: &str = "working";
 
 /// The meshes of a worker result or a stored record (none where it has none).
 pub fn from_js(obj: &JsValue) -> Meshes {
@@ -141,17 +142,18 @@ async fn open() -> Result<web_sys::IdbDatabase, String> {
         .map_err(|_| "IndexedDB gave no database".into())
 }
 
-/// Keeps `meshes` as the working design's (none: forgets them). A full store says so.
-pub async fn save(meshes: &Meshes) -> Result<(), String> {
+/// Keeps `meshes` under `key` ([`WORKING`], or a saved design's id); none: forgets them. A full
+/// store says so.
+pub async fn save(key: &str, meshes: &Meshes) -> Result<(), String> {
     let db = open().await?;
     let tx = db
         .transaction_with_str_and_mode(STORE, web_sys::IdbTransactionMode::Readwrite)
         .map_err(|e| reason(&e))?;
     let store = tx.object_store(STORE).map_err(|e| reason(&e))?;
     let request = if meshes.0.is_empty() {
-        store.delete(&KEY.into())
+        store.delete(&key.into())
     } else {
-        store.put_with_key(&to_js(meshes), &KEY.into())
+        store.put_with_key(&to_js(meshes), &key.into())
     };
     request.map_err(|e| reason(&e))?;
     let done = settled(&tx, ("complete", "abort"), false).await;
@@ -168,12 +170,12 @@ pub async fn save(meshes: &Meshes) -> Result<(), String> {
     })
 }
 
-/// The working design's meshes as last kept (none when none were).
-pub async fn load() -> Result<Meshes, String> {
+/// The meshes last kept under `key` (none when none were).
+pub async fn load(key: &str) -> Result<Meshes, String> {
     let db = open().await?;
     let tx = db.transaction_with_str(STORE).map_err(|e| reason(&e))?;
     let store = tx.object_store(STORE).map_err(|e| reason(&e))?;
-    let request = store.get(&KEY.into()).map_err(|e| reason(&e))?;
+    let request = store.get(&key.into()).map_err(|e| reason(&e))?;
     let value = settled(&request, ("success", "error"), true).await;
     db.close();
     Ok(from_js(&value?))

@@ -89,7 +89,7 @@ fn urdf_notice(name: &str, robot: &Robot, result: &wasm_bindgen::JsValue, visual
 /// they cannot be kept.
 async fn keep_meshes(ctx: Ctx) {
     let meshes = ctx.meshes.get_untracked();
-    if let Err(e) = mesh_store::save(&meshes).await {
+    if let Err(e) = mesh_store::save(mesh_store::WORKING, &meshes).await {
         if !meshes.0.is_empty() {
             ctx.notice.update(|n| {
                 let text = n.get_or_insert_with(String::new);
@@ -117,11 +117,7 @@ async fn import_urdf(ctx: Ctx, name: String, text: String) {
     match imported("urdf_import", args).await {
         Ok((robot, result)) => {
             let mut visuals = meshes::import_notice(&robot, &Meshes::default(), &[]);
-            if robot
-                .visuals
-                .iter()
-                .any(|v| matches!(v.geometry, linklab_kin::robot::Geometry::Mesh { .. }))
-            {
+            if robot.has_mesh_visuals() {
                 visuals = format!("Its meshes are not drawn (LinkLab's solids stand in): import the URDF with its mesh files, a folder or a .zip, to see them.{}", meshes::SHARE_LINK_LEAVES_OUT);
             }
             let notice = urdf_notice(&name, &robot, &result, &visuals);
@@ -248,12 +244,23 @@ pub fn Library() -> impl IntoView {
             &stored(),
             browser::now_ms(),
         ) {
-            Ok(_) => {
+            Ok(id) => {
                 ctx.notice
                     .set(Some(format!("Saved “{name}” in this browser.")));
                 ctx.error.set(None);
                 save_name.set(String::new());
                 refresh();
+                // Its meshes beside it, in IndexedDB.
+                let meshes = ctx.meshes.get_untracked();
+                if ctx.store.with_untracked(|s| meshes.serve(s.robot())) {
+                    spawn_local(async move {
+                        if let Err(e) = mesh_store::save(&id, &meshes).await {
+                            ctx.notice.set(Some(format!(
+                                "Saved “{name}” in this browser, without its meshes: {e}."
+                            )));
+                        }
+                    });
+                }
             }
             Err(e) => ctx.fail(e),
         }
@@ -360,7 +367,18 @@ pub fn Library() -> impl IntoView {
         match action.as_str() {
             "open" => {
                 if let Ok(s) = e.content {
+                    let wants_meshes = s.robot.has_mesh_visuals();
                     ctx.act(|st| st.replace(s.robot, Some(s.q)));
+                    if wants_meshes {
+                        spawn_local(async move {
+                            if let Ok(meshes) = mesh_store::load(&e.id).await {
+                                if ctx.store.with_untracked(|s| meshes.serve(s.robot())) {
+                                    ctx.meshes.set(Arc::new(meshes));
+                                    keep_meshes(ctx).await;
+                                }
+                            }
+                        });
+                    }
                 }
             }
             "rename" => {
