@@ -6,18 +6,9 @@ use linklab_kin::presets::{self, PRESETS};
 use linklab_kin::Convention;
 
 use crate::browser::{self, LocalStorage};
-use crate::components::jog::Jog;
-use crate::components::library::{convert, install_drop_target, Library};
-use crate::components::motion::Motion;
-use crate::components::objects::Objects;
-use crate::components::program::Program;
-use crate::components::properties::LinkProperties;
-use crate::components::simulation::Simulation;
-use crate::components::trajectory::Trajectory;
-use crate::components::workspace::Workspace;
-use crate::components::{
-    joints::JointSliders, link_table::LinkTable, matrices::Matrices, viewport::Viewport,
-};
+use crate::components::library::{convert, install_drop_target};
+use crate::components::workarea::WorkArea;
+use crate::components::{joints::JointSliders, viewport::Viewport};
 use crate::ctx::{Ctx, Overlay};
 use crate::readout;
 use crate::startup::{embedded_store, initial_store, Startup};
@@ -51,8 +42,6 @@ fn mount() {
     browser::mark("linklab-mounted");
 }
 
-/// The whole app; or, embedded (`?embed=1`, see [`browser::embed_requested`]), only the 3D view
-/// and the joint sliders, filling the frame, keeping nothing in storage.
 /// Draws the working design's meshes as last kept (IndexedDB), where its visuals name them.
 fn restore_meshes(ctx: Ctx) {
     if !ctx.store.with_untracked(|s| s.robot().has_mesh_visuals()) {
@@ -71,6 +60,8 @@ fn restore_meshes(ctx: Ctx) {
     });
 }
 
+/// The whole app; or, embedded (`?embed=1`, see [`browser::embed_requested`]), only the 3D view
+/// and the joint sliders, filling the frame, keeping nothing in storage.
 #[component]
 pub fn App() -> impl IntoView {
     let embed = browser::embed_requested();
@@ -102,6 +93,7 @@ pub fn App() -> impl IntoView {
         plan: RwSignal::new(None),
         cloud: RwSignal::new(None),
         meshes: RwSignal::new(Default::default()),
+        tab: RwSignal::new(browser::requested_tab().unwrap_or_default()),
         skeleton: RwSignal::new(false),
         cloud_limit: RwSignal::new(None),
         object_poses: RwSignal::new(None),
@@ -293,8 +285,8 @@ fn Messages() -> impl IntoView {
     }
 }
 
-/// The link table and properties, the side panel, the trajectory and simulation panels; or,
-/// `embed`ded, the joint sliders only.
+/// The work area beside the view (its tabs and the split); or, `embed`ded, the joint sliders
+/// only.
 #[component]
 fn Panels(embed: bool) -> impl IntoView {
     if embed {
@@ -304,28 +296,5 @@ fn Panels(embed: bool) -> impl IntoView {
             </section>
         });
     }
-    Either::Right(view! {
-        <section class="panel table-panel">
-            <LinkTable />
-            <LinkProperties />
-        </section>
-        <section class="panel side-panel">
-            <JointSliders />
-            <Jog />
-            <Matrices />
-            <Motion />
-            <Library />
-        </section>
-        <section class="panel trajectory-panel" aria-labelledby="trajectory-heading">
-            <Trajectory />
-        </section>
-        <section class="panel program-panel" aria-labelledby="program-heading">
-            <Program />
-            <Objects />
-        </section>
-        <section class="panel simulation-panel" aria-labelledby="simulation-heading">
-            <Simulation />
-            <Workspace />
-        </section>
-    })
+    Either::Right(view! { <WorkArea /> })
 }

@@ -181,6 +181,30 @@ fn query() -> String {
         .unwrap_or_default()
 }
 
+/// The work-area tab the address names (`?tab=trajectory`, or `tab=…` among the fragment's
+/// pairs).
+pub fn requested_tab() -> Option<crate::tabs::Tab> {
+    crate::tabs::Tab::from_params(&query(), &fragment())
+}
+
+/// Writes `tab` into the address (`?…&tab=…`, the fragment kept) without a new history entry,
+/// so that a reload, a bookmark and a share link open on it.
+pub fn show_tab_in_address(tab: crate::tabs::Tab) {
+    let Some(window) = web_sys::window() else {
+        return;
+    };
+    let l = window.location();
+    let search = crate::tabs::query_with_tab(&query(), tab);
+    let url = format!(
+        "{}?{search}{}",
+        l.pathname().unwrap_or_default(),
+        l.hash().unwrap_or_default()
+    );
+    if let Ok(history) = window.history() {
+        let _ = history.replace_state_with_url(&JsValue::NULL, "", Some(&url));
+    }
+}
+
 /// Whether the page was opened with `?backend=gl`: the loader then runs the WebGL2 build and
 /// the viewport goes straight to WebGL2.
 pub fn webgl2_requested() -> bool {

@@ -10,6 +10,7 @@ use linklab_kin::{Pose, Robot, ValidationError};
 use crate::meshes::Meshes;
 use crate::readout::Readout;
 use crate::state::{names_field, Store};
+use crate::tabs::Tab;
 use crate::units::Units;
 
 /// What the viewport draws on top of the arm: the IK target and a planned move.
@@ -72,6 +73,8 @@ pub struct Ctx {
     pub meshes: RwSignal<Arc<Meshes>>,
     /// Draw LinkLab's own solids even where the design has visuals.
     pub skeleton: RwSignal<bool>,
+    /// The work area's open tab.
+    pub tab: RwSignal<Tab>,
 }
 
 /// The workspace cloud the viewport draws (components::workspace).

@@ -15,6 +15,7 @@ pub mod simulation;
 pub mod startup;
 pub mod state;
 pub mod storage;
+pub mod tabs;
 pub mod units;
 
 #[cfg(target_family = "wasm")]

@@ -16,4 +16,5 @@ pub mod simulation;
 pub mod time_plot;
 pub mod trajectory;
 pub mod viewport;
+pub mod workarea;
 pub mod workspace;

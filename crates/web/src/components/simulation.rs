@@ -251,9 +251,6 @@ pub fn Simulation() -> impl IntoView {
 
     view! {
         <h2 id="simulation-heading">"Simulation"</h2>
-        <div class="sim-settings" on:change=on_change inner_html=settings.with_value(settings_html)></div>
-        <table class="gains" aria-label="Gains" on:change=on_change inner_html=gain_rows></table>
-        <fieldset class="payload" on:change=on_change inner_html=payload_fields></fieldset>
         <div class="file-actions" on:click=on_click>
             <button data-action="simulate">"Simulate"</button>
             <button data-action="export">"Export simulation CSV"</button>
@@ -272,5 +269,10 @@ pub fn Simulation() -> impl IntoView {
             }).collect_view()}
         </div>
         <p class="plot-hover" data-testid="sim-plot-hover">{move || hover.get()}</p>
+        // The set-up after the run and its plots: those stay in sight beside the arm.
+        <h3>"Controller and payload"</h3>
+        <div class="sim-settings" on:change=on_change inner_html=settings.with_value(settings_html)></div>
+        <table class="gains" aria-label="Gains" on:change=on_change inner_html=gain_rows></table>
+        <fieldset class="payload" on:change=on_change inner_html=payload_fields></fieldset>
     }
 }
