@@ -10,7 +10,7 @@
 import { describe, test } from 'node:test';
 import assert from 'node:assert/strict';
 import { launch, baseUrl, watchErrors } from './browser.mjs';
-import { WAIT_MS, median, metric, waitForTable, readTable } from './helpers.mjs';
+import { WAIT_MS, median, metric, waitForTable, readTable, openTab } from './helpers.mjs';
 
 const WEBGPU_WASM = /\/linklab-web-[0-9a-f]+_bg\.wasm$/;
 const GL_WASM = /\/linklab-web-gl-[0-9a-f]+_bg\.wasm$/;
@@ -102,6 +102,7 @@ describe('the page loads one build', { timeout: 6 * WAIT_MS }, () => {
     try {
       await waitForTable(page);
       await page.getByRole('combobox', { name: 'Preset' }).selectOption('scara');
+      await openTab(page, 'Files');
       await page.getByRole('button', { name: 'Copy link', exact: true }).click();
       const field = page.locator('input[aria-label="Share link"]');
       await field.waitFor({ state: 'visible', timeout: 10_000 });

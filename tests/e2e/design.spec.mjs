@@ -8,6 +8,7 @@ import {
   WAIT_MS, AUTOSAVE_WAIT_MS, openBrowser, openApp, waitForTable, readTable, readEe, slider, setSlider, setCell,
   alertText, waitForAlert, planarFk,
   story,
+  openTab,
 } from './helpers.mjs';
 
 const A = [0.5, 0.4, 0.3];
@@ -42,9 +43,11 @@ describe('designing an arm by hand', { timeout: 6 * WAIT_MS }, () => {
   const step = story('designing a planar 3R arm by hand: delete, build, move, reload, undo');
 
   step('deletes links down to one; the last one cannot be deleted', async () => {
+    await openTab(page, 'Design');
     const rows = page.getByRole('table', { name: 'Links' }).locator('tbody tr');
     const start = await rows.count();
     assert.ok(start > 1, `the default arm should have several links, has ${start}`);
+    await openTab(page, 'Design');
     const del = page.getByRole('button', { name: 'Delete link', exact: true });
     for (let n = start; n > 1; n--) {
       await del.click();
@@ -64,6 +67,7 @@ describe('designing an arm by hand', { timeout: 6 * WAIT_MS }, () => {
     // The link left is whichever was last; name it L1 so the arm reads L1, L2, L3.
     const [first] = await readTable(page);
     if (first.name !== 'L1') {
+      await openTab(page, 'Design');
       const nameCell = page.getByLabel('Link 1 name', { exact: true });
       await nameCell.fill('L1');
       await nameCell.press('Enter');
@@ -75,6 +79,7 @@ describe('designing an arm by hand', { timeout: 6 * WAIT_MS }, () => {
     await setCell(page, `${n1} d (m)`, 0);
     await setCell(page, `${n1} offset (°)`, 0);
     for (let i = 1; i < A.length; i++) {
+      await openTab(page, 'Design');
       await page.getByRole('button', { name: 'Add link', exact: true }).click();
       await page.waitForFunction((k) => document.querySelectorAll('table[aria-label="Links"] tbody tr').length === k, i + 1, {
         timeout: 5_000,

@@ -9,7 +9,7 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { serve } from './serve.mjs';
 import { appUrl, watchErrors } from './browser.mjs';
-import { WAIT_MS, openBrowser, openApp, waitForTable, story } from './helpers.mjs';
+import { WAIT_MS, openBrowser, openApp, waitForTable, story, openTab } from './helpers.mjs';
 
 const FRAME = { width: 640, height: 420 };
 
@@ -63,7 +63,9 @@ for (const mode of ['webgpu', 'webgl2']) {
       await app.page.getByRole('combobox', { name: 'Preset' }).selectOption('stanford');
       await waitForTable(app.page);
       stanfordNames = await app.page.evaluate(() => [...document.querySelectorAll('table[aria-label="Links"] tbody tr input[aria-label$=" name"]')].map((i) => i.value));
+      await openTab(app.page, 'Joints');
       stanfordSliders = await sliderSignature(app.page.getByRole('group', { name: 'Joint values' }).getByRole('slider'));
+      await openTab(app.page, 'Files');
       await app.page.getByRole('button', { name: 'Copy link', exact: true }).click();
       const field = app.page.locator('input[aria-label="Share link"]');
       await field.waitFor({ state: 'visible', timeout: 10_000 });

@@ -9,7 +9,7 @@ import assert from 'node:assert/strict';
 import pngjs from 'pngjs';
 import { colouredBox } from './image.mjs';
 import { launch, appUrl, watchErrors } from './browser.mjs';
-import { WAIT_MS, waitFramesAbove, frames } from './helpers.mjs';
+import { WAIT_MS, waitFramesAbove, frames, openTab } from './helpers.mjs';
 
 const { PNG } = pngjs;
 
@@ -26,6 +26,7 @@ describe('the first visit', { timeout: 4 * WAIT_MS }, () => {
     page.on('response', (r) => r.status() >= 400 && failed.push(`${r.status()} ${r.url()}`));
     page.on('requestfailed', (r) => !/ERR_ABORTED/.test(r.failure()?.errorText ?? '') && failed.push(`${r.failure()?.errorText} ${r.url()}`));
     await page.goto(appUrl('plain'), { waitUntil: 'load', timeout: WAIT_MS });
+    await openTab(page, 'Design');
     await page.getByRole('table', { name: 'Links' }).locator('tr:has(td)').first().waitFor({ timeout: WAIT_MS });
     await waitFramesAbove(page, 0);
     await page.waitForTimeout(500);
@@ -39,6 +40,7 @@ describe('the first visit', { timeout: 4 * WAIT_MS }, () => {
   const distance = async () => Number(await canvas().getAttribute('data-camera-distance'));
 
   test('opens the Puma 560 at its nominal pose, with no singularity warning', async () => {
+    await openTab(page, 'Joints');
     const sliders = await Promise.all(
       [1, 2, 3, 4, 5, 6].map((j) => page.getByRole('slider', { name: `L${j}`, exact: true }).inputValue().then(Number)),
     );
@@ -93,6 +95,7 @@ describe('the first visit', { timeout: 4 * WAIT_MS }, () => {
   });
 
   test('the selected link row says so to assistive technology', async () => {
+    await openTab(page, 'Design');
     const rows = page.getByRole('table', { name: 'Links' }).locator('tr:has(td)');
     assert.equal(await rows.nth(0).getAttribute('aria-selected'), 'true');
     assert.equal(await rows.nth(1).getAttribute('aria-selected'), 'false');
@@ -103,6 +106,7 @@ describe('the first visit', { timeout: 4 * WAIT_MS }, () => {
 
   test('an unreachable IK target reads its error as a number with its unit', async () => {
     const target = (name) => page.getByRole('textbox', { name: new RegExp(`^Target ${name} \\(`) });
+    await openTab(page, 'Joints');
     await target('x').fill('5');
     await page.getByRole('button', { name: 'Solve IK', exact: true }).click();
     const status = page.getByTestId('ik-status');

@@ -47,8 +47,9 @@ export async function openApp(context, { mode = 'webgpu', extra = '', hash = '' 
 }
 
 export async function waitForTable(page) {
+  // Built, whichever tab is open.
   await page
-    .getByRole('table', { name: 'Links' })
+    .getByRole('table', { name: 'Links', includeHidden: true })
     .locator('tbody tr')
     .first()
     .waitFor({ state: 'attached', timeout: WAIT_MS });
@@ -106,9 +107,10 @@ export async function dragToolHandle(page, dx = 40, dy = 25) {
   return { before, after: await readEe(page) };
 }
 
-/** A joint slider by its label (the link name). */
+/** A joint slider by its label (the link name), in the "Joints" tab whether it is open or not
+ * (for reading its value). */
 export function slider(page, name) {
-  return page.getByRole('slider', { name, exact: true });
+  return page.getByRole('slider', { name, exact: true, includeHidden: true });
 }
 
 /**
@@ -116,6 +118,7 @@ export function slider(page, name) {
  * `input` then `change`. Returns the value the browser kept (it snaps to the slider's step).
  */
 export async function setSlider(page, name, value) {
+  await openTab(page, 'Joints');
   const s = slider(page, name);
   await s.waitFor({ state: 'attached', timeout: WAIT_MS });
   return s.evaluate((el, v) => {
@@ -128,6 +131,7 @@ export async function setSlider(page, name, value) {
 
 /** Types a value into a link-table cell (by its exact aria-label) and presses Enter. */
 export async function setCell(page, label, value) {
+  await openTab(page, 'Design');
   const input = page.getByLabel(label, { exact: true });
   await input.fill(String(value), { timeout: WAIT_MS });
   await input.press('Enter');
@@ -163,6 +167,7 @@ export async function readStorage(page) {
 
 /** The library entries as shown: [{ text, corrupted }]. */
 export async function readLibrary(page) {
+  await openTab(page, 'Files');
   const items = page.getByRole('list', { name: 'Saved designs' }).getByRole('listitem');
   const n = await items.count();
   const out = [];
@@ -235,4 +240,12 @@ export function story(name, options = {}) {
     }
   });
   return (title, fn) => steps.push([title, fn]);
+}
+
+/** Opens the work area's tab `name` ("Design", "Joints", "Trajectory", "Program", "Simulation",
+ * "Workspace", "Files"). */
+export async function openTab(page, name) {
+  const tab = page.getByRole('tab', { name, exact: true });
+  await tab.click({ timeout: WAIT_MS });
+  await page.waitForFunction((n) => document.querySelector(`[role=tab][aria-selected=true]`)?.textContent === n, name, { timeout: WAIT_MS });
 }

@@ -9,7 +9,7 @@ import { describe, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { fileURLToPath } from 'node:url';
 import pngjs from 'pngjs';
-import { WAIT_MS, openBrowser, openApp, readEe, setSlider, story, dragToolHandle } from './helpers.mjs';
+import { WAIT_MS, openBrowser, openApp, readEe, setSlider, story, dragToolHandle, openTab } from './helpers.mjs';
 import { colouredBox } from './image.mjs';
 
 const { PNG } = pngjs;
@@ -40,11 +40,12 @@ for (const mode of ['webgpu', 'webgl2']) {
 
     step('Import URDF reads the chain from the file as published', async () => {
       const chooser = page.waitForEvent('filechooser', { timeout: 10_000 });
+      await openTab(page, 'Files');
       await button('Import URDF').click();
       await (await chooser).setFiles(UR10);
       await page.waitForFunction(() => /Imported ur10\.urdf/.test(document.querySelector('[role=status]')?.textContent ?? ''), null, { timeout: WAIT_MS });
       assert.match(await status(), /^Imported ur10\.urdf: 6 joints, from world to /);
-      for (const j of JOINTS) await page.getByRole('slider', { name: j, exact: true }).waitFor({ state: 'attached', timeout: WAIT_MS });
+      for (const j of JOINTS) await page.getByRole('slider', { name: j, exact: true, includeHidden: true }).waitFor({ state: 'attached', timeout: WAIT_MS });
       assert.deepEqual(errors.pageErrors, []);
     });
 
@@ -72,7 +73,9 @@ for (const mode of ['webgpu', 'webgl2']) {
       const poses = [[-60, 90, 45], [-45, 70, 30], [-70, 100, 60]];
       for (const [i, [lift, elbow, wrist]] of poses.entries()) {
         for (const [j, v] of [['shoulder_lift_joint', lift], ['elbow_joint', elbow], ['wrist_2_joint', wrist]]) await setSlider(page, j, v);
+        await openTab(page, 'Trajectory');
         await button('Add way-point').click();
+        await openTab(page, 'Trajectory');
         await page.getByLabel(`Way-point ${i + 1} x (m)`, { exact: true }).waitFor({ timeout: 5_000 });
       }
       const rows = page.locator('table[aria-label="Way-points"] tbody tr');
@@ -80,6 +83,7 @@ for (const mode of ['webgpu', 'webgl2']) {
       await rows.nth(2).locator('select[aria-label=Interpolation]').selectOption('cartesian_line');
       const computes = () => page.evaluate(() => Number(document.querySelector('table[aria-label="Way-points"]').dataset.computes));
       const n0 = await computes();
+      await openTab(page, 'Trajectory');
       await button('Compute').click();
       await page.waitForFunction((n) => Number(document.querySelector('table[aria-label="Way-points"]').dataset.computes) > n, n0, { timeout: 30_000 });
       const statuses = await rows.evaluateAll((trs) => trs.map((tr) => tr.querySelector('td.status').textContent));
@@ -88,6 +92,7 @@ for (const mode of ['webgpu', 'webgl2']) {
     });
 
     step('the keyboard jogs the tool 5 mm up in the base frame', async () => {
+      await openTab(page, 'Joints');
       await page.getByLabel('Jog mode', { exact: true }).selectOption('base');
       const before = await readEe(page);
       await page.locator('h1').click();
@@ -108,12 +113,14 @@ for (const mode of ['webgpu', 'webgl2']) {
     });
 
     step('a program moves it along a straight line; an unreachable MoveL is named as a sentence', async () => {
+      await openTab(page, 'Program');
       const editor = page.getByRole('textbox', { name: 'Program', exact: true });
       const runs = () => page.getByTestId('program-runs').evaluate((el) => Number(el.dataset.runs));
       const run = async (text) => {
         await editor.fill(text);
         await editor.blur();
         const n0 = await runs();
+        await openTab(page, 'Program');
         await button('Run program').click();
         await page.waitForFunction((n) => Number(document.querySelector('[data-testid=program-runs]').dataset.runs) > n
           || !document.querySelector('[data-testid=program-error]').hidden, n0, { timeout: 30_000 });
@@ -131,10 +138,12 @@ for (const mode of ['webgpu', 'webgl2']) {
     step('the simulation and the workspace run on it', async () => {
       const runs = () => page.getByTestId('sim-stop').evaluate((el) => Number(el.dataset.runs));
       const n0 = await runs();
+      await openTab(page, 'Simulation');
       await button('Simulate').click();
       await page.waitForFunction((n) => Number(document.querySelector('[data-testid=sim-stop]').dataset.runs) > n, n0, { timeout: 60_000 });
       const plot = page.getByRole('figure', { name: 'Simulated joint values' });
       assert.ok((await plot.locator('polyline').count()) >= 6, 'a curve per joint');
+      await openTab(page, 'Workspace');
       await button('Workspace').click();
       await page.waitForFunction(() => Number(document.querySelector('[data-testid=workspace-legend]')?.dataset.samples) > 0, null, { timeout: 60_000 });
       assert.match(await page.getByTestId('workspace-legend').textContent(), /^manipulability 0 /);
@@ -143,6 +152,7 @@ for (const mode of ['webgpu', 'webgl2']) {
     step('the share link reopens the same arm at the same joint values', async () => {
       for (const [j, v] of [['shoulder_pan_joint', 30], ['shoulder_lift_joint', -45]]) await setSlider(page, j, v);
       const ee = await readEe(page);
+      await openTab(page, 'Files');
       await button('Copy link').click();
       const field = page.locator('input[aria-label="Share link"]');
       await field.waitFor({ state: 'visible', timeout: 10_000 });
@@ -150,6 +160,7 @@ for (const mode of ['webgpu', 'webgl2']) {
       assert.match(url, /#d=4?[0-9]\./, `a share link: ${url.slice(0, 80)}`);
       const other = await context.newPage();
       await other.goto(url);
+      await openTab(other, 'Joints');
       await other.getByRole('slider', { name: 'wrist_3_joint', exact: true }).waitFor({ state: 'attached', timeout: WAIT_MS });
       assert.ok(near(await readEe(other), ee, 1e-4), 'the tool where it was in the page that made the link');
       await other.close();

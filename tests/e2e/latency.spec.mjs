@@ -7,7 +7,7 @@
 
 import { describe, test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { WAIT_MS, openBrowser, openApp, median, metric, setSlider, waitFramesAbove, frames } from './helpers.mjs';
+import { WAIT_MS, openBrowser, openApp, median, metric, setSlider, waitFramesAbove, frames, openTab } from './helpers.mjs';
 
 const ITERATIONS = 50;
 const MATRICES_TARGET_MS = 4; // print-only
@@ -27,6 +27,7 @@ for (const mode of ['webgpu', 'webgl2']) describe(`slider → matrices → frame
     });
     const n = await frames(page);
     await page.locator('select[aria-label=Preset]').selectOption('redundant7');
+    await openTab(page, 'Joints');
     await page.getByRole('slider', { name: 'L7', exact: true }).waitFor({ state: 'attached', timeout: 10_000 });
     await waitFramesAbove(page, n, 10_000);
     // Bend the shoulder so that turning the base joint moves the tool in x (at home the arm is

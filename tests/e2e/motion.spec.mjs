@@ -5,7 +5,7 @@
 
 import { describe, test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { WAIT_MS, AUTOSAVE_WAIT_MS, metric, openBrowser, openApp, readEe, waitForAlert, frames, waitFramesAbove, story, setSlider, toolOnCanvas, dragToolHandle } from './helpers.mjs';
+import { WAIT_MS, AUTOSAVE_WAIT_MS, metric, openBrowser, openApp, readEe, waitForAlert, frames, waitFramesAbove, story, setSlider, toolOnCanvas, dragToolHandle, openTab } from './helpers.mjs';
 
 describe('IK, moves and link properties', { timeout: 4 * WAIT_MS }, () => {
   let browser;
@@ -28,24 +28,29 @@ describe('IK, moves and link properties', { timeout: 4 * WAIT_MS }, () => {
   const step = story('IK then a move to the target');
 
   step('a reachable target is solved and previewed as the ghost arm; the arm stays; it can become a way-point', async () => {
+    await openTab(page, 'Joints');
     await button('Use current pose').click();
     const z0 = Number(await target('z').inputValue());
     const before = await readEe(page);
     await target('x').fill('0.3');
     await target('y').fill('0.2');
     await target('z').fill(String(z0 - 0.3));
+    await openTab(page, 'Joints');
     await button('Solve IK').click();
     const status = page.getByTestId('ik-status');
     await page.waitForFunction(() => document.querySelector('[data-testid=ik-status]')?.textContent.length > 0);
     assert.match(await status.textContent(), /^Reached the target.*Shown as the ghost arm/);
     assert.deepEqual(await readEe(page), before, 'solving does not move the arm');
+    await openTab(page, 'Joints');
     await button('Add to way-points').click();
+    await openTab(page, 'Trajectory');
     const x = page.getByLabel('Way-point 1 x (m)', { exact: true });
     await x.waitFor({ timeout: 5_000 });
     assert.ok(Math.abs(Number(await x.inputValue()) - 0.3) < 1e-9, 'the target is the new way-point');
   });
 
   step('an unreachable target says so and leaves the joints alone', async () => {
+    await openTab(page, 'Joints');
     const before = await readEe(page);
     await target('x').fill('10');
     await button('Solve IK').click();
@@ -56,6 +61,7 @@ describe('IK, moves and link properties', { timeout: 4 * WAIT_MS }, () => {
   step('a move plays back to the target and can be replayed', async () => {
     // From the Puma 560 at home (reloading the preset resets the joints).
     await page.getByRole('combobox', { name: 'Preset' }).selectOption('puma560');
+    await openTab(page, 'Joints');
     await button('Use current pose').click();
     const start = await readEe(page);
     await target('x').fill(String(start[0] - 0.2));
@@ -87,7 +93,7 @@ describe('IK, moves and link properties', { timeout: 4 * WAIT_MS }, () => {
     assert.ok(back.every((v, k) => Math.abs(v - before[k]) < 1e-9), `Undo puts the tool back: ${back} vs ${before}`);
   });
 
-  const joints = (n) => Promise.all(Array.from({ length: n }, (_, j) => page.getByRole('slider', { name: `L${j + 1}`, exact: true }).inputValue().then(Number)));
+  const joints = (n) => Promise.all(Array.from({ length: n }, (_, j) => page.getByRole('slider', { name: `L${j + 1}`, exact: true, includeHidden: true }).inputValue().then(Number)));
 
   test('with Alt held the handle turns the tool about the view axis and keeps its position', async () => {
     const [tx, ty] = await toolOnCanvas(page);
@@ -109,6 +115,7 @@ describe('IK, moves and link properties', { timeout: 4 * WAIT_MS }, () => {
 
   test('the handle on the 7-DOF preset: main-thread time per drag step (a figure) and the out-of-workspace message', async (t) => {
     await page.getByRole('combobox', { name: 'Preset' }).selectOption('redundant7');
+    await openTab(page, 'Joints');
     await page.getByRole('slider', { name: 'L7', exact: true }).waitFor({ state: 'attached', timeout: 10_000 });
     for (const [name, v] of [['L2', 30], ['L4', -60], ['L6', 45]]) await setSlider(page, name, v);
     const [tx, ty] = await toolOnCanvas(page);
@@ -160,6 +167,7 @@ describe('IK, moves and link properties', { timeout: 4 * WAIT_MS }, () => {
   });
 
   test('link properties: a mass edit applies, a negative mass is refused with its place', async () => {
+    await openTab(page, 'Design');
     const mass = page.getByRole('textbox', { name: 'L1 mass', exact: true });
     await mass.fill('3.5');
     await mass.press('Enter');

@@ -12,6 +12,7 @@ import {
   WAIT_MS, AUTOSAVE_WAIT_MS, openBrowser, openApp, waitForTable, readTable, readEe, slider, setSlider, setCell,
   alertText, waitForAlert, readStorage, readLibrary, metric,
   story,
+  openTab,
 } from './helpers.mjs';
 
 const WORKING_KEY = 'linklab.v1.working';
@@ -34,6 +35,7 @@ async function sliderValues(page, names) {
 
 /** Clicks "Copy link" and returns the share URL (from the clipboard, else the fallback field). */
 async function copyLink(page) {
+  await openTab(page, 'Files');
   await page.getByRole('button', { name: 'Copy link', exact: true }).click();
   const field = page.locator('input[aria-label="Share link"]');
   await field.waitFor({ state: 'visible', timeout: 10_000 });
@@ -70,6 +72,7 @@ describe('persistence: files, share links and storage', { timeout: 10 * WAIT_MS 
   /** Clicks "Export JSON" and returns { text, name } of the downloaded file. */
   async function exportJson(p, file) {
     const download = p.waitForEvent('download', { timeout: 10_000 });
+    await openTab(p, 'Files');
     await p.getByRole('button', { name: 'Export JSON', exact: true }).click();
     const d = await download;
     const path = join(dir, file);
@@ -92,6 +95,7 @@ describe('persistence: files, share links and storage', { timeout: 10 * WAIT_MS 
     assert.match(exported.name, /\.json$/);
 
     // Change the arm: one link fewer and a different cell.
+    await openTab(page, 'Design');
     await page.getByRole('button', { name: 'Delete link', exact: true }).click();
     const n = (await readTable(page))[0].name;
     await setCell(page, `${n} a (m)`, 0.123);
@@ -148,13 +152,17 @@ describe('persistence: files, share links and storage', { timeout: 10 * WAIT_MS 
 
   step('a shared link opens the same arm and pose and leaves the library alone', async () => {
     // A non-default arm and pose, and one saved design in the library.
+    await openTab(page, 'Design');
     await page.getByRole('button', { name: 'Delete link', exact: true }).click();
     const names = (await readTable(page)).map((r) => r.name);
     await setCell(page, `${names[0]} a (m)`, 0.15);
     await setSlider(page, names[0], 40);
     await setSlider(page, names[1], 25);
+    await openTab(page, 'Files');
     await page.getByLabel('Design name', { exact: true }).fill('Library arm');
+    await openTab(page, 'Files');
     await page.getByRole('button', { name: 'Save design', exact: true }).click();
+    await openTab(page, 'Files');
     await page.getByRole('list', { name: 'Saved designs' }).getByText('Library arm').waitFor({ timeout: 5_000 });
     await page.waitForTimeout(AUTOSAVE_WAIT_MS);
 
@@ -190,13 +198,17 @@ describe('persistence: files, share links and storage', { timeout: 10 * WAIT_MS 
   });
 
   step('a saved design is renamed, deleted, and Undo delete brings it back', async () => {
+    await openTab(page, 'Files');
     const list = page.getByRole('list', { name: 'Saved designs' });
     page.once('dialog', (d) => d.accept('Renamed arm'));
+    await openTab(page, 'Files');
     await page.getByRole('button', { name: 'Rename Library arm', exact: true }).click();
     await list.getByText('Renamed arm').waitFor({ timeout: 5_000 });
     assert.deepEqual((await readLibrary(page)).map((e) => e.name), ['Renamed arm']);
+    await openTab(page, 'Files');
     await page.getByRole('button', { name: 'Delete Renamed arm', exact: true }).click();
     await list.getByText('No saved designs yet.').waitFor({ timeout: 5_000 });
+    await openTab(page, 'Files');
     await page.getByRole('button', { name: 'Undo delete', exact: true }).click();
     await list.getByText('Renamed arm').waitFor({ timeout: 5_000 });
     assert.deepEqual((await readLibrary(page)).map((e) => e.name), ['Renamed arm']);
@@ -256,11 +268,15 @@ describe('persistence: files, share links and storage', { timeout: 10 * WAIT_MS 
     try {
       const { page: p } = await openApp(ctx);
       // Save one good design (5 links).
+      await openTab(p, 'Design');
       await p.getByRole('button', { name: 'Delete link', exact: true }).click();
       const good = await readTable(p);
       assert.equal(good.length, pumaTable.length - 1);
+      await openTab(p, 'Files');
       await p.getByLabel('Design name', { exact: true }).fill('Good arm');
+      await openTab(p, 'Files');
       await p.getByRole('button', { name: 'Save design', exact: true }).click();
+      await openTab(p, 'Files');
       await p.getByRole('list', { name: 'Saved designs' }).getByText('Good arm').waitFor({ timeout: 5_000 });
       await p.waitForTimeout(AUTOSAVE_WAIT_MS);
 
@@ -287,6 +303,7 @@ describe('persistence: files, share links and storage', { timeout: 10 * WAIT_MS 
       const goodEntry = lib.find((e) => e.name === 'Good arm');
       assert.ok(goodEntry && !goodEntry.corrupted, `the good entry is listed and readable: ${JSON.stringify(lib)}`);
 
+      await openTab(p, 'Files');
       await p.getByRole('button', { name: 'Open Good arm', exact: true }).click();
       await p.waitForFunction((k) => document.querySelectorAll('table[aria-label="Links"] tbody tr').length === k, good.length, {
         timeout: 5_000,

@@ -14,7 +14,7 @@ import { mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { WAIT_MS, openBrowser, openApp, story, readEe, setSlider, alertText } from './helpers.mjs';
+import { WAIT_MS, openBrowser, openApp, story, readEe, setSlider, alertText, openTab } from './helpers.mjs';
 
 const ROOT = join(dirname(fileURLToPath(import.meta.url)), '..', '..');
 /** Half the edge of the box the panel adds (m). */
@@ -30,6 +30,7 @@ for (const mode of ['webgpu', 'webgl2']) describe(`programs (${mode})`, { timeou
     dir = mkdtempSync(join(tmpdir(), 'linklab-program-'));
     ({ browser, context } = await openBrowser(mode));
     ({ page } = await openApp(context, { mode }));
+    await openTab(page, 'Program');
     await page.getByRole('button', { name: 'Run program', exact: true }).waitFor({ timeout: WAIT_MS });
   });
 
@@ -40,7 +41,7 @@ for (const mode of ['webgpu', 'webgl2']) describe(`programs (${mode})`, { timeou
 
   const runs = () => page.getByTestId('program-runs').evaluate((el) => Number(el.dataset.runs));
   const editor = () => page.getByRole('textbox', { name: 'Program', exact: true });
-  const sliders = () => Promise.all(['L1', 'L2', 'L3', 'L4', 'L5', 'L6'].map((n) => page.getByRole('slider', { name: n, exact: true }).inputValue()));
+  const sliders = () => Promise.all(['L1', 'L2', 'L3', 'L4', 'L5', 'L6'].map((n) => page.getByRole('slider', { name: n, exact: true, includeHidden: true }).inputValue()));
   const boxAt = async () => {
     const v = await Promise.all(['x', 'y', 'z'].map((a) => page.getByLabel(`box 1 ${a} (m)`, { exact: true }).inputValue()));
     return v.map(Number);
@@ -54,6 +55,7 @@ for (const mode of ['webgpu', 'webgl2']) describe(`programs (${mode})`, { timeou
   const near = (a, b, tol, what) => a.forEach((v, k) => assert.ok(Math.abs(v - b[k]) <= tol, `${what}: ${a} vs ${b}`));
 
   async function setProgram(text) {
+    await openTab(page, 'Program');
     await editor().fill(text);
     await editor().blur();
   }
@@ -61,12 +63,15 @@ for (const mode of ['webgpu', 'webgl2']) describe(`programs (${mode})`, { timeou
   /** Runs the program and waits for its result (or its error). */
   async function run() {
     const n0 = await runs();
+    await openTab(page, 'Program');
     await page.getByRole('button', { name: 'Run program', exact: true }).click();
     await page.waitForFunction((n) => Number(document.querySelector('[data-testid=program-runs]').dataset.runs) > n
       || !document.querySelector('[data-testid=program-error]').hidden, n0, { timeout: 30_000 });
   }
 
   async function download(button, file) {
+    const tab = { 'Export JSON': 'Files', 'Export Python': 'Files', 'Export URDF': 'Files', 'Export program CSV': 'Program' }[button];
+    if (tab) await openTab(page, tab);
     const d = page.waitForEvent('download', { timeout: 10_000 });
     await page.getByRole('button', { name: button, exact: true }).click();
     const path = join(dir, file);
@@ -82,6 +87,7 @@ for (const mode of ['webgpu', 'webgl2']) describe(`programs (${mode})`, { timeou
     await setSlider(page, 'L1', 20);
     above = await readEe(page);
     await setSlider(page, 'L1', 0);
+    await openTab(page, 'Program');
     await page.getByRole('button', { name: 'Add box', exact: true }).click();
     const centre = [above[0], above[1], above[2] - 0.1 - HALF];
     for (const [k, axis] of ['x', 'y', 'z'].entries()) {
@@ -111,6 +117,7 @@ for (const mode of ['webgpu', 'webgl2']) describe(`programs (${mode})`, { timeou
     assert.ok(await page.getByTestId('program-error').isHidden(), await page.getByTestId('program-error').textContent());
     assert.equal(await page.getByTestId('program-problems').locator('li').count(), 0);
     // To the end of the playback: the arm at the place pose, the box under its tool.
+    await openTab(page, 'Program');
     const max = await page.getByLabel('Program time', { exact: true }).getAttribute('max');
     await setSlider(page, 'Program time', max);
     assert.ok(Math.abs(Number((await sliders())[0]) + 20) < 1e-3, `joint 1 at the place pose: ${(await sliders())[0]}`);
@@ -183,6 +190,7 @@ for (const mode of ['webgpu', 'webgl2']) describe(`objects and jogging (${mode})
     let context;
     ({ browser, context } = await openBrowser(mode));
     ({ page } = await openApp(context, { mode }));
+    await openTab(page, 'Program');
     await page.getByRole('button', { name: 'Add box', exact: true }).waitFor({ timeout: WAIT_MS });
   });
 
@@ -194,7 +202,7 @@ for (const mode of ['webgpu', 'webgl2']) describe(`objects and jogging (${mode})
     const v = await Promise.all(['x', 'y', 'z'].map((a) => page.getByLabel(`box 1 ${a} (m)`, { exact: true }).inputValue()));
     return v.map(Number);
   };
-  const joint1 = async () => Number(await page.getByRole('slider', { name: 'L1', exact: true }).inputValue());
+  const joint1 = async () => Number(await page.getByRole('slider', { name: 'L1', exact: true, includeHidden: true }).inputValue());
   /** Presses keys with the focus off every text field, as a user jogging from the 3D view. */
   async function press(...keys) {
     await page.locator('h1').click();
@@ -205,12 +213,15 @@ for (const mode of ['webgpu', 'webgl2']) describe(`objects and jogging (${mode})
 
   step('a box added under the tool is gripped, carried by joint 1, released, and Undo puts it back', async () => {
     const [tx, ty, tz] = await readEe(page);
+    await openTab(page, 'Program');
     await page.getByRole('button', { name: 'Add box', exact: true }).click();
     const start = await boxAt();
     assert.ok(Math.abs(start[0] - tx) < 1e-3 && Math.abs(start[1] - ty) < 1e-3 && Math.abs(start[2] - (tz - HALF)) < 1e-3, `the box under the tool: ${start} vs ${[tx, ty, tz]}`);
+    await openTab(page, 'Program');
     await page.getByRole('button', { name: 'Grip', exact: true }).click();
     assert.equal(await page.getByTestId('gripped').textContent(), 'holding box 1');
     await setSlider(page, 'L1', 30);
+    await openTab(page, 'Program');
     await page.getByRole('button', { name: 'Release', exact: true }).click();
     assert.equal(await page.getByTestId('gripped').textContent(), '');
     const moved = await boxAt();
@@ -220,6 +231,7 @@ for (const mode of ['webgpu', 'webgl2']) describe(`objects and jogging (${mode})
     await page.getByRole('button', { name: 'Undo', exact: true }).click();
     const back = await boxAt();
     back.forEach((v, k) => assert.ok(Math.abs(v - start[k]) < 1e-9, `Undo puts it back: ${back} vs ${start}`));
+    await openTab(page, 'Program');
     await page.getByRole('button', { name: 'Grip', exact: true }).click();
     assert.match(await alertText(page) ?? '', /touches no object/, 'joint 1 is still at 30°: the tool is away from the box');
   });
@@ -249,6 +261,7 @@ for (const mode of ['webgpu', 'webgl2']) describe(`objects and jogging (${mode})
     await setSlider(page, 'L1', 0);
     await press('1', 'ArrowRight', 'ArrowRight');
     assert.ok(Math.abs(await joint1() - 2) < 1e-6, `two 1° steps: ${await joint1()}`);
+    await openTab(page, 'Joints');
     const max = Number(await page.getByRole('slider', { name: 'L1', exact: true }).getAttribute('max'));
     await setSlider(page, 'L1', max - 0.5);
     await page.waitForTimeout(800);
@@ -261,6 +274,7 @@ for (const mode of ['webgpu', 'webgl2']) describe(`objects and jogging (${mode})
 
   step('in the base frame, Page Up jogs the tool 5 mm up', async () => {
     await setSlider(page, 'L1', 0);
+    await openTab(page, 'Joints');
     await page.getByLabel('Jog mode', { exact: true }).selectOption('base');
     const before = await readEe(page);
     await press('PageUp');

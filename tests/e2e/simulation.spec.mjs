@@ -17,7 +17,7 @@ import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import pngjs from 'pngjs';
 import { diffFraction } from './image.mjs';
-import { WAIT_MS, openBrowser, openApp, waitForAlert, story, metric, setSlider, frames, waitFramesAbove } from './helpers.mjs';
+import { WAIT_MS, openBrowser, openApp, waitForAlert, story, metric, setSlider, frames, waitFramesAbove, openTab } from './helpers.mjs';
 
 const { PNG } = pngjs;
 
@@ -46,6 +46,7 @@ for (const mode of ['webgpu', 'webgl2']) describe(`the simulation panel (${mode}
     dir = mkdtempSync(join(tmpdir(), 'linklab-sim-'));
     ({ browser, context } = await openBrowser(mode));
     ({ page } = await openApp(context, { mode }));
+    await openTab(page, 'Simulation');
     await page.getByRole('button', { name: 'Simulate', exact: true }).waitFor({ timeout: WAIT_MS });
   });
 
@@ -60,12 +61,15 @@ for (const mode of ['webgpu', 'webgl2']) describe(`the simulation panel (${mode}
   async function simulate() {
     const n0 = await runs();
     const t0 = Date.now();
+    await openTab(page, 'Simulation');
     await page.getByRole('button', { name: 'Simulate', exact: true }).click();
     await page.waitForFunction((n) => Number(document.querySelector('[data-testid=sim-stop]').dataset.runs) > n, n0, { timeout: 30_000 });
     return Date.now() - t0;
   }
 
   async function download(button, file) {
+    const tab = { 'Export JSON': 'Files', 'Export simulation CSV': 'Simulation', 'Export samples CSV': 'Trajectory', 'Export CSV': 'Trajectory' }[button];
+    if (tab) await openTab(page, tab);
     const d = page.waitForEvent('download', { timeout: 10_000 });
     await page.getByRole('button', { name: button, exact: true }).click();
     const path = join(dir, file);
@@ -84,9 +88,12 @@ for (const mode of ['webgpu', 'webgl2']) describe(`the simulation panel (${mode}
   const step = story(`simulating the Puma 560 (${mode})`);
 
   step('PD with gravity compensation holds the pose for 2 s; the plots draw every joint', async () => {
+    await openTab(page, 'Simulation');
     assert.equal(await page.getByLabel('Controller', { exact: true }).inputValue(), 'pd');
+    await openTab(page, 'Simulation');
     const gains = page.getByRole('table', { name: 'Gains' }).locator('tbody tr');
     assert.equal(await gains.count(), 6);
+    await openTab(page, 'Simulation');
     const kp1 = Number(await page.getByLabel('Kp 2 (N·m/rad)', { exact: true }).inputValue());
     assert.ok(kp1 > 0, `a default Kp from the inertia (${kp1})`);
     const ms = await simulate();
@@ -102,6 +109,7 @@ for (const mode of ['webgpu', 'webgl2']) describe(`the simulation panel (${mode}
   });
 
   step('with no controller the arm falls and the energy readout shows', async () => {
+    await openTab(page, 'Simulation');
     await page.getByLabel('Controller', { exact: true }).selectOption('none');
     await simulate();
     const s = await csv('fall.csv');
@@ -114,10 +122,13 @@ for (const mode of ['webgpu', 'webgl2']) describe(`the simulation panel (${mode}
 
   step('the run plays back: the arm falls on the screen, and the time slider scrubs', async () => {
     const z0 = await page.getByTestId('ee-z').textContent();
+    await openTab(page, 'Simulation');
     await page.getByLabel('Simulation speed', { exact: true }).selectOption('4');
+    await openTab(page, 'Simulation');
     await page.getByRole('button', { name: 'Play simulation', exact: true }).click();
     await page.waitForFunction(() => /^2 s$/.test(document.querySelector('[data-testid=simulation-time]').textContent), null, { timeout: 10_000 });
     assert.notEqual(await page.getByTestId('ee-z').textContent(), z0, 'the arm moved');
+    await openTab(page, 'Simulation');
     await page.getByLabel('Simulation time', { exact: true }).evaluate((el) => {
       el.value = '0';
       el.dispatchEvent(new Event('input', { bubbles: true }));
@@ -126,9 +137,11 @@ for (const mode of ['webgpu', 'webgl2']) describe(`the simulation panel (${mode}
   });
 
   step('bad gains are refused by name and change nothing', async () => {
+    await openTab(page, 'Simulation');
     await page.getByLabel('Controller', { exact: true }).selectOption('pd');
     const before = await runs();
     await type('Kp 1 (N·m/rad)', '-5');
+    await openTab(page, 'Simulation');
     await page.getByRole('button', { name: 'Simulate', exact: true }).click();
     const alert = await waitForAlert(page);
     assert.match(alert, /simulation\.kp\[0\]/);
@@ -182,6 +195,7 @@ for (const mode of ['webgpu', 'webgl2']) describe(`the simulation panel (${mode}
   });
 
   step('a torque limit saturates the command and the plot shades where', async () => {
+    await openTab(page, 'Design');
     await page.getByRole('row').filter({ has: page.getByLabel('Link 2 name', { exact: true }) }).click();
     await type('L2 torque limit tau_max', '20');
     await page.waitForFunction(() => document.querySelector('input[aria-label="L2 torque limit tau_max"]')?.value === '20');
@@ -191,12 +205,14 @@ for (const mode of ['webgpu', 'webgl2']) describe(`the simulation panel (${mode}
     assert.ok(column(s, 'tau2').every((v) => Math.abs(v) <= 20 + 1e-12), '|tau2| ≤ 20 N·m');
     const shaded = await page.getByRole('figure', { name: 'Commanded torque' }).locator('rect.limit').count();
     assert.ok(shaded > 0, 'the saturated span is shaded');
+    await openTab(page, 'Design');
     await type('L2 torque limit tau_max', '');
   });
 
   step('a divergent run stops with the time and the joint, and plots only finite numbers', async () => {
     // Held at rest where it is, with gravity compensated, the arm has nothing to diverge from:
     // without the compensation it sags, and a step far too long for the gains blows that up.
+    await openTab(page, 'Simulation');
     await page.getByLabel('gravity compensation (PD)').uncheck();
     await type('Step (ms)', '20');
     for (let j = 1; j <= 6; j++) await type(`Kp ${j} (N·m/rad)`, '1e6');
@@ -258,7 +274,9 @@ for (const mode of ['webgpu', 'webgl2']) describe(`the simulation panel (${mode}
   const shot = async () => PNG.sync.read(await page.getByTestId('viewport').screenshot({ timeout: WAIT_MS }));
 
   step('a long workspace sampling shows its progress, and Cancel stops it', async () => {
+    await openTab(page, 'Workspace');
     await type('Workspace samples', '2000000');
+    await openTab(page, 'Workspace');
     await page.getByRole('button', { name: 'Workspace', exact: true }).click();
     const progress = page.getByRole('progressbar', { name: 'Workspace progress' });
     await progress.waitFor({ timeout: 10_000 });
@@ -277,7 +295,7 @@ for (const mode of ['webgpu', 'webgl2']) describe(`the simulation panel (${mode}
       observer.observe({ type: 'longtask' });
       const legend = document.querySelector('[data-testid=workspace-legend]');
       const canvas = document.querySelector('[data-testid=viewport]');
-      const button = [...document.querySelectorAll('button')].find((b) => b.textContent === 'Workspace');
+      const button = [...document.querySelectorAll('#panel-workspace button')].find((b) => b.textContent === 'Workspace');
       const t0 = performance.now();
       button.click();
       // Shown once the cloud's 200,000 dash ends are on the GPU (a slice a frame; thinned on
@@ -303,6 +321,7 @@ for (const mode of ['webgpu', 'webgl2']) describe(`the simulation panel (${mode}
     await page.waitForTimeout(300);
     const section = await shot();
     assert.ok(diffFraction(cloud, section) > 0.005, 'the section view draws fewer points');
+    await openTab(page, 'Workspace');
     await page.getByRole('button', { name: 'Clear workspace', exact: true }).click();
     await page.getByTestId('workspace-legend').waitFor({ state: 'hidden', timeout: 5_000 });
   });

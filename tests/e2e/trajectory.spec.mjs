@@ -11,7 +11,7 @@ import { mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { WAIT_MS, openBrowser, openApp, waitForAlert, story, metric, setSlider } from './helpers.mjs';
+import { WAIT_MS, openBrowser, openApp, waitForAlert, story, metric, setSlider, openTab } from './helpers.mjs';
 
 const ROOT = join(dirname(fileURLToPath(import.meta.url)), '..', '..');
 const DEG = 180 / Math.PI;
@@ -55,6 +55,7 @@ async function statuses(page) {
 async function compute(page) {
   const computes = () => page.evaluate(() => Number(document.querySelector('table[aria-label="Way-points"]').dataset.computes));
   const n0 = await computes();
+  await openTab(page, 'Trajectory');
   await page.getByRole('button', { name: 'Compute', exact: true }).click();
   await page.waitForFunction((n) => Number(document.querySelector('table[aria-label="Way-points"]').dataset.computes) > n, n0, { timeout: 20_000 });
   assert.ok([...(await statuses(page))].every((s) => s !== 'not computed'), 'every way-point has a status');
@@ -79,6 +80,8 @@ for (const mode of ['webgpu', 'webgl2']) describe(`the trajectory panel (${mode}
   });
 
   async function download(button, file, within = page) {
+    const tab = { 'Export JSON': 'Files', 'Export simulation CSV': 'Simulation', 'Export samples CSV': 'Trajectory', 'Export CSV': 'Trajectory' }[button];
+    if (tab) await openTab(page, tab);
     const d = page.waitForEvent('download', { timeout: 10_000 });
     await within.getByRole('button', { name: button, exact: true }).click();
     const path = join(dir, file);
@@ -90,7 +93,9 @@ for (const mode of ['webgpu', 'webgl2']) describe(`the trajectory panel (${mode}
 
   step('three way-points typed into the table compute, every point converged', async () => {
     for (let i = 0; i < POSES.length; i++) {
+      await openTab(page, 'Trajectory');
       await page.getByRole('button', { name: 'Add way-point', exact: true }).click();
+      await openTab(page, 'Trajectory');
       await page.getByLabel(`Way-point ${i + 1} x (m)`, { exact: true }).waitFor({ timeout: 5_000 });
       for (let k = 0; k < 6; k++) {
         const unit = k < 3 ? 'm' : '°';
@@ -109,10 +114,13 @@ for (const mode of ['webgpu', 'webgl2']) describe(`the trajectory panel (${mode}
 
   step('playback moves the arm and scrubbing sets the time', async () => {
     const x0 = await page.getByTestId('ee-x').textContent();
+    await openTab(page, 'Trajectory');
     await page.getByLabel('Speed', { exact: true }).selectOption('4');
+    await openTab(page, 'Trajectory');
     await page.getByRole('button', { name: 'Play', exact: true }).click();
     await page.waitForFunction(() => /^2 s$/.test(document.querySelector('[data-testid=playback-time]').textContent), null, { timeout: 10_000 });
     assert.notEqual(await page.getByTestId('ee-x').textContent(), x0, 'the arm moved');
+    await openTab(page, 'Trajectory');
     await page.getByLabel('Playback time', { exact: true }).evaluate((el) => {
       el.value = '1';
       el.dispatchEvent(new Event('input', { bubbles: true }));
@@ -161,6 +169,7 @@ for (const mode of ['webgpu', 'webgl2']) describe(`the trajectory panel (${mode}
     // Through the button, as a user picks the file: its click on the hidden input must not
     // re-enter the toolbar's handler (that threw "closure invoked recursively" into the page).
     const chooser = page.waitForEvent('filechooser', { timeout: 10_000 });
+    await openTab(page, 'Trajectory');
     await page.getByRole('button', { name: 'Import CSV', exact: true }).click();
     await (await chooser).setFiles(path);
     await page.waitForFunction(() => /Imported the way-points/.test(document.querySelector('[role=status]')?.textContent ?? ''), null, { timeout: 5_000 });
@@ -178,18 +187,21 @@ for (const mode of ['webgpu', 'webgl2']) describe(`the trajectory panel (${mode}
 
   step('the share link reopens the design with the same way-points', async () => {
     const before = await readWaypoints(page);
+    await openTab(page, 'Files');
     await page.getByRole('button', { name: 'Copy link', exact: true }).click();
     const field = page.locator('input[aria-label="Share link"]');
     await field.waitFor({ state: 'visible', timeout: 10_000 });
     const url = await field.inputValue();
     const other = await context.newPage();
     await other.goto(url, { waitUntil: 'load', timeout: WAIT_MS });
+    await openTab(other, 'Trajectory');
     await other.getByRole('table', { name: 'Way-points' }).locator('tbody tr').nth(2).waitFor({ timeout: WAIT_MS });
     assert.deepEqual((await readWaypoints(other)).map((r) => [r.cells, r.interp]), before.map((r) => [r.cells, r.interp]));
     await other.close();
   });
 
   step('Compute of a 1000- and a 10,000-sample Cartesian trajectory (figures: time and longest main-thread task)', async (t) => {
+    await openTab(page, 'Trajectory');
     const rate = page.getByLabel('Samples per second', { exact: true });
     for (const [hz, samples] of [[500, 1001], [5000, 10001]]) {
       await rate.fill(String(hz));
@@ -234,13 +246,16 @@ for (const mode of ['webgpu', 'webgl2']) describe(`the trajectory panel (${mode}
   });
 
   step('a long Compute shows its progress and Cancel stops it, keeping the last plan', async () => {
+    await openTab(page, 'Trajectory');
     const rate = page.getByLabel('Samples per second', { exact: true });
     await setCell(page, 'Way-point 3 t (s)', 30);
     await rate.fill('10000');
     await rate.press('Enter');
+    await openTab(page, 'Trajectory');
     await page.getByRole('button', { name: 'Compute', exact: true }).click();
     const cancel = page.getByRole('button', { name: 'Cancel', exact: true });
     await cancel.waitFor({ timeout: 10_000 });
+    await openTab(page, 'Trajectory');
     assert.ok(await page.getByLabel('Compute progress', { exact: true }).isVisible(), 'a progress bar');
     await cancel.click();
     await page.waitForFunction(() => /Compute was cancelled/.test(document.querySelector('[role=status]')?.textContent ?? ''), null, { timeout: 10_000 });
@@ -268,6 +283,7 @@ for (const mode of ['webgpu', 'webgl2']) describe(`the trajectory panel (${mode}
     // Joint values with q5 = 0 line up the Puma's wrist axes.
     await page.locator('table[aria-label="Way-points"] tbody tr').nth(2).locator('select[aria-label="Way-point 3 target"]').selectOption('joints');
     for (const [j, v] of [[1, 20], [2, 30], [3, -40], [4, 10], [5, 0], [6, 15]]) {
+      await openTab(page, 'Trajectory');
       const cell = page.getByLabel(`Way-point 3 q${j} (°)`, { exact: true });
       await cell.fill(String(v));
       await cell.press('Enter');
@@ -279,14 +295,18 @@ for (const mode of ['webgpu', 'webgl2']) describe(`the trajectory panel (${mode}
 
   step('playback of 7 joints × 1000 samples: main-thread time per frame (a figure; sanity bound only)', async (t) => {
     await page.getByRole('combobox', { name: 'Preset' }).selectOption('redundant7');
+    await openTab(page, 'Joints');
     await page.getByRole('slider', { name: 'L7', exact: true }).waitFor({ state: 'attached', timeout: 10_000 });
     const rows = page.locator('table[aria-label="Way-points"] tbody tr');
     while ((await rows.count()) > 0) await page.getByRole('button', { name: 'Delete way-point', exact: true }).click();
     for (const [name, v] of [['L2', 30], ['L4', -60], ['L6', 45]]) await setSlider(page, name, v);
+    await openTab(page, 'Trajectory');
     await page.getByRole('button', { name: 'Add way-point', exact: true }).click();
     for (const [name, v] of [['L1', 60], ['L2', 10], ['L4', -90]]) await setSlider(page, name, v);
+    await openTab(page, 'Trajectory');
     await page.getByRole('button', { name: 'Add way-point', exact: true }).click();
     await setCell(page, 'Way-point 2 t (s)', 4);
+    await openTab(page, 'Trajectory');
     const rate = page.getByLabel('Samples per second', { exact: true });
     await rate.fill('250');
     await rate.press('Enter');

@@ -15,7 +15,7 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import pngjs from 'pngjs';
-import { WAIT_MS, openBrowser, openApp, story, dragToolHandle, waitForTable } from './helpers.mjs';
+import { WAIT_MS, openBrowser, openApp, story, dragToolHandle, waitForTable, openTab } from './helpers.mjs';
 import { colouredBox, diffFraction } from './image.mjs';
 
 const { PNG } = pngjs;
@@ -63,6 +63,7 @@ for (const mode of ['webgpu', 'webgl2']) {
 
     step('"Import URDF" of the .zip reads the arm and its 13 meshes', async () => {
       const chooser = page.waitForEvent('filechooser', { timeout: 10_000 });
+      await openTab(page, 'Files');
       await button('Import URDF').click();
       await (await chooser).setFiles(ZIP);
       await page.waitForFunction(() => /Imported so100\.urdf/.test(document.querySelector('[role=status]')?.textContent ?? ''), null, { timeout: WAIT_MS });
@@ -70,7 +71,8 @@ for (const mode of ['webgpu', 'webgl2']) {
       assert.match(text, /^Imported so100\.urdf: 6 joints, from base to jaw\./);
       assert.match(text, /Drawn with 13 of its meshes \(\d+ triangles\)\./);
       assert.match(text, /A share link carries the arm, not its visuals or meshes/);
-      await page.getByRole('slider', { name: 'shoulder_pan', exact: true }).waitFor({ state: 'attached', timeout: WAIT_MS });
+      await openTab(page, 'Joints');
+      await page.getByRole('slider', { name: 'shoulder_pan', exact: true, includeHidden: true }).waitFor({ state: 'attached', timeout: WAIT_MS });
       assert.deepEqual(errors.pageErrors, []);
     });
 
@@ -105,7 +107,8 @@ for (const mode of ['webgpu', 'webgl2']) {
       await page.waitForTimeout(1500); // the autosave
       await page.reload({ waitUntil: 'load', timeout: WAIT_MS });
       await waitForTable(page);
-      await page.getByRole('slider', { name: 'shoulder_pan', exact: true }).waitFor({ state: 'attached', timeout: WAIT_MS });
+      await openTab(page, 'Joints');
+      await page.getByRole('slider', { name: 'shoulder_pan', exact: true, includeHidden: true }).waitFor({ state: 'attached', timeout: WAIT_MS });
       await page.waitForFunction(() => document.querySelector('[data-testid=grid-scale]')?.textContent === 'grid 50 mm', null, { timeout: WAIT_MS });
       let yellow = 0;
       for (let k = 0; k < 20 && yellow <= 0.03; k++) {
@@ -119,23 +122,28 @@ for (const mode of ['webgpu', 'webgl2']) {
 
     step('"Copy link" says the link carries no meshes', async () => {
       await context.grantPermissions(['clipboard-read', 'clipboard-write']);
+      await openTab(page, 'Files');
       await button('Copy link').click();
       await page.waitForFunction(() => /Link copied|clipboard was refused/.test(document.querySelector('[role=status]')?.textContent ?? ''), null, { timeout: WAIT_MS });
       assert.match(await status(), /A share link carries the arm, not its visuals or meshes/);
     });
 
     step('a design saved in the library keeps its meshes: opened after another arm, it is drawn with them', async () => {
+      await openTab(page, 'Files');
       await page.getByLabel('Design name').fill('SO-100 with meshes');
+      await openTab(page, 'Files');
       await button('Save design').click();
       await page.waitForFunction(() => /Saved “SO-100 with meshes”/.test(document.querySelector('[role=status]')?.textContent ?? ''), null, { timeout: WAIT_MS });
       await page.waitForTimeout(1000); // its meshes written beside it
       const chooser = page.waitForEvent('filechooser', { timeout: 10_000 });
+      await openTab(page, 'Files');
       await button('Import URDF').click();
       await (await chooser).setFiles(UR10);
       await page.waitForFunction(() => /Imported ur10\.urdf/.test(document.querySelector('[role=status]')?.textContent ?? ''), null, { timeout: WAIT_MS });
       assert.match(await status(), /Its meshes are not drawn \(LinkLab's solids stand in\): import the URDF with its mesh files/);
       await settle();
       assert.ok(yellowFraction(await shot()) < 0.01, 'the UR10 is not drawn in SO-100 yellow');
+      await openTab(page, 'Files');
       await button('Open SO-100 with meshes').click();
       let yellow = 0;
       for (let k = 0; k < 20 && yellow <= 0.03; k++) {
@@ -147,6 +155,7 @@ for (const mode of ['webgpu', 'webgl2']) {
 
     step('"Import URDF folder" with a mesh taken out names it and draws the others', async () => {
       const chooser = page.waitForEvent('filechooser', { timeout: 10_000 });
+      await openTab(page, 'Files');
       await button('Import URDF folder').click();
       await (await chooser).setFiles(join(folder, 'SO100'));
       await page.waitForFunction(() => /Imported SO100\/so100\.urdf/.test(document.querySelector('[role=status]')?.textContent ?? ''), null, { timeout: WAIT_MS });
@@ -164,6 +173,7 @@ for (const mode of ['webgpu', 'webgl2']) {
       await cdp.send('Storage.clearDataForOrigin', { origin, storageTypes: 'indexeddb' });
       await cdp.send('Storage.overrideQuotaForOrigin', { origin, quotaSize: 200_000 });
       const chooser = page.waitForEvent('filechooser', { timeout: 10_000 });
+      await openTab(page, 'Files');
       await button('Import URDF').click();
       await (await chooser).setFiles(ZIP);
       await page.waitForFunction(() => /The meshes are not kept/.test(document.querySelector('[role=status]')?.textContent ?? ''), null, { timeout: WAIT_MS });

@@ -9,7 +9,7 @@ import assert from 'node:assert/strict';
 import { mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
-import { WAIT_MS, openBrowser, openApp, waitForTable, readTable, readEe, setCell, setSlider, slider, waitForAlert, story } from './helpers.mjs';
+import { WAIT_MS, openBrowser, openApp, waitForTable, readTable, readEe, setCell, setSlider, slider, waitForAlert, story, openTab } from './helpers.mjs';
 
 const FIXTURE = new URL('../fixtures/planar_branch.urdf', import.meta.url);
 
@@ -84,6 +84,7 @@ for (const mode of ['webgpu', 'webgl2']) {
       const q = [];
       for (const n of names) q.push(Number(await slider(page, n).inputValue()));
       const download = page.waitForEvent('download', { timeout: WAIT_MS });
+      await openTab(page, 'Files');
       await page.getByRole('button', { name: 'Export URDF', exact: true }).click();
       urdfPath = join(dir, 'puma.urdf');
       await (await download).saveAs(urdfPath);
@@ -125,11 +126,13 @@ for (const mode of ['webgpu', 'webgl2']) {
 
     step('Convert to DH: the same arm in standard DH, joint values kept', async () => {
       const before = await readEe(page);
+      await openTab(page, 'Files');
       await page.getByRole('button', { name: 'Convert to DH', exact: true }).click();
       await page.waitForFunction(() => document.querySelector('select[aria-label="DH convention"]')?.value === 'standard', null, { timeout: WAIT_MS });
       assert.match(await notice(page, /Converted to/), /Converted to standard DH/);
       assert.ok((await headings(page)).includes('a (m)'));
       assert.ok(close(await readEe(page), before), 'the tool has not moved');
+      await openTab(page, 'Files');
       assert.ok(await page.getByRole('button', { name: 'Convert to DH', exact: true }).isHidden(), 'nothing left to convert');
       // And back: "general" in the DH select writes it in the general form again.
       await page.getByRole('combobox', { name: 'DH convention' }).selectOption('general');
@@ -139,6 +142,7 @@ for (const mode of ['webgpu', 'webgl2']) {
 
     step('a share link of a general design reopens it', async () => {
       const ee = await readEe(page);
+      await openTab(page, 'Files');
       await page.getByRole('button', { name: 'Copy link', exact: true }).click();
       const field = page.locator('input[aria-label="Share link"]');
       await field.waitFor({ state: 'visible', timeout: 10_000 });

@@ -11,7 +11,7 @@ import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import pngjs from 'pngjs';
 import { launch, appUrl, modeConfig, watchErrors } from './browser.mjs';
-import { WAIT_MS, median, metric, frames, waitFramesAbove } from './helpers.mjs';
+import { WAIT_MS, median, metric, frames, waitFramesAbove, openTab } from './helpers.mjs';
 import { diffFraction, foregroundFraction, viewOf, writeDifference } from './image.mjs';
 
 const { PNG } = pngjs;
@@ -168,6 +168,7 @@ for (const mode of ['webgpu', 'webgl2']) {
     test('frame time while orbiting the 7-DOF preset (a figure; sanity bound only)', async (t) => {
       const n0 = await frames(page);
       await page.locator('select[aria-label=Preset]').selectOption('redundant7');
+      await openTab(page, 'Joints');
       await page.getByRole('slider', { name: 'L7', exact: true }).waitFor({ state: 'attached', timeout: 10_000 });
       await waitFramesAbove(page, n0, 10_000);
       await waitIdle(page);

@@ -4,7 +4,7 @@
 
 import { describe, test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { WAIT_MS, AUTOSAVE_WAIT_MS, openBrowser, openApp, waitForTable, readTable, slider, story } from './helpers.mjs';
+import { WAIT_MS, AUTOSAVE_WAIT_MS, openBrowser, openApp, waitForTable, readTable, slider, story, openTab } from './helpers.mjs';
 
 const PAYLOAD = '<img src=x onerror=alert(1)>';
 
@@ -50,6 +50,7 @@ describe('a link named like HTML stays text', { timeout: 4 * WAIT_MS }, () => {
     assert.equal(await s.count(), 1, `${where}: the slider's accessible name is the literal payload`);
     const label = page.locator('label[for="joint-0"]');
     assert.equal(await label.textContent(), PAYLOAD, `${where}: the slider label shows the literal text`);
+    await openTab(page, 'Design');
     assert.equal(await page.getByLabel('Link 1 name', { exact: true }).inputValue(), PAYLOAD, `${where}: name cell`);
     assert.ok(
       (await page.getByLabel(`${PAYLOAD} a (m)`, { exact: true }).count()) === 1,
@@ -61,6 +62,7 @@ describe('a link named like HTML stays text', { timeout: 4 * WAIT_MS }, () => {
 
   step('renaming link 1 creates no element and fires no dialog', async () => {
     assert.equal(await page.locator('img').count(), 0, 'the app itself has no <img>');
+    await openTab(page, 'Design');
     const name = page.getByLabel('Link 1 name', { exact: true });
     await name.fill(PAYLOAD);
     await name.press('Enter');

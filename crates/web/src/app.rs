@@ -230,7 +230,8 @@ pub fn App() -> impl IntoView {
     };
     view! {
         {(!embed).then(toolbar)}
-        <Messages />
+        // In the work area where there is one: a message never resizes the 3D view.
+        {embed.then(|| view! { <Messages /> })}
         <main class=if embed { "layout embed" } else { "layout" } node_ref=layout>
             <section class="panel view-panel">
                 <Viewport />
@@ -271,9 +272,9 @@ fn autosave(ctx: Ctx) {
     });
 }
 
-/// The error banner and the notice line under the toolbar (each hidden while empty).
+/// The error banner and the notice line (each hidden while empty).
 #[component]
-fn Messages() -> impl IntoView {
+pub fn Messages() -> impl IntoView {
     let ctx = expect_context::<Ctx>();
     view! {
         <p class="error" role="alert" hidden=move || ctx.error.with(Option::is_none)>

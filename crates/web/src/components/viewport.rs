@@ -41,8 +41,8 @@ struct ViewState {
     /// The standard view each view looks from, until it is orbited (its label).
     looks: [Option<StandardView>; MAX_VIEWS],
     scene: Scene,
-    /// Design revision and number of meshes loaded the camera was last fitted to.
-    fitted: Option<(u64, usize)>,
+    /// What the camera was last fitted to ([`FitKey`]).
+    fitted: Option<FitKey>,
     frames_drawn: u64,
     frame_pending: bool,
     /// Pointer down: start and last position, pan instead of orbit, the view.
@@ -117,6 +117,28 @@ impl Overlay {
 }
 
 type Shared = Rc<RefCell<ViewState>>;
+
+/// What makes the view fit the arm again: another arm (its name, its number of links, its
+/// reach to the millimetre) or other meshes. Moving an object, a colour or a mass keeps the
+/// user's camera.
+#[derive(Clone, Debug, PartialEq)]
+struct FitKey {
+    name: String,
+    links: usize,
+    reach_mm: i64,
+    meshes: usize,
+}
+
+impl FitKey {
+    fn of(model: &linklab_kin::Model, meshes: usize) -> FitKey {
+        FitKey {
+            name: model.robot().name.clone(),
+            links: model.dof(),
+            reach_mm: (scene::arm_reach(model) * 1000.0).round() as i64,
+            meshes,
+        }
+    }
+}
 /// A pointer position on the canvas (css px).
 type CssPoint = (f64, f64);
 
@@ -371,10 +393,9 @@ pub fn Viewport() -> impl IntoView {
                     .with(|m| ctx.with_robot(|r| scene::visual_meshes(r, |name| m.loaded(name)))),
                 skeleton: ctx.skeleton.get(),
             });
-            let revision = (
-                ctx.store.with(|s| s.revision()),
-                ctx.meshes.with(|m| m.0.len()),
-            );
+            let fit_key = ctx
+                .store
+                .with(|s| FitKey::of(s.model(), ctx.meshes.with(|m| m.0.len())));
             ctx.kin.with(|(_, frames, tool)| {
                 let mut st = shared.borrow_mut();
                 st.tool = tool.translation.vector.map(|c| c as f32).into();
@@ -385,13 +406,13 @@ pub fn Viewport() -> impl IntoView {
                 st.scene = ctx
                     .store
                     .with_untracked(|s| scene::build(s.model(), frames, tool, &opts));
-                if st.fitted != Some(revision) && st.canvas.is_some() {
+                if st.fitted.as_ref() != Some(&fit_key) && st.canvas.is_some() {
                     // Every view shown, keeping its viewing direction across edits (a new layout
                     // fits its views when it is chosen).
                     for i in 0..st.layout.count() {
                         st.fit(i);
                     }
-                    st.fitted = Some(revision);
+                    st.fitted = Some(fit_key);
                 }
             });
             schedule(&shared);

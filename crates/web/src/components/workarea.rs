@@ -6,6 +6,7 @@
 use leptos::prelude::*;
 use wasm_bindgen::JsCast;
 
+use crate::app::Messages;
 use crate::browser::{self, LocalStorage};
 use crate::components::jog::Jog;
 use crate::components::library::Library;
@@ -150,6 +151,7 @@ pub fn WorkArea() -> impl IntoView {
             on:keydown=on_splitter_key on:pointerdown=on_down on:pointermove=on_move
             on:pointerup=on_up on:pointercancel=on_up></div>
         <section class="panel workarea">
+            <Messages />
             <div class="tabs" role="tablist" aria-label="Tools" on:keydown=on_tab_key>
                 {Tab::ALL.into_iter().enumerate().map(|(i, t)| view! {
                     <button role="tab" id=format!("tab-{}", t.key()) aria-controls=format!("panel-{}", t.key())
