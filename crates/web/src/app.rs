@@ -7,6 +7,7 @@ use linklab_kin::Convention;
 
 use crate::browser::{self, LocalStorage};
 use crate::components::library::{convert, install_drop_target};
+use crate::components::messages::Messages;
 use crate::components::workarea::WorkArea;
 use crate::components::{joints::JointSliders, viewport::Viewport};
 use crate::ctx::{Ctx, Overlay};
@@ -270,20 +271,6 @@ fn autosave(ctx: Ctx) {
         .ok();
         pending.set_value(handle);
     });
-}
-
-/// The error banner and the notice line (each hidden while empty).
-#[component]
-pub fn Messages() -> impl IntoView {
-    let ctx = expect_context::<Ctx>();
-    view! {
-        <p class="error" role="alert" hidden=move || ctx.error.with(Option::is_none)>
-            {move || ctx.error.with(|e| e.as_ref().map(ToString::to_string).unwrap_or_default())}
-        </p>
-        <p class="notice" role="status" hidden=move || ctx.notice.with(Option::is_none)>
-            {move || ctx.notice.get().unwrap_or_default()}
-        </p>
-    }
 }
 
 /// The work area beside the view (its tabs and the split); or, `embed`ded, the joint sliders

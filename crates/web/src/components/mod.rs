@@ -6,6 +6,7 @@ pub mod joints;
 pub mod library;
 pub mod link_table;
 pub mod matrices;
+pub mod messages;
 pub mod motion;
 pub mod objects;
 pub mod plan_view;

@@ -6,10 +6,13 @@
 use leptos::prelude::*;
 use wasm_bindgen::JsCast;
 
-use crate::app::Messages;
 use crate::browser::{self, LocalStorage};
 use crate::components::jog::Jog;
+use crate::components::joints::JointSliders;
 use crate::components::library::Library;
+use crate::components::link_table::LinkTable;
+use crate::components::matrices::Matrices;
+use crate::components::messages::Messages;
 use crate::components::motion::Motion;
 use crate::components::objects::Objects;
 use crate::components::program::Program;
@@ -17,7 +20,6 @@ use crate::components::properties::LinkProperties;
 use crate::components::simulation::Simulation;
 use crate::components::trajectory::Trajectory;
 use crate::components::workspace::Workspace;
-use crate::components::{joints::JointSliders, link_table::LinkTable, matrices::Matrices};
 use crate::ctx::Ctx;
 use crate::storage::KeyValue;
 use crate::tabs::{clamp_split, split_after_key, split_from_storage, Tab, SPLIT_MAX, SPLIT_MIN};
