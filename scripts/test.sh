@@ -14,15 +14,17 @@
 #   LINKLAB_SKIP_WASM=1     skip layer 2
 #   LINKLAB_SKIP_E2E=1      skip layer 3
 #   LINKLAB_GZIP_BUDGET=N     bytes allowed for gzip -9 of the WebGPU build's .wasm + .js
-#                             (default 800 000)
-#   LINKLAB_GZIP_BUDGET_GL=N  the same for the WebGL2 build (default 800 000)
+#                             (default 450 000, issue 25's budget)
+#   LINKLAB_GZIP_BUDGET_GL=N  the same for the WebGL2 build (default 900 000)
+#   LINKLAB_GZIP_BUDGET_WORKER=N  the same for the compute worker (default 450 000)
 set -euo pipefail
 
 # shellcheck source=scripts/env.sh
 . "$(dirname "${BASH_SOURCE[0]}")/env.sh"
 
-GZIP_BUDGET="${LINKLAB_GZIP_BUDGET:-800000}"
-GZIP_BUDGET_GL="${LINKLAB_GZIP_BUDGET_GL:-800000}"
+GZIP_BUDGET="${LINKLAB_GZIP_BUDGET:-450000}"
+GZIP_BUDGET_GL="${LINKLAB_GZIP_BUDGET_GL:-900000}"
+GZIP_BUDGET_WORKER="${LINKLAB_GZIP_BUDGET_WORKER:-450000}"
 export CHROMEDRIVER="${CHROMEDRIVER:-/usr/bin/chromedriver}"
 export WASM_BINDGEN_TEST_TIMEOUT="${WASM_BINDGEN_TEST_TIMEOUT:-120}"
 export WASM_BINDGEN_TEST_WEBDRIVER_JSON="${WASM_BINDGEN_TEST_WEBDRIVER_JSON:-$ROOT/.cargo/webdriver.json}"
@@ -149,6 +151,7 @@ else
   # Trunk's content hashes are hex, so "linklab-web-[0-9a-f]*" excludes "linklab-web-gl-…".
   check_size webgpu "$GZIP_BUDGET" 'linklab-web-[0-9a-f]*'
   check_size webgl2 "$GZIP_BUDGET_GL" 'linklab-web-gl-[0-9a-f]*'
+  check_size worker "$GZIP_BUDGET_WORKER" 'linklab-worker-[0-9a-f]*'
 
   banner "e2e: the JavaScript API (scripts/build-js.sh: cargo + wasm-bindgen, pkg/)"
   LINKLAB_SKIP_SETUP=1 bash scripts/build-js.sh
