@@ -4,7 +4,7 @@
 // the tab's main controls are inside the window without scrolling the work area. The tabs are
 // WAI-ARIA tabs (arrow keys, Home, End, Alt+1 … Alt+7); the open one is in the address and the
 // share link, and `tab=simulation` in a link opens that tab; the split between the view and the
-// work area moves with the keyboard and is remembered.
+// work area moves with the keyboard and is remembered; "large text" still fits at 1366 × 768.
 
 import { describe, before, after } from 'node:test';
 import assert from 'node:assert/strict';
@@ -144,6 +144,24 @@ for (const mode of ['webgpu', 'webgl2']) {
         await link.waitFor({ timeout: WAIT_MS });
         assert.match(await link.inputValue(), /[?&]tab=files.*#d=/);
       });
+
+      if (width === 1366) {
+        step('"large text" still fits: no page scroll, the view ≥ 40 % of the window, in every tab', async () => {
+          await page.getByLabel('large text').check();
+          for (const name of Object.keys(CONTROLS)) {
+            await tab(name).click();
+            await page.waitForTimeout(150);
+            const m = await page.evaluate(() => {
+              const c = document.querySelector('canvas').getBoundingClientRect();
+              const d = document.documentElement;
+              return { sh: d.scrollHeight, sw: d.scrollWidth, ih: innerHeight, iw: innerWidth, share: (c.width * c.height) / (innerWidth * innerHeight) };
+            });
+            assert.ok(m.sh <= m.ih && m.sw <= m.iw, `${name}: the page scrolls with large text (${JSON.stringify(m)})`);
+            assert.ok(m.share >= 0.4, `${name}: with large text the canvas holds ${m.share.toFixed(3)} of the window`);
+          }
+          await page.getByLabel('large text').uncheck();
+        });
+      }
 
       step('the split moves with the keyboard and is remembered', async () => {
         const splitter = page.getByRole('separator', { name: 'Resize the 3D view' });
