@@ -181,37 +181,9 @@ fn read_v1(obj: &Map<String, Value>) -> Result<Robot, ValidationError> {
         None | Some(Value::Null) => None,
         Some(v) => r.payload(v),
     };
-    let objects = match obj.get("objects") {
-        None | Some(Value::Null) => Vec::new(),
-        Some(Value::Array(items)) => items
-            .iter()
-            .enumerate()
-            .map(|(i, item)| r.object(item, i))
-            .collect(),
-        Some(v) => {
-            r.0.push(
-                "objects",
-                format!("expected an array of objects, found {}", kind(v)),
-            );
-            Vec::new()
-        }
-    };
+    let objects = r.list(obj, "objects", |r, item, i| Some(r.object(item, i)));
     let program = r.string(obj, "", "program");
-    let visuals = match obj.get("visuals") {
-        None | Some(Value::Null) => Vec::new(),
-        Some(Value::Array(items)) => items
-            .iter()
-            .enumerate()
-            .filter_map(|(i, item)| r.visual(item, i))
-            .collect(),
-        Some(v) => {
-            r.0.push(
-                "visuals",
-                format!("expected an array of visuals, found {}", kind(v)),
-            );
-            Vec::new()
-        }
-    };
+    let visuals = r.list(obj, "visuals", Reader::visual);
     let issues = r.0;
     let robot = Robot {
         name,
@@ -475,6 +447,31 @@ impl Reader {
             rpy: self.array::<3>(obj, &prefix, "rpy").unwrap_or([0.0; 3]),
             color: self.string(obj, &prefix, "color"),
         })
+    }
+
+    /// The array at `key` (none when absent or null), each item read by `read(self, item,
+    /// index)`; one it gives nothing for is left out.
+    fn list<T>(
+        &mut self,
+        obj: &Map<String, Value>,
+        key: &str,
+        mut read: impl FnMut(&mut Self, &Value, usize) -> Option<T>,
+    ) -> Vec<T> {
+        match obj.get(key) {
+            None | Some(Value::Null) => Vec::new(),
+            Some(Value::Array(items)) => items
+                .iter()
+                .enumerate()
+                .filter_map(|(i, item)| read(self, item, i))
+                .collect(),
+            Some(v) => {
+                self.0.push(
+                    key,
+                    format!("expected an array of {key}, found {}", kind(v)),
+                );
+                Vec::new()
+            }
+        }
     }
 
     fn matrix4(&mut self, obj: &Map<String, Value>, key: &str) -> Option<[[f64; 4]; 4]> {

@@ -159,32 +159,20 @@ pub fn check(robot: &Robot) -> Result<(), ValidationError> {
         check_color(&mut issues, "view.background", &view.background);
         check_color(&mut issues, "view.grid", &view.grid);
     }
-    if robot.objects.len() > MAX_OBJECTS {
-        issues.push(
-            "objects",
-            format!(
-                "{} objects is more than the {MAX_OBJECTS} supported",
-                robot.objects.len()
-            ),
-        );
-    } else {
-        for (i, object) in robot.objects.iter().enumerate() {
-            check_object(&mut issues, i, object);
-        }
-    }
-    if robot.visuals.len() > MAX_VISUALS {
-        issues.push(
-            "visuals",
-            format!(
-                "{} visuals is more than the {MAX_VISUALS} supported",
-                robot.visuals.len()
-            ),
-        );
-    } else {
-        for (i, visual) in robot.visuals.iter().enumerate() {
-            check_visual(&mut issues, i, visual, robot.links.len());
-        }
-    }
+    check_list(
+        &mut issues,
+        "objects",
+        &robot.objects,
+        MAX_OBJECTS,
+        check_object,
+    );
+    check_list(
+        &mut issues,
+        "visuals",
+        &robot.visuals,
+        MAX_VISUALS,
+        |issues, i, v| check_visual(issues, i, v, robot.links.len()),
+    );
     if let Some(program) = &robot.program {
         let chars = program.chars().count();
         if chars > MAX_PROGRAM_CHARS {
@@ -356,6 +344,26 @@ fn check_payload(issues: &mut Issues, payload: &Payload) {
         issues.number(|| format!("payload.com[{k}]"), *c, MAX_LENGTH_M, "m");
     }
     check_inertia(issues, "payload.inertia", &payload.inertia);
+}
+
+/// At most `max` items at `key`, each checked by `check(issues, index, item)`.
+fn check_list<T>(
+    issues: &mut Issues,
+    key: &str,
+    items: &[T],
+    max: usize,
+    mut check: impl FnMut(&mut Issues, usize, &T),
+) {
+    if items.len() > max {
+        issues.push(
+            key,
+            format!("{} {key} is more than the {max} supported", items.len()),
+        );
+    } else {
+        for (i, item) in items.iter().enumerate() {
+            check(issues, i, item);
+        }
+    }
 }
 
 fn check_object(issues: &mut Issues, i: usize, o: &SceneObject) {

@@ -367,6 +367,12 @@ pub fn Viewport() -> impl IntoView {
     // What a drag of the tool handle says (empty while the target is reachable).
     let handle_status = RwSignal::new(String::new());
 
+    // Which loaded mesh each visual draws: again when the design or the meshes change, not on
+    // every slider move.
+    let visual_meshes = Memo::new(move |_| {
+        ctx.meshes
+            .with(|m| ctx.with_robot(|r| scene::visual_meshes(r, |name| m.loaded(name))))
+    });
     // Rebuild the scene whenever the pose, design, selection or options change.
     let rebuild = {
         let shared = shared.clone();
@@ -388,9 +394,7 @@ pub fn Viewport() -> impl IntoView {
                         .with(|(r, ..)| r.ellipsoid.map(nalgebra::Vector3::from))
                 }),
                 object_poses: crate::components::objects::drawn_poses(ctx),
-                meshes: ctx
-                    .meshes
-                    .with(|m| ctx.with_robot(|r| scene::visual_meshes(r, |name| m.loaded(name)))),
+                meshes: visual_meshes.get(),
                 skeleton: ctx.skeleton.get(),
             });
             let fit_key = ctx
