@@ -81,12 +81,48 @@ export async function launch(mode, options = {}) {
   if (!existsSync(CHROMIUM)) {
     throw new Error(`${CHROMIUM} not found: run scripts/setup.sh (apt-get install chromium)`);
   }
-  return chromium.launch({
+  const browser = await chromium.launch({
     executablePath: CHROMIUM,
     headless: true,
     args: [...argsFor(mode), ...(options.extraArgs ?? [])],
     timeout: options.timeout ?? 60_000,
   });
+  return failingOnPageErrors(browser);
+}
+
+/**
+ * Makes `browser.close()` throw when an uncaught error (a JS exception, a wasm trap, a panic)
+ * reached any of its pages, so that every spec fails on a page error, whether it asserts on
+ * them or not.
+ */
+function failingOnPageErrors(browser) {
+  const errors = [];
+  const watched = new WeakSet();
+  const watch = (page) => {
+    if (watched.has(page)) return;
+    watched.add(page);
+    page.on('pageerror', (err) => errors.push(`${page.url()}: ${String(err?.stack || err)}`));
+  };
+  const newContext = browser.newContext.bind(browser);
+  browser.newContext = async (...args) => {
+    const context = await newContext(...args);
+    context.on('page', watch);
+    return context;
+  };
+  const newPage = browser.newPage.bind(browser);
+  browser.newPage = async (...args) => {
+    const page = await newPage(...args);
+    watch(page);
+    return page;
+  };
+  const close = browser.close.bind(browser);
+  browser.close = async (...args) => {
+    await close(...args);
+    if (errors.length > 0) {
+      throw new Error(`uncaught errors reached the page:\n${errors.join('\n')}`);
+    }
+  };
+  return browser;
 }
 
 /** Base URL of the served site (scripts/test.sh sets LINKLAB_URL). */

@@ -228,12 +228,22 @@ for (const mode of ['webgpu', 'webgl2']) describe(`objects and jogging (${mode})
     const end = await readEe(page);
     assert.ok(Math.hypot(moved[0] - end[0], moved[1] - end[1]) < 1e-3 && Math.abs(moved[2] - (end[2] - HALF)) < 1e-3, `released under the tool: ${moved} vs ${end}`);
     assert.ok(Math.hypot(moved[0] - start[0], moved[1] - start[1]) > 0.05, 'carried by joint 1');
+    // Undo takes the release back: the box is held again (its place in the design unchanged);
+    // a second Undo takes the grip back, with the arm as it was then (joint 1 at 0°).
     await page.getByRole('button', { name: 'Undo', exact: true }).click();
     const back = await boxAt();
     back.forEach((v, k) => assert.ok(Math.abs(v - start[k]) < 1e-9, `Undo puts it back: ${back} vs ${start}`));
     await openTab(page, 'Program');
+    assert.equal(await page.getByTestId('gripped').textContent(), 'holding box 1');
+    assert.ok(Math.abs((await joint1()) - 30) < 1e-9, 'the arm as it was at the release');
+    await page.getByRole('button', { name: 'Undo', exact: true }).click();
+    assert.equal(await page.getByTestId('gripped').textContent(), '');
+    assert.ok(Math.abs(await joint1()) < 1e-9, 'the arm as it was at the grip');
+    // Away from the box, "Grip" says so.
+    await setSlider(page, 'L1', 30);
+    await openTab(page, 'Program');
     await page.getByRole('button', { name: 'Grip', exact: true }).click();
-    assert.match(await alertText(page) ?? '', /touches no object/, 'joint 1 is still at 30°: the tool is away from the box');
+    assert.match(await alertText(page) ?? '', /touches no object/, 'joint 1 at 30°: the tool is away from the box');
   });
 
   step('a box dragged in the 3D view follows the pointer, and Undo takes the drag back in one step', async () => {

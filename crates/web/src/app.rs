@@ -79,8 +79,12 @@ pub fn App() -> impl IntoView {
             browser::now_ms(),
         )
     };
+    let mut store = store;
+    store.set_tab(browser::requested_tab().unwrap_or_default());
     let store = RwSignal::new(store);
     let revision = Memo::new(move |_| store.with(Store::revision));
+    let plan_revision = Memo::new(move |_| store.with(Store::plan_revision));
+    let tab = Memo::new(move |_| store.with(Store::tab));
     let kin = Memo::new(move |_| store.with(readout::compute));
     let ctx = Ctx {
         store,
@@ -89,16 +93,15 @@ pub fn App() -> impl IntoView {
         notice: RwSignal::new(notice),
         overlay: RwSignal::new(Overlay::default()),
         revision,
+        plan_revision,
         kin,
         first_frame_shown: RwSignal::new(false),
         plan: RwSignal::new(None),
         cloud: RwSignal::new(None),
         meshes: RwSignal::new(Default::default()),
-        tab: RwSignal::new(browser::requested_tab().unwrap_or_default()),
+        tab,
         skeleton: RwSignal::new(false),
         cloud_limit: RwSignal::new(None),
-        object_poses: RwSignal::new(None),
-        gripped: RwSignal::new(None),
     };
     // The panels wait for the view's first frame, but never longer than this.
     set_timeout(

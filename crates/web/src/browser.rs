@@ -269,6 +269,25 @@ pub fn target_with(ev: &web_sys::Event, attr: &str) -> Option<(web_sys::Element,
     Some((el, value))
 }
 
+/// The element an event was aimed at and its `data-action`, read by `parse` (an action enum's,
+/// [`crate::actions`]): None where it has none; a key `parse` does not know is a bug (markup and
+/// enum disagree), logged to the console, and None.
+pub fn action<A>(
+    ev: &web_sys::Event,
+    parse: fn(&str) -> Option<A>,
+) -> Option<(web_sys::Element, A)> {
+    let (el, key) = target_with(ev, "data-action")?;
+    match parse(&key) {
+        Some(a) => Some((el, a)),
+        None => {
+            web_sys::console::error_1(&JsValue::from_str(&format!(
+                "LinkLab bug: no action has the data-action key \"{key}\""
+            )));
+            None
+        }
+    }
+}
+
 /// The element at or around an event's target that carries the index attribute `attr`
 /// (`data-link`, `data-wp`: a template row's), and that index.
 pub fn indexed_target(ev: &web_sys::Event, attr: &str) -> Option<(web_sys::Element, usize)> {

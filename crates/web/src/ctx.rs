@@ -25,16 +25,7 @@ pub struct Overlay {
     pub ghost_q: Option<Vec<f64>>,
 }
 
-/// An object held at the tool ("Grip").
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Held {
-    /// Its index in the design's objects.
-    pub object: usize,
-    /// Where it sits in the tool frame.
-    pub t_tool_object: Pose,
-}
-
-/// A planned trajectory and the design revision it was computed for.
+/// A planned trajectory and the plan revision ([`Store::plan_revision`]) it was computed for.
 #[derive(Clone)]
 pub struct Computed {
     pub plan: Arc<PlannedTrajectory>,
@@ -52,6 +43,8 @@ pub struct Ctx {
     pub notice: RwSignal<Option<String>>,
     /// The design's revision: changes on edits, not on slider moves.
     pub revision: Memo<u64>,
+    /// What plans are computed from, [`Store::plan_revision`]: not changed by a colour.
+    pub plan_revision: Memo<u64>,
     pub overlay: RwSignal<Overlay>,
     /// Frames, tool pose and matrices for the current joint values.
     pub kin: Memo<(Readout, Vec<Pose>, Pose)>,
@@ -60,11 +53,6 @@ pub struct Ctx {
     pub first_frame_shown: RwSignal<bool>,
     /// The trajectory panel's last plan (the simulation tracks it while it is current).
     pub plan: RwSignal<Option<Computed>>,
-    /// Where a program run has put the design's objects (world, one per object; `None`: where
-    /// the design puts them).
-    pub object_poses: RwSignal<Option<Vec<Pose>>>,
-    /// The object the "Grip" button attached to the tool.
-    pub gripped: RwSignal<Option<Held>>,
     /// The most workspace-cloud vertices the 3D view draws (`CanvasView::cloud_limit`).
     pub cloud_limit: RwSignal<Option<usize>>,
     /// The sampled workspace the viewport draws (`None`: none).
@@ -73,8 +61,8 @@ pub struct Ctx {
     pub meshes: RwSignal<Arc<Meshes>>,
     /// Draw LinkLab's own solids even where the design has visuals.
     pub skeleton: RwSignal<bool>,
-    /// The work area's open tab.
-    pub tab: RwSignal<Tab>,
+    /// The work area's open tab ([`Store::tab`]; opened with [`Ctx::open_tab`]).
+    pub tab: Memo<Tab>,
 }
 
 /// The workspace cloud the viewport draws (components::workspace).
@@ -111,9 +99,16 @@ impl Ctx {
         self.store.with_untracked(|s| f(s.robot()))
     }
 
-    /// The last plan, if it was computed for the design as it is now.
+    /// Opens a tab of the work area.
+    pub fn open_tab(&self, tab: Tab) {
+        if self.tab.get_untracked() != tab {
+            self.store.update(|s| s.set_tab(tab));
+        }
+    }
+
+    /// The last plan, if it was computed for the design as it is now (its plan inputs).
     pub fn current_plan(&self) -> Option<Arc<PlannedTrajectory>> {
-        let revision = self.revision.get();
+        let revision = self.plan_revision.get();
         self.plan.with(|c| {
             c.as_ref()
                 .filter(|c| c.revision == revision)

@@ -58,6 +58,44 @@ pub fn dragged_pose(
     t
 }
 
+/// The tool target of a drag from `press` to `at` (css px) in a view whose pointer position and
+/// size are `(x, y, w, h)`: in the plane facing the camera, or, with `turn`, `t_world_tool`
+/// turned about the viewing direction by the horizontal travel.
+pub fn drag_target(
+    camera: &Camera,
+    t_world_tool: &Pose,
+    press: (f64, f64),
+    at: (f64, f64),
+    (x, y, w, h): (f32, f32, f32, f32),
+    turn: bool,
+) -> Pose {
+    if turn {
+        let angle = (at.0 - press.0) * TURN_RAD_PER_PX;
+        return dragged_pose(t_world_tool, None, camera.back(), angle);
+    }
+    let anchor = t_world_tool.translation.vector.map(|c| c as f32).into();
+    let position = drag_point(camera, anchor, x, y, w, h);
+    dragged_pose(t_world_tool, position, camera.back(), 0.0)
+}
+
+/// The joint values that put the tool at `target`, from `q` (rad or m): IK seeded at the arm as
+/// it is, with few restarts — a drag moves the target a little each step, so the arm as it is
+/// is the best seed, and a step must fit in a frame.
+pub fn solve_drag(
+    model: &linklab_kin::Model,
+    q: &[f64],
+    target: &Pose,
+) -> linklab_kin::ik::IkResult {
+    let opts = linklab_kin::ik::IkOptions {
+        max_restarts: DRAG_RESTARTS,
+        ..Default::default()
+    };
+    linklab_kin::ik::solve(model, &linklab_kin::ik::IkTarget::pose(*target), q, &opts)
+}
+
+/// IK restarts a drag step may take (each a solve from another seed).
+pub const DRAG_RESTARTS: usize = 2;
+
 #[cfg(test)]
 mod tests {
     use super::*;

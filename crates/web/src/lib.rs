@@ -3,9 +3,12 @@
 //! (`components`, wasm only) render them and hold no maths. Components share [`ctx::Ctx`]
 //! (wasm only); `app` assembles them.
 
+pub mod actions;
+pub mod gesture;
 pub mod grab;
 pub mod handle;
 pub mod labels;
+pub mod markup;
 pub mod meshes;
 pub mod plan;
 pub mod playback;

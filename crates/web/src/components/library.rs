@@ -11,11 +11,12 @@ use std::sync::Arc;
 
 use linklab_kin::Robot;
 
+use crate::actions::{DesignAction, FileAction};
 use crate::browser::{self, LocalStorage};
 use crate::ctx::Ctx;
+use crate::markup::library::entries_html;
 use crate::mesh_store;
 use crate::meshes::{self, Meshes};
-use crate::plot::escape;
 use crate::storage::{self, Stored};
 use crate::worker;
 
@@ -354,7 +355,7 @@ pub fn Library() -> impl IntoView {
 
     // The saved designs' buttons, told apart by data-action, their entry by data-entry.
     let on_entry = move |ev: web_sys::MouseEvent| {
-        let Some((el, action)) = browser::target_with(&ev, "data-action") else {
+        let Some((el, action)) = browser::action(&ev, DesignAction::parse) else {
             return;
         };
         let Some(e) = el
@@ -364,8 +365,8 @@ pub fn Library() -> impl IntoView {
         else {
             return;
         };
-        match action.as_str() {
-            "open" => {
+        match action {
+            DesignAction::Open => {
                 if let Ok(s) = e.content {
                     let wants_meshes = s.robot.has_mesh_visuals();
                     ctx.act(|st| st.replace(s.robot, Some(s.q)));
@@ -381,7 +382,7 @@ pub fn Library() -> impl IntoView {
                     }
                 }
             }
-            "rename" => {
+            DesignAction::Rename => {
                 let Some(w) = web_sys::window() else { return };
                 if let Ok(Some(new_name)) = w.prompt_with_message_and_default("New name", &e.name) {
                     match storage::rename(
@@ -395,43 +396,43 @@ pub fn Library() -> impl IntoView {
                     }
                 }
             }
-            "delete" => {
+            DesignAction::Delete => {
                 if let Some(raw) = storage::delete(&mut LocalStorage::open(), &e.id) {
                     deleted.set(Some((e.id, e.name, raw)));
                     refresh();
                 }
             }
-            _ => {}
         }
     };
 
+    // The file picker, for files of type `accept` (empty: any), several or a folder's.
+    let pick = move |accept: &str, multiple: bool, folder: bool| {
+        if let Some(i) = file_input.get() {
+            i.set_accept(accept);
+            i.set_multiple(multiple);
+            i.set_webkitdirectory(folder);
+            i.click();
+        }
+    };
     // The file actions' buttons, told apart by their data-action.
     let on_click = move |ev: web_sys::MouseEvent| {
-        let Some((_, action)) = browser::target_with(&ev, "data-action") else {
+        let Some((_, action)) = browser::action(&ev, FileAction::parse) else {
             return;
         };
-        match action.as_str() {
-            "save" => save(),
-            "import" | "import-urdf" | "import-urdf-folder" => {
-                if let Some(i) = file_input.get() {
-                    i.set_accept(match action.as_str() {
-                        "import" => ".json,application/json",
-                        "import-urdf" => {
-                            ".urdf,.xml,.zip,.stl,application/xml,text/xml,application/zip"
-                        }
-                        _ => "",
-                    });
-                    i.set_multiple(action == "import-urdf");
-                    i.set_webkitdirectory(action == "import-urdf-folder");
-                    i.click();
-                }
-            }
-            "to-dh" => convert(ctx, "dh"),
-            "link" => copy_link(),
-            "json" => export_as("json"),
-            "py" => export_as("py"),
-            "urdf" => export_as("urdf"),
-            _ => {}
+        match action {
+            FileAction::Save => save(),
+            FileAction::ImportJson => pick(".json,application/json", false, false),
+            FileAction::ImportUrdf => pick(
+                ".urdf,.xml,.zip,.stl,application/xml,text/xml,application/zip",
+                true,
+                false,
+            ),
+            FileAction::ImportUrdfFolder => pick("", false, true),
+            FileAction::ConvertToDh => convert(ctx, "dh"),
+            FileAction::CopyLink => copy_link(),
+            FileAction::ExportJson => export_as("json"),
+            FileAction::ExportPython => export_as("py"),
+            FileAction::ExportUrdf => export_as("urdf"),
         }
     };
 
@@ -481,7 +482,7 @@ pub fn Library() -> impl IntoView {
             </p>
         })}
         <ul class="library" aria-label="Saved designs" on:click=on_entry
-            inner_html=move || entries.with(|list| entries_html(list))></ul>
+            inner_html=move || entries.with(|list| entries_html(list, browser::local_date))></ul>
     }
 }
 
@@ -499,34 +500,4 @@ pub fn install_drop_target(ctx: Ctx) {
         over.remove();
         drop.remove();
     });
-}
-
-/// The saved designs as list items (text escaped): name, links and date (or why the entry cannot
-/// be read), and "Open", "Rename" and "Delete" tagged with `data-action` and `data-entry` (its
-/// index in `list`).
-fn entries_html(list: &[storage::Entry]) -> String {
-    if list.is_empty() {
-        return r#"<li class="empty">No saved designs yet.</li>"#.into();
-    }
-    let mut out = String::new();
-    for (k, e) in list.iter().enumerate() {
-        let name = escape(&e.name);
-        let (status, off) = match &e.content {
-            Ok(s) => (
-                format!(
-                    "{} links · {}",
-                    s.robot.links.len(),
-                    browser::local_date(e.modified_ms)
-                ),
-                "",
-            ),
-            Err(msg) => (format!("corrupted, left untouched: {msg}"), " disabled"),
-        };
-        out.push_str(&format!(
-            r#"<li{}><span class="entry-name">{name}</span><span class="entry-meta">{}</span><button data-action="open" data-entry="{k}" aria-label="Open {name}"{off}>Open</button><button data-action="rename" data-entry="{k}" aria-label="Rename {name}"{off}>Rename</button><button data-action="delete" data-entry="{k}" aria-label="Delete {name}">Delete</button></li>"#,
-            if off.is_empty() { "" } else { r#" class="corrupted""# },
-            escape(&status),
-        ));
-    }
-    out
 }

@@ -5,74 +5,13 @@
 //! selects its link) never rebuilds the table under the caret.
 
 use leptos::prelude::*;
-use linklab_kin::robot::{Convention, JointType, Link, LinkField};
+use linklab_kin::robot::JointType;
 
+use crate::actions::LinkAction;
 use crate::browser;
 use crate::ctx::Ctx;
-use crate::plot::escape;
+use crate::markup::link_table::{headings_html, rows_html};
 use crate::state::Field;
-use crate::units::Units;
-
-/// The rows: inputs tagged with `data-link` (the link's index), `data-field` (`name`, `joint`
-/// or the index in [`Field::ALL`]) and `data-path` (the design-file path errors name).
-fn rows_html(links: &[Link], convention: Convention, units: Units) -> String {
-    let mut out = String::new();
-    for (i, l) in links.iter().enumerate() {
-        let n = i + 1;
-        let revolute = l.joint == JointType::Revolute;
-        let chosen = |yes: bool| if yes { " selected" } else { "" };
-        out.push_str(&format!(
-            r#"<tr data-link="{i}"><th scope="row">{n}</th><td><input type="text" aria-label="Link {n} name" data-link="{i}" data-field="name" data-path="{path}" value="{name}"></td><td><select aria-label="Link {n} joint type" data-link="{i}" data-field="joint"><option value="revolute"{r}>revolute</option><option value="prismatic"{p}>prismatic</option></select></td>"#,
-            path = LinkField::Name.path(i, &[]),
-            name = escape(&l.name),
-            r = chosen(revolute),
-            p = chosen(!revolute),
-        ));
-        for k in Field::columns(convention) {
-            let f = Field::ALL[k];
-            let q = f.quantity(l.joint);
-            out.push_str(&format!(
-                r#"<td><input class="num" type="text" inputmode="decimal" aria-label="{name} {label}{unit}" data-link="{i}" data-field="{k}" data-path="{path}" value="{value}"{disabled}></td>"#,
-                name = escape(&l.name),
-                label = f.label(),
-                unit = match units.symbol(q) {
-                    "" => String::new(),
-                    u => format!(" ({u})"),
-                },
-                path = f.path(i),
-                value = units.show(q, f.get(l)),
-                disabled = if f.applies(l.joint) { "" } else { " disabled" },
-            ));
-        }
-        out.push_str("</tr>");
-    }
-    out
-}
-
-/// The heading row of a design of `convention`: each column with its unit (the joint's own
-/// values in both joint types' units).
-fn headings_html(convention: Convention, units: Units) -> String {
-    let mut out = String::from(
-        r#"<th scope="col">#</th><th scope="col">name</th><th scope="col">joint</th>"#,
-    );
-    for k in Field::columns(convention) {
-        let f = Field::ALL[k];
-        let (rev, pri) = (
-            units.symbol(f.quantity(JointType::Revolute)),
-            units.symbol(f.quantity(JointType::Prismatic)),
-        );
-        let unit = match (rev, pri) {
-            ("", _) => String::new(),
-            (r, p) if r == p => format!(" ({r})"),
-            (r, p) => format!(" ({r} | {p})"),
-        };
-        out.push_str(&format!(
-            r#"<th scope="col">{}<span class="unit">{unit}</span></th>"#,
-            f.label()
-        ));
-    }
-    out
-}
 
 #[component]
 pub fn LinkTable() -> impl IntoView {
@@ -117,20 +56,19 @@ pub fn LinkTable() -> impl IntoView {
     };
     // The row actions' buttons, told apart by their data-action, on the selected link.
     let on_action = move |ev: web_sys::MouseEvent| {
-        let Some((_, action)) = browser::target_with(&ev, "data-action") else {
+        let Some((_, action)) = browser::action(&ev, LinkAction::parse) else {
             return;
         };
         ctx.act(|s| {
             let i = s.selected();
-            match action.as_str() {
-                "add" => s.add_link(),
-                "before" => s.insert_link(i),
-                "after" => s.insert_link(i + 1),
-                "duplicate" => s.duplicate_link(i),
-                "up" => s.move_link(i, -1),
-                "down" => s.move_link(i, 1),
-                "delete" => s.delete_link(i),
-                _ => Ok(()),
+            match action {
+                LinkAction::Add => s.add_link(),
+                LinkAction::Before => s.insert_link(i),
+                LinkAction::After => s.insert_link(i + 1),
+                LinkAction::Duplicate => s.duplicate_link(i),
+                LinkAction::Up => s.move_link(i, -1),
+                LinkAction::Down => s.move_link(i, 1),
+                LinkAction::Delete => s.delete_link(i),
             }
         });
     };

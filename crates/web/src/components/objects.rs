@@ -5,79 +5,34 @@
 //! object is shown beside it. Built as one HTML template with delegated events.
 
 use leptos::prelude::*;
-use linklab_kin::program::touched;
-use linklab_kin::robot::SceneObject;
-use linklab_kin::{human, objects, Pose};
+use linklab_kin::{human, Pose};
 
+use crate::actions::ObjectAction;
 use crate::browser;
-use crate::ctx::{Ctx, Held};
-use crate::plot::escape;
-use crate::state::ObjectField;
-use crate::units::{Quantity, Units};
-
-/// The rows of the objects table, each input named for assistive technology ("box 1 x (mm)") and
-/// tagged with `data-object` (its index) and `data-field` (its field's index in
-/// [`ObjectField::all`], or `name`, `color`).
-fn rows_html(objects: &[SceneObject], units: Units) -> String {
-    let mut out = String::new();
-    for (i, o) in objects.iter().enumerate() {
-        let name = escape(&o.name);
-        out.push_str(&format!(
-            r#"<tr><th scope="row"><input type="text" class="name" aria-label="Object {n} name" data-object="{i}" data-field="name" value="{name}"></th><td>{shape}</td><td class="values">"#,
-            n = i + 1,
-            shape = o.shape.key()
-        ));
-        for (k, f) in ObjectField::all(o.shape).into_iter().enumerate() {
-            let q = f.quantity();
-            let unit = match f {
-                ObjectField::Mass => "kg",
-                _ => units.symbol(q),
-            };
-            out.push_str(&format!(
-                r#"<label>{label} <input class="num" type="text" inputmode="decimal" aria-label="{name} {label} ({unit})" data-object="{i}" data-field="{k}" value="{value}"></label> "#,
-                label = f.label(o.shape),
-                value = units.show(q, f.get(o)),
-            ));
-        }
-        let color = o
-            .color
-            .as_deref()
-            .unwrap_or(linklab_kin::scene::OBJECT_COLOR);
-        out.push_str(&format!(
-            r#"<input type="color" aria-label="{name} colour" data-object="{i}" data-field="color" value="{color}"></td><td data-testid="object-now-{i}" data-now="{i}"></td><td><button data-object="{i}" data-action="delete">Delete</button></td></tr>"#
-        ));
-    }
-    out
-}
+use crate::ctx::Ctx;
+use crate::markup::objects::rows_html;
+use crate::state::{ObjectField, Store};
+use crate::units::Quantity;
 
 /// Where the objects are drawn now: the design's places, a program run's, and the gripped one
-/// at the tool.
+/// at the tool (`None`: all where the design puts them).
 pub fn drawn_poses(ctx: Ctx) -> Option<Vec<Pose>> {
-    let held = ctx.gripped.get();
-    let run = ctx.object_poses.get();
-    let Some(hold) = held else {
-        return run;
-    };
     let tool = ctx.kin.with(|k| k.2);
-    let mut poses = run.unwrap_or_else(|| {
-        ctx.with_robot(|r| r.objects.iter().map(objects::t_world_object).collect())
-    });
-    if let Some(p) = poses.get_mut(hold.object) {
-        *p = tool * hold.t_tool_object;
-    }
-    Some(poses)
+    ctx.store.with(|s| s.drawn_objects(&tool))
 }
 
 #[component]
 pub fn Objects() -> impl IntoView {
     let ctx = expect_context::<Ctx>();
-    // A design edit makes where a program run left the objects stale.
-    Effect::new(move |seen: Option<u64>| {
-        let revision = ctx.revision.get();
-        if seen.is_some_and(|r| r != revision) {
-            ctx.object_poses.set(None);
-        }
-        revision
+    // Memos: the store changes on every joint move, these rarely.
+    let run_poses = Memo::new(move |_| ctx.store.with(|s| s.object_poses().map(<[Pose]>::to_vec)));
+    let holding = Memo::new(move |_| {
+        ctx.store.with(|s| {
+            s.grip()
+                .and_then(|g| s.robot().objects.get(g.object))
+                .map(|o| format!("holding {}", o.name))
+                .unwrap_or_default()
+        })
     });
     let html = move || {
         let units = ctx.units.get();
@@ -89,7 +44,7 @@ pub fn Objects() -> impl IntoView {
     Effect::new(move |_| {
         let units = ctx.units.get();
         ctx.revision.track();
-        let now = ctx.object_poses.get();
+        let now = run_poses.get();
         let Some(tbody) = body.get() else {
             return;
         };
@@ -144,28 +99,26 @@ pub fn Objects() -> impl IntoView {
         }
     };
     let on_click = move |ev: web_sys::MouseEvent| {
-        let Some((el, action)) = browser::target_with(&ev, "data-action") else {
+        let Some((el, action)) = browser::action(&ev, ObjectAction::parse) else {
             return;
         };
-        let index = el
-            .get_attribute("data-object")
-            .and_then(|v| v.parse::<usize>().ok());
-        match (action.as_str(), index) {
-            ("delete", Some(i)) => {
-                if ctx.gripped.get_untracked().is_some_and(|h| h.object == i) {
-                    ctx.gripped.set(None);
+        let tool = ctx.kin.with_untracked(|k| k.2);
+        match action {
+            ObjectAction::Delete => {
+                if let Some(i) = el
+                    .get_attribute("data-object")
+                    .and_then(|v| v.parse::<usize>().ok())
+                {
+                    ctx.act(|s| s.delete_object(i));
                 }
-                ctx.act(|s| s.delete_object(i));
             }
-            (shape @ ("box" | "cylinder" | "sphere"), None) => {
+            ObjectAction::AddBox | ObjectAction::AddCylinder | ObjectAction::AddSphere => {
                 // Just under the tool, so that "Grip" takes it at once.
-                let tool = ctx.kin.with_untracked(|k| k.2).translation.vector;
-                let xyz = [tool.x, tool.y, tool.z - 0.025];
-                ctx.act(|s| s.add_object(shape, xyz));
+                let at = tool.translation.vector;
+                ctx.act(|s| s.add_object(action.key(), [at.x, at.y, at.z - 0.025]));
             }
-            ("grip", None) => grip(ctx),
-            ("release", None) => release(ctx),
-            _ => {}
+            ObjectAction::Grip => ctx.act(|s| s.grip_touched(&tool)),
+            ObjectAction::Release => ctx.act(|s| s.release(&tool)),
         }
     };
     view! {
@@ -176,7 +129,7 @@ pub fn Objects() -> impl IntoView {
             <button data-action="sphere">"Add sphere"</button>
             <button data-action="grip">"Grip"</button>
             <button data-action="release">"Release"</button>
-            <span data-testid="gripped">{move || ctx.gripped.get().and_then(|h| ctx.with_robot(|r| r.objects.get(h.object).map(|o| format!("holding {}", o.name)))).unwrap_or_default()}</span>
+            <span data-testid="gripped">{move || holding.get()}</span>
         </div>
         <div class="table-scroll">
             <table aria-label="Objects" class="objects">
@@ -186,48 +139,8 @@ pub fn Objects() -> impl IntoView {
     }
 }
 
-/// "Grip": attaches the object the tool touches (where it is drawn now).
-fn grip(ctx: Ctx) {
-    if ctx.gripped.get_untracked().is_some() {
-        return ctx.fail("Grip: the tool already holds an object; Release it first.");
-    }
-    let tool = ctx.kin.with_untracked(|k| k.2);
-    let placed = drawn_poses_untracked(ctx);
-    let found = ctx.with_robot(|r| touched(&r.objects, &placed, &tool));
-    match found {
-        Ok(object) => {
-            ctx.error.set(None);
-            ctx.gripped.set(Some(Held {
-                object,
-                t_tool_object: tool.inverse() * placed[object],
-            }));
-        }
-        Err(message) => ctx.fail(message),
-    }
-}
-
-/// "Release": puts the held object down where it is now, as one edit of the design.
-fn release(ctx: Ctx) {
-    let Some(hold) = ctx.gripped.get_untracked() else {
-        return ctx.fail("Release: the tool holds nothing.");
-    };
-    let t = ctx.kin.with_untracked(|k| k.2) * hold.t_tool_object;
-    let (roll, pitch, yaw) = t.rotation.euler_angles();
-    ctx.gripped.set(None);
-    ctx.object_poses.set(None);
-    ctx.act(|s| s.place_object(hold.object, t.translation.vector.into(), [roll, pitch, yaw]));
-}
-
 /// Where the objects are drawn now, grips aside (a program run's poses, else the design's),
 /// without tracking.
 pub fn drawn_poses_untracked(ctx: Ctx) -> Vec<Pose> {
-    ctx.object_poses.get_untracked().unwrap_or_else(|| {
-        ctx.store.with_untracked(|s| {
-            s.robot()
-                .objects
-                .iter()
-                .map(objects::t_world_object)
-                .collect()
-        })
-    })
+    ctx.store.with_untracked(Store::placed_objects)
 }

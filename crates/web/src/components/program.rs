@@ -9,15 +9,15 @@ use std::sync::Arc;
 
 use leptos::prelude::*;
 use leptos::task::spawn_local;
-use linklab_kin::codec;
 use linklab_kin::program::{poses_at, unpack_carries, Carry};
 use linklab_kin::trajectory::plan::{samples_csv, PlannedTrajectory};
+use linklab_kin::{codec, fk};
 
 use crate::components::plan_view::plan_view;
 use crate::components::player;
 use crate::components::time_plot::{span, Series};
 use crate::ctx::Ctx;
-use crate::playback::Playhead;
+use crate::playback::{sample_index, Playhead};
 use crate::worker;
 
 /// The program's playback controls.
@@ -71,17 +71,22 @@ pub fn Program() -> impl IntoView {
     let editor = NodeRef::<leptos::html::Textarea>::new();
 
     let current = move || {
-        let revision = ctx.revision.get();
+        let revision = ctx.plan_revision.get();
         ran.with(|r| r.clone().filter(|r| r.revision == revision))
     };
     // The arm and the objects at time `t` of a run.
+    // One store update a frame: the joints, then the objects where they are then.
     let show_at = move |r: &Ran, t: f64| {
-        player::show_joints(ctx, &r.plan.samples.t, &r.plan.samples.q, t);
-        let tool = ctx.kin.with_untracked(|k| k.2);
-        let poses = ctx.store.with_untracked(|s| {
-            poses_at(s.model(), &s.robot().objects, &r.plan, &r.carries, t, &tool)
+        let samples = &r.plan.samples;
+        let Some(row) = samples.q.get(sample_index(&samples.t, t)) else {
+            return;
+        };
+        ctx.store.update(|s| {
+            s.set_joints(row);
+            let tool = fk::end_effector(s.model(), s.q());
+            let poses = poses_at(s.model(), &s.robot().objects, &r.plan, &r.carries, t, &tool);
+            s.set_object_poses(Some(poses));
         });
-        ctx.object_poses.set(Some(poses));
     };
     let save = move || {
         let t = text.get_untracked();
@@ -94,7 +99,7 @@ pub fn Program() -> impl IntoView {
             (
                 codec::robot_to_json(s.robot()),
                 serde_json::Value::from(s.q().to_vec()).to_string(),
-                s.revision(),
+                s.plan_revision(),
             )
         });
         spawn_local(async move {

@@ -4,68 +4,11 @@
 //! are set in place.
 
 use leptos::prelude::*;
-use linklab_kin::robot::{JointType, Link};
 
 use crate::browser;
 use crate::ctx::Ctx;
-use crate::plot::escape;
+use crate::markup::properties::{fields_html, joint_quantity};
 use crate::state::Prop;
-use crate::units::{Quantity, Units};
-
-/// The joint value's quantity for link `l`.
-fn joint_quantity(l: &Link) -> Quantity {
-    if l.joint == JointType::Revolute {
-        Quantity::Angle
-    } else {
-        Quantity::Length
-    }
-}
-
-/// The fields of link `i`: the joint value (`data-field="q"`), each [`Prop`] (its index in
-/// [`Prop::ALL`], with the design-file path errors name) and the colour.
-fn fields_html(i: usize, l: &Link, units: Units) -> String {
-    let name = escape(&l.name);
-    let field = |label: &str, unit: &str, attrs: String| {
-        format!(
-            r#"<label class="prop"><span>{label} <span class="unit">{unit}</span></span><input type="text" inputmode="decimal" {attrs}></label>"#
-        )
-    };
-    let mut out = String::from(r#"<div class="props">"#);
-    out.push_str(&field(
-        "joint value",
-        units.symbol(joint_quantity(l)),
-        format!(r#"aria-label="{name} joint value" data-field="q""#),
-    ));
-    for (k, p) in Prop::ALL.into_iter().enumerate() {
-        let unit = if p.quantity() == Quantity::Plain {
-            p.si_unit()
-        } else {
-            units.symbol(p.quantity())
-        };
-        let unset = p.unset(l);
-        let value = match unset {
-            Some(_) => String::new(),
-            None => units.show(p.quantity(), p.get(l)),
-        };
-        let label = p.label();
-        out.push_str(&field(
-            &label,
-            unit,
-            format!(
-                r#"aria-label="{name} {label}" data-field="{k}" data-path="{}" value="{value}" placeholder="{}""#,
-                p.path(i),
-                unset.unwrap_or("")
-            ),
-        ));
-    }
-    let palette = linklab_kin::scene::PALETTE;
-    let color = l.color.as_deref().unwrap_or(palette[i % palette.len()]);
-    out.push_str(&format!(
-        r#"<label class="prop"><span>colour</span><input type="color" aria-label="{name} colour" data-field="color" value="{}"></label></div>"#,
-        escape(color)
-    ));
-    out
-}
 
 #[component]
 pub fn LinkProperties() -> impl IntoView {

@@ -11,6 +11,7 @@ use leptos::prelude::*;
 use leptos::task::spawn_local;
 use linklab_kin::sim::{ControllerKind, Integrator};
 
+use crate::actions::SimulationAction;
 use crate::browser;
 use crate::components::player;
 use crate::components::time_plot::{span, time_plot, Sampled, Series};
@@ -77,7 +78,7 @@ pub fn Simulation() -> impl IntoView {
     let kind = RwSignal::new(ControllerKind::Pd);
     let finished = RwSignal::new(None::<Finished>);
     let current = move || {
-        let revision = ctx.revision.get();
+        let revision = ctx.plan_revision.get();
         finished.with(|f| f.as_ref().filter(|f| f.revision == revision).cloned())
     };
     let head = RwSignal::new(Playhead::new(0.0));
@@ -97,7 +98,7 @@ pub fn Simulation() -> impl IntoView {
         let (job, revision) = ctx.store.with_untracked(|s| {
             (
                 settings.with_value(|i| i.request(s.robot(), s.q(), plan.as_deref())),
-                s.revision(),
+                s.plan_revision(),
             )
         });
         let (design, request) = match job {
@@ -172,7 +173,8 @@ pub fn Simulation() -> impl IntoView {
     // The gains' rows, with default gains whenever the controller or the arm changes.
     let gain_rows = move || {
         let k = kind.get();
-        let _ = ctx.revision.get();
+        // Not on a colour change: the gains typed stay.
+        let _ = ctx.plan_revision.get();
         ctx.store.with_untracked(|s| {
             settings.update_value(|i| {
                 i.kind = k;
@@ -187,12 +189,13 @@ pub fn Simulation() -> impl IntoView {
     };
     // The buttons, told apart by their data-action.
     let on_click = move |ev: web_sys::MouseEvent| {
-        let action = browser::target_with(&ev, "data-action").map(|(_, a)| a);
-        match action.as_deref() {
-            Some("simulate") => simulate(),
-            Some("export") => export(),
-            Some("cancel") => worker::cancel(),
-            _ => {}
+        let Some((_, action)) = browser::action(&ev, SimulationAction::parse) else {
+            return;
+        };
+        match action {
+            SimulationAction::Simulate => simulate(),
+            SimulationAction::Export => export(),
+            SimulationAction::Cancel => worker::cancel(),
         }
     };
     // One handler for every input of the templates above, told apart by their data-field.

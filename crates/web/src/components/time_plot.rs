@@ -11,8 +11,9 @@ use wasm_bindgen::JsCast;
 
 use crate::browser;
 use crate::ctx::Ctx;
+use crate::markup::time_plot::{legend_html, svg_body, LegendKey, PlotData, H, MB, ML, MR, MT, W};
 use crate::playback::{sample_index, Playhead};
-use crate::plot::{escape, ticks, PlotScale};
+use crate::plot::{ticks, PlotScale};
 use crate::units::{format_number, Quantity, Units};
 
 /// Samples a plot can draw: times (s) and, per [`Series`], one row of joint values per sample.
@@ -113,6 +114,26 @@ impl Series {
         }
     }
 
+    /// The unit of joint `l`'s values (the hover read-out's).
+    fn joint_unit(self, l: &Link, units: Units) -> String {
+        if self.is_torque() {
+            return match l.joint {
+                JointType::Revolute => "N·m",
+                JointType::Prismatic => "N",
+            }
+            .into();
+        }
+        let symbol = units.symbol(match l.joint {
+            JointType::Revolute => Quantity::Angle,
+            JointType::Prismatic => Quantity::Length,
+        });
+        match self {
+            Series::Velocity => format!("{symbol}/s"),
+            Series::Acceleration => format!("{symbol}/s²"),
+            _ => symbol.into(),
+        }
+    }
+
     fn unit(self, units: Units) -> String {
         let (a, l) = (
             units.symbol(Quantity::Angle),
@@ -127,90 +148,8 @@ impl Series {
     }
 }
 
-/// What a plot draws for one source, in SVG user units.
-#[derive(Clone, PartialEq)]
-struct PlotData {
-    /// Each joint's polyline points (inside the plot area) and colour.
-    lines: Vec<(String, &'static str)>,
-    /// Tick positions (y or x) and labels.
-    y_ticks: Vec<(f64, String)>,
-    x_ticks: Vec<(f64, String)>,
-    /// Shaded spans `(x, width)`.
-    spans: Vec<(f64, f64)>,
-    /// Joint names and colours.
-    legend: Vec<(String, &'static str)>,
-    unit: String,
-}
-
-const W: f64 = 360.0;
-const H: f64 = 150.0;
-/// Plot margins: left (tick labels), right, top, bottom (time axis).
-const ML: f64 = 46.0;
-const MR: f64 = 8.0;
-const MT: f64 = 16.0;
-const MB: f64 = 24.0;
 /// At most this many points per drawn line (the source may hold many more samples).
 pub const MAX_POINTS: usize = 500;
-
-/// The SVG markup of a plot's grid, ticks, axes, shaded spans and lines (numbers and colours
-/// only: nothing a user typed).
-fn svg_body(d: &PlotData) -> String {
-    use std::fmt::Write;
-    let mut m = String::new();
-    for (x, w) in &d.spans {
-        let _ = write!(
-            m,
-            r##"<rect class="limit" x="{x:.1}" y="{MT}" width="{w:.1}" height="{}" fill="#e0525240"/>"##,
-            H - MT - MB
-        );
-    }
-    for (y, label) in &d.y_ticks {
-        let _ = write!(
-            m,
-            r#"<line x1="{}" x2="{}" y1="{y:.1}" y2="{y:.1}" class="grid"/><text x="{}" y="{:.1}" text-anchor="end" class="tick">{label}</text>"#,
-            ML - 3.0,
-            W - MR,
-            ML - 5.0,
-            y + 3.0
-        );
-    }
-    for (x, label) in &d.x_ticks {
-        let _ = write!(
-            m,
-            r#"<line x1="{x:.1}" x2="{x:.1}" y1="{MT}" y2="{}" class="grid"/><text x="{x:.1}" y="{}" text-anchor="middle" class="tick">{label}</text>"#,
-            H - MB + 3.0,
-            H - MB + 13.0
-        );
-    }
-    let _ = write!(
-        m,
-        r#"<line x1="{ML}" x2="{ML}" y1="{MT}" y2="{b}" class="axis"/><line x1="{ML}" x2="{r}" y1="{b}" y2="{b}" class="axis"/><text x="{r}" y="{}" text-anchor="end" class="label">t (s)</text><text x="4" y="10" class="label">{}</text>"#,
-        H - 4.0,
-        d.unit,
-        b = H - MB,
-        r = W - MR,
-    );
-    for (pts, color) in &d.lines {
-        let _ = write!(
-            m,
-            r#"<polyline points="{pts}" fill="none" stroke="{color}" stroke-width="1.5" transform="translate({ML},{MT})"/>"#
-        );
-    }
-    m
-}
-
-/// The legend: a drawn swatch (the page's policy allows no inline styles) and each joint's name.
-fn legend_html(d: &PlotData) -> String {
-    d.legend
-        .iter()
-        .map(|(name, color)| {
-            format!(
-                r#"<span class="key"><svg class="swatch" viewBox="0 0 10 10" width="10" height="10" aria-hidden="true"><rect width="10" height="10" rx="2" fill="{color}"/></svg>{}</span>"#,
-                escape(name)
-            )
-        })
-        .collect()
-}
 
 /// A plot of `series` from `current`, its title after `prefix` (redrawn when it or the units
 /// change; playback only moves the cursor at `head`). Type-erased arguments, so that every plot shares one copy of
@@ -226,7 +165,10 @@ pub fn time_plot(
 ) -> impl IntoView {
     let current = move || current.get();
     let svg_ref = NodeRef::<leptos::svg::Svg>::new();
+    // The joints whose curves the legend has hidden (by index).
+    let hidden = RwSignal::new(Vec::<usize>::new());
     let drawing = Memo::new(move |_| {
+        let hidden = hidden.get();
         let p = current()?;
         let units = ctx.units.get();
         let links = ctx.with_robot(|r| r.links.clone());
@@ -254,6 +196,7 @@ pub fn time_plot(
         let color = |j: usize| linklab_kin::scene::PALETTE[j % linklab_kin::scene::PALETTE.len()];
         Some(PlotData {
             lines: (0..links.len())
+                .filter(|j| !hidden.contains(j))
                 .map(|j| (range.polyline(&ts, &rs, j, pw, ph), color(j)))
                 .collect(),
             y_ticks: ticks(range.lo, range.hi, 4)
@@ -272,7 +215,11 @@ pub fn time_plot(
             legend: links
                 .iter()
                 .enumerate()
-                .map(|(j, l)| (l.name.clone(), color(j)))
+                .map(|(j, l)| LegendKey {
+                    name: l.name.clone(),
+                    color: color(j),
+                    shown: !hidden.contains(&j),
+                })
                 .collect(),
             unit: series.unit(units),
         })
@@ -302,7 +249,10 @@ pub fn time_plot(
         let values: Vec<String> = links
             .iter()
             .zip(&row)
-            .map(|(l, v)| format!("{} {}", l.name, format_number(v * series.factor(l, units))))
+            .map(|(l, v)| {
+                let value = format_number(v * series.factor(l, units));
+                format!("{} {value} {}", l.name, series.joint_unit(l, units))
+            })
             .collect();
         format!(
             "{} at t = {} s: {}",
@@ -359,7 +309,15 @@ pub fn time_plot(
                 {move || cursor_x().map(|x| view! { <line class="cursor" x1=x x2=x y1=MT y2=H - MB stroke="#ffffff" stroke-width="1" /> })}
             </svg>
             </div>
-            <p class="legend" inner_html=move || drawing.with(|d| d.as_ref().map(legend_html).unwrap_or_default())></p>
+            <p class="legend" inner_html=move || drawing.with(|d| d.as_ref().map(legend_html).unwrap_or_default())
+                on:click=move |ev| {
+                    if let Some((_, j)) = browser::indexed_target(&ev, "data-joint") {
+                        hidden.update(|h| match h.iter().position(|&k| k == j) {
+                            Some(at) => { h.remove(at); }
+                            None => h.push(j),
+                        });
+                    }
+                }></p>
         </figure>
     }
 }

@@ -9,20 +9,20 @@ use std::sync::Arc;
 
 use leptos::prelude::*;
 use leptos::task::spawn_local;
-use linklab_kin::robot::{Goal, Interp, JointType, Link, DEFAULT_RATE_HZ};
-use linklab_kin::trajectory::plan::{samples_csv, PlannedTrajectory, WaypointStatus};
+use linklab_kin::robot::{Interp, DEFAULT_RATE_HZ};
+use linklab_kin::trajectory::plan::{samples_csv, PlannedTrajectory};
 use linklab_kin::trajectory::waypoints_csv;
-use linklab_kin::{codec, fk, human, ValidationError};
+use linklab_kin::{codec, fk, ValidationError};
 
+use crate::actions::WaypointAction;
 use crate::browser;
 use crate::components::plan_view::plan_view;
 use crate::components::player;
 use crate::components::time_plot::{span, Series, MAX_POINTS};
 use crate::ctx::{Computed, Ctx};
+use crate::markup::trajectory::rows_html;
 use crate::playback::Playhead;
-use crate::plot::escape;
-use crate::state::{xyz_rpy, WaypointCell, POSE_CELLS};
-use crate::units::{format_number, Quantity, Units};
+use crate::state::WaypointCell;
 use crate::worker;
 
 /// The trajectory's playback controls.
@@ -35,24 +35,6 @@ static PLAYBACK: player::BarLabels = player::BarLabels {
     speed: "Speed",
     looping: "Loop",
 };
-
-fn status_text(w: &linklab_kin::trajectory::plan::WaypointReport, units: Units) -> String {
-    match w.status {
-        WaypointStatus::Converged | WaypointStatus::NearSingular => w.status.words().to_string(),
-        _ => format!(
-            "{} (position error {}, rotation error {})",
-            w.status.words(),
-            human::quantity(
-                w.err_pos_m * units.factor(Quantity::Length),
-                units.symbol(Quantity::Length)
-            ),
-            human::quantity(
-                w.err_rot_rad * units.factor(Quantity::Angle),
-                units.symbol(Quantity::Angle)
-            ),
-        ),
-    }
-}
 
 #[component]
 pub fn Trajectory() -> impl IntoView {
@@ -121,7 +103,7 @@ pub fn Trajectory() -> impl IntoView {
             let mut robot = s.robot().clone();
             robot.trajectory = Some(s.trajectory());
             let seed = serde_json::Value::from(s.robot().q_home()).to_string();
-            (codec::robot_to_json(&robot), seed, s.revision())
+            (codec::robot_to_json(&robot), seed, s.plan_revision())
         });
         spawn_local(async move {
             let result = worker::run_showing("plan", (design, seed), progress).await;
@@ -288,27 +270,26 @@ pub fn Trajectory() -> impl IntoView {
 
     // The way-point actions' buttons, told apart by their data-action, on the selected one.
     let on_action = move |ev: web_sys::MouseEvent| {
-        let Some((_, action)) = browser::target_with(&ev, "data-action") else {
+        let Some((_, action)) = browser::action(&ev, WaypointAction::parse) else {
             return;
         };
         let i = selected.get_untracked();
-        match action.as_str() {
-            "add" => ctx.act(|s| s.add_waypoint()),
-            "delete" => ctx.act(|s| s.delete_waypoint(i)),
-            "up" => {
+        match action {
+            WaypointAction::Add => ctx.act(|s| s.add_waypoint()),
+            WaypointAction::Delete => ctx.act(|s| s.delete_waypoint(i)),
+            WaypointAction::Up => {
                 ctx.act(|s| s.move_waypoint(i, -1));
                 selected.set(i.saturating_sub(1));
             }
-            "down" => {
+            WaypointAction::Down => {
                 ctx.act(|s| s.move_waypoint(i, 1));
                 selected.set(i + 1);
             }
-            "csv" => {
+            WaypointAction::Csv => {
                 if let Some(input) = file_input.get() {
                     input.click();
                 }
             }
-            _ => {}
         }
     };
     view! {
@@ -360,86 +341,4 @@ pub fn Trajectory() -> impl IntoView {
         <ul class="segment-problems" data-testid="segment-problems">{problems}</ul>
         {plan_view(ctx, &PLAYBACK, "", "plot-hover", head, Signal::derive(current), Signal::derive(move || plotted.get()), Callback::new(play), Callback::new(scrub_to))}
     }
-}
-
-/// The way-point rows: cells tagged with `data-wp` (the way-point's index), `data-field` (`t`,
-/// `target`, `pose0`…`pose5`, `q0`…, `interp`) and `data-path` (the design-file path errors
-/// name); each row's status from `plan`.
-fn rows_html(
-    waypoints: &[linklab_kin::robot::Waypoint],
-    links: &[Link],
-    units: Units,
-    plan: Option<&PlannedTrajectory>,
-) -> String {
-    let mut out = String::new();
-    for (i, w) in waypoints.iter().enumerate() {
-        let n = i + 1;
-        let path = |f: &str| format!("trajectory.waypoints[{i}].{f}");
-        let cell = |label: String, field: String, path: String, value: String| {
-            format!(
-                r#"<input class="num" type="text" inputmode="decimal" aria-label="{label}" data-wp="{i}" data-field="{field}" data-path="{path}" value="{value}">"#
-            )
-        };
-        let report = plan.and_then(|p| p.waypoints.get(i));
-        let failed = report.is_some_and(|r| !r.status.reached());
-        let status = report.map_or_else(|| "not computed".to_string(), |r| status_text(r, units));
-        let is_joints = matches!(w.goal, Goal::Joints { .. });
-        let chosen = |yes: bool| if yes { " selected" } else { "" };
-        out.push_str(&format!(
-            r#"<tr data-wp="{i}"{}><th scope="row">{n}</th><td>{}</td><td><select aria-label="Way-point {n} target" data-wp="{i}" data-field="target"><option value="pose"{}>pose</option><option value="joints"{}>joints</option></select></td><td class="values">"#,
-            if failed { r#" class="failed""# } else { "" },
-            cell(format!("Way-point {n} t (s)"), "t".into(), path("t"), format_number(w.t)),
-            chosen(!is_joints),
-            chosen(is_joints),
-        ));
-        match (xyz_rpy(&w.goal), &w.goal) {
-            (Some((xyz, rpy)), _) => {
-                for (k, name) in POSE_CELLS.iter().enumerate() {
-                    let (q, v, field) = if k < 3 {
-                        (Quantity::Length, xyz[k], format!("xyz[{k}]"))
-                    } else {
-                        (Quantity::Angle, rpy[k - 3], format!("rpy[{}]", k - 3))
-                    };
-                    out.push_str(&cell(
-                        format!("Way-point {n} {name} ({})", units.symbol(q)),
-                        format!("pose{k}"),
-                        path(&field),
-                        units.show(q, v),
-                    ));
-                }
-            }
-            (None, Goal::Joints { q }) => {
-                for (j, v) in q.iter().enumerate() {
-                    let quantity = if links.get(j).map(|l| l.joint) == Some(JointType::Prismatic) {
-                        Quantity::Length
-                    } else {
-                        Quantity::Angle
-                    };
-                    out.push_str(&cell(
-                        format!("Way-point {n} q{} ({})", j + 1, units.symbol(quantity)),
-                        format!("q{j}"),
-                        path(&format!("q[{j}]")),
-                        units.show(quantity, *v),
-                    ));
-                }
-            }
-            (None, _) => {}
-        }
-        out.push_str(&format!(
-            r#"</td><td><select aria-label="Interpolation" data-wp="{i}" data-field="interp">"#
-        ));
-        for v in Interp::ALL {
-            out.push_str(&format!(
-                r#"<option value="{}"{}>{}</option>"#,
-                v.key(),
-                chosen(v == w.interp),
-                v.label()
-            ));
-        }
-        out.push_str(&format!(
-            r#"</select></td><td class="status" data-testid="waypoint-status-{n}">{}</td></tr>"#,
-            escape(&status)
-        ));
-    }
-    out
 }

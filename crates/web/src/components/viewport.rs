@@ -20,14 +20,14 @@ use web_sys::{HtmlCanvasElement, HtmlElement};
 use crate::browser;
 use crate::components::objects::drawn_poses_untracked;
 use crate::ctx::Ctx;
+use crate::gesture::{CssPoint, Gestures, HeldObject, Motion, Press, Release, Target};
 use crate::grab;
 use crate::handle;
 use crate::labels::{axis_label_at, grid_label};
+use crate::markup::viewport::{outline_class, outline_html, Outlines, VIEW_TOOLS_HTML};
 
 /// Cloud vertices uploaded a frame (16,384 of 28 bytes: under 0.5 MB).
 const CLOUD_SLICE_VERTICES: usize = 16_384;
-/// Pointer travel (px) below which a press-release is a click (picking), not a drag.
-const CLICK_SLOP_PX: f64 = 4.0;
 
 #[derive(Default)]
 struct ViewState {
@@ -45,38 +45,17 @@ struct ViewState {
     fitted: Option<FitKey>,
     frames_drawn: u64,
     frame_pending: bool,
-    /// Pointer down: start and last position, pan instead of orbit, the view.
-    drag: Option<(CssPoint, CssPoint, bool, usize)>,
-    /// Active touch pointers for pinch zoom: (id, x, y).
-    touches: Vec<(i32, f64, f64)>,
-    /// A drag of the tool handle: the tool pose and joint values when it began, the press, the
-    /// view.
-    handle: Option<(linklab_kin::Pose, Vec<f64>, CssPoint, usize)>,
-    /// A drag of an object.
-    moving: Option<Moving>,
+    /// The pointer gesture in progress ([`gesture`]).
+    gestures: Gestures,
     /// The tool's origin (world, m): where the handle is.
     tool: [f32; 3],
     /// The objects' centres as drawn (world, m).
     object_centers: Vec<[f32; 3]>,
     overlay: Option<Overlay>,
     /// What the outlines over the views were last written for.
-    outlines: Option<OutlineKey>,
+    outlines: Option<Outlines>,
     /// Run once, after the first drawn frame (see `Ctx::first_frame_shown`).
     on_first_frame: Option<Box<dyn FnOnce()>>,
-}
-
-/// An object being dragged in the view.
-struct Moving {
-    object: usize,
-    /// The point grabbed on it (world, m) and where it was when the press came.
-    anchor: [f32; 3],
-    start: linklab_kin::Pose,
-    /// The objects' drawn poses before the drag (a program run's, or none: the design's).
-    poses_before: Option<Vec<linklab_kin::Pose>>,
-    press: CssPoint,
-    view: usize,
-    /// Its centre now (world, m), once the pointer has moved.
-    center: Option<[f64; 3]>,
 }
 
 /// Labels over the canvas: the ends of the grid's x and y axes, and the grid's cell size.
@@ -139,8 +118,6 @@ impl FitKey {
         }
     }
 }
-/// A pointer position on the canvas (css px).
-type CssPoint = (f64, f64);
 
 /// The canvas's CSS size (px), the space pointer positions are in.
 fn css_size(canvas: &HtmlCanvasElement) -> (f32, f32) {
@@ -234,7 +211,7 @@ fn draw_now(shared: &Shared) {
             if let Some(overlay) = overlay {
                 overlay.update(camera, scene, (w, h));
                 if *outlines_shown != Some(outlines) {
-                    overlay.outlines.set_class_name(outlines.1);
+                    overlay.outlines.set_class_name(outlines.class);
                     overlay.outlines.set_inner_html(&outline_html(&outlines));
                     *outlines_shown = Some(outlines);
                 }
@@ -281,43 +258,14 @@ fn draw_now(shared: &Shared) {
     }
 }
 
-/// What the outlines over the views show: the layout, the CSS class of their box (its grid:
-/// which way two views split), the active view, and each view's standard view (its label).
-type OutlineKey = (
-    Layout,
-    &'static str,
-    usize,
-    [Option<StandardView>; MAX_VIEWS],
-);
-
-fn outline_key(st: &ViewState) -> OutlineKey {
+fn outline_key(st: &ViewState) -> Outlines {
     let (w, h) = st.canvas.as_ref().map_or((1.0, 1.0), css_size);
-    let class = match st.layout {
-        Layout::One => "view-outlines",
-        Layout::Two if w >= h => "view-outlines cols-2",
-        Layout::Two => "view-outlines rows-2",
-        Layout::Four => "view-outlines cols-2 rows-2",
-    };
-    (st.layout, class, st.active, st.looks)
-}
-
-/// The outline of each view when there are several, the active one marked, each labelled with
-/// its standard view; laid out by the grid of the box's class (the page's CSP allows no inline
-/// styles).
-fn outline_html(&(layout, _, active, looks): &OutlineKey) -> String {
-    if layout == Layout::One {
-        return String::new();
+    Outlines {
+        layout: st.layout,
+        class: outline_class(st.layout, w, h),
+        active: st.active,
+        looks: st.looks,
     }
-    (0..layout.count())
-        .map(|i| {
-            let marked = if i == active { " active" } else { "" };
-            let look = looks[i].map_or("", StandardView::key);
-            format!(
-                "<div class=\"view-outline{marked}\" data-testid=\"view-{}\"><span>{look}</span></div>",
-                i + 1
-            )
-        })
-        .collect()
 }
 
 /// Puts `meshes` on the GPU, in place of those there.
@@ -403,7 +351,9 @@ pub fn Viewport() -> impl IntoView {
             ctx.kin.with(|(_, frames, tool)| {
                 let mut st = shared.borrow_mut();
                 st.tool = tool.translation.vector.map(|c| c as f32).into();
-                st.object_centers = drawn_poses_untracked(ctx)
+                // Where they are drawn: a gripped one at the tool.
+                st.object_centers = (opts.object_poses.clone())
+                    .unwrap_or_else(|| drawn_poses_untracked(ctx))
                     .iter()
                     .map(|p| p.translation.vector.map(|c| c as f32).into())
                     .collect();
@@ -567,9 +517,6 @@ pub fn Viewport() -> impl IntoView {
         move |ev: web_sys::PointerEvent| {
             let mut st = shared.borrow_mut();
             let p = (ev.offset_x() as f64, ev.offset_y() as f64);
-            if ev.pointer_type() == "touch" {
-                st.touches.push((ev.pointer_id(), p.0, p.1));
-            }
             let view = st.view_at(p);
             if st.active != view {
                 st.active = view;
@@ -577,46 +524,15 @@ pub fn Viewport() -> impl IntoView {
                 schedule(&shared);
                 st = shared.borrow_mut();
             }
-            // A press on the tool grabs its handle: the drag moves the tool by IK.
-            let tool = ctx.kin.with_untracked(|(_, _, t)| *t);
-            let origin = tool.translation.vector.map(|c| c as f32);
-            let (x, y, w, h) = st.local(view, p);
-            let grabbed = handle::grabs(&st.cameras[view], origin.into(), x, y, w, h);
-            if grabbed && ev.button() == 0 {
-                st.handle = Some((tool, ctx.store.with_untracked(|s| s.q().to_vec()), p, view));
-                if let Some(c) = st.canvas.as_ref() {
-                    let _ = c.set_pointer_capture(ev.pointer_id());
-                }
-                return;
-            }
-            // A press on an object (with nothing in front of it) takes hold of it.
-            if ev.button() == 0 && !ev.shift_key() {
-                let ray = st.cameras[view].ray(x, y, w, h);
-                let poses = drawn_poses_untracked(ctx);
-                let held = ctx.gripped.get_untracked().map(|h| h.object);
-                let found = ctx
-                    .store
-                    .with_untracked(|s| grab::object_under(&s.robot().objects, &poses, &ray, held));
-                if let Some((object, t)) = found {
-                    let hidden = pick::nearest_hit(&st.scene, &ray).is_some_and(|h| h.t < t - 1e-4);
-                    if !hidden {
-                        st.moving = Some(Moving {
-                            object,
-                            anchor: (ray.origin + ray.dir * t).into(),
-                            start: poses[object],
-                            poses_before: ctx.object_poses.get_untracked(),
-                            press: p,
-                            view,
-                            center: None,
-                        });
-                        if let Some(c) = st.canvas.as_ref() {
-                            let _ = c.set_pointer_capture(ev.pointer_id());
-                        }
-                        return;
-                    }
-                }
-            }
-            st.drag = Some((p, p, ev.button() == 2 || ev.shift_key(), view));
+            let press = Press {
+                at: p,
+                view,
+                button: ev.button(),
+                shift: ev.shift_key(),
+            };
+            let target = under_press(ctx, &st, press);
+            let touch = (ev.pointer_type() == "touch").then(|| ev.pointer_id());
+            st.gestures.press(press, touch, target);
             if let Some(c) = st.canvas.as_ref() {
                 let _ = c.set_pointer_capture(ev.pointer_id());
             }
@@ -626,118 +542,88 @@ pub fn Viewport() -> impl IntoView {
         let shared = shared.clone();
         move |ev: web_sys::PointerEvent| {
             let p = (ev.offset_x() as f64, ev.offset_y() as f64);
-            let moved = {
-                let mut st = shared.borrow_mut();
-                let grabbed = st
-                    .moving
-                    .as_ref()
-                    .map(|m| (m.object, m.view, m.anchor, m.start));
-                grabbed.map(|(object, view, anchor, start)| {
-                    let from = start.translation.vector.into();
-                    let local = st.local(view, p);
-                    let center = grab::dragged_center(&st.cameras[view], anchor, from, local);
-                    if let (Some(m), Some(c)) = (st.moving.as_mut(), center) {
-                        m.center = Some(c);
-                    }
-                    (object, center)
-                })
-            };
-            if let Some((object, center)) = moved {
-                if let Some(c) = center {
-                    let mut poses = drawn_poses_untracked(ctx);
-                    if let Some(pose) = poses.get_mut(object) {
-                        pose.translation.vector = c.into();
-                    }
-                    ctx.object_poses.set(Some(poses));
-                }
-                return;
-            }
-            let dragged = {
-                let st = shared.borrow();
-                st.handle
-                    .clone()
-                    .map(|h| (st.local(h.3, p), st.cameras[h.3], h))
-            };
-            if let Some(((x, y, w, h), camera, (start, _, press, _))) = dragged {
-                let performance = web_sys::window().and_then(|w| w.performance());
-                let t0 = performance.as_ref().map(|p| p.now());
-                // Position in the view plane; with Alt or Ctrl held, a turn about the view axis.
-                let turn = ev.alt_key() || ev.ctrl_key();
-                let anchor = start.translation.vector.map(|c| c as f32).into();
-                let position = if turn {
-                    None
-                } else {
-                    handle::drag_point(&camera, anchor, x, y, w, h)
-                };
-                let angle = if turn {
-                    (p.0 - press.0) * handle::TURN_RAD_PER_PX
-                } else {
-                    0.0
-                };
-                let target = handle::dragged_pose(&start, position, camera.back(), angle);
-                let r = ctx.store.with_untracked(|s| {
-                    let opts = linklab_kin::ik::IkOptions {
-                        max_restarts: 2,
-                        ..Default::default()
+            let touch = (ev.pointer_type() == "touch").then(|| ev.pointer_id());
+            let motion = shared.borrow_mut().gestures.moved(p, touch);
+            match motion {
+                Motion::None => return,
+                Motion::Handle {
+                    t_world_tool,
+                    press,
+                    at,
+                    view,
+                } => {
+                    let performance = web_sys::window().and_then(|w| w.performance());
+                    let t0 = performance.as_ref().map(|p| p.now());
+                    let (local, camera) = {
+                        let st = shared.borrow();
+                        (st.local(view, at), st.cameras[view])
                     };
-                    linklab_kin::ik::solve(
-                        s.model(),
-                        &linklab_kin::ik::IkTarget::pose(target),
-                        s.q(),
-                        &opts,
-                    )
-                });
-                ctx.store.update(|s| s.set_joints(&r.q));
-                handle_status.set(if r.status.reached() {
-                    String::new()
-                } else {
-                    "The target has left the arm's workspace: the arm stays at the closest pose it can reach.".into()
-                });
-                // Main-thread time of this drag step (IK and the page's update to it), for the
-                // e2e measurement beside data-frame-ms.
-                if let (Some(p), Some(t0), Some(c)) =
-                    (performance, t0, shared.borrow().canvas.as_ref())
-                {
-                    let _ = c.set_attribute("data-drag-ms", &format!("{:.3}", p.now() - t0));
-                }
-                return;
-            }
-            {
-                let mut st = shared.borrow_mut();
-                if ev.pointer_type() == "touch" && st.touches.len() == 2 {
-                    // Pinch: zoom by the change of finger spacing.
-                    let spread = |t: &[(i32, f64, f64)]| {
-                        ((t[0].1 - t[1].1).powi(2) + (t[0].2 - t[1].2).powi(2)).sqrt()
-                    };
-                    let before = spread(&st.touches);
-                    if let Some(t) = st.touches.iter_mut().find(|t| t.0 == ev.pointer_id()) {
-                        *t = (t.0, p.0, p.1);
-                    }
-                    let after = spread(&st.touches);
-                    if before > 1.0 && after > 1.0 {
-                        // Fingers apart: closer, towards the point between them.
-                        let mid = (
-                            0.5 * (st.touches[0].1 + st.touches[1].1),
-                            0.5 * (st.touches[0].2 + st.touches[1].2),
-                        );
-                        let view = st.view_at(mid);
-                        let (mx, my, w, h) = st.local(view, mid);
-                        st.active = view;
-                        st.cameras[view].zoom_at((after / before) as f32, mx, my, w, h);
-                    }
-                    st.drag = None;
-                } else if let Some((start, last, pan, view)) = st.drag {
-                    let (dx, dy) = ((p.0 - last.0) as f32, (p.1 - last.1) as f32);
-                    let h = st.local(view, p).3;
-                    if pan {
-                        st.cameras[view].pan(dx, dy, h);
+                    // Position in the view plane; with Alt or Ctrl held, a turn about the view
+                    // axis.
+                    let turn = ev.alt_key() || ev.ctrl_key();
+                    let target =
+                        handle::drag_target(&camera, &t_world_tool, press, at, local, turn);
+                    let reached = ctx.store.try_update(|s| {
+                        let r = handle::solve_drag(s.model(), s.q(), &target);
+                        s.set_joints(&r.q);
+                        r.status.reached()
+                    });
+                    handle_status.set(if reached.unwrap_or(true) {
+                        String::new()
                     } else {
-                        st.cameras[view].orbit(dx, dy);
-                        st.looks[view] = None;
+                        "The target has left the arm's workspace: the arm stays at the closest pose it can reach.".into()
+                    });
+                    // Main-thread time of this drag step (IK and the page's update to it), for
+                    // the e2e measurement beside data-frame-ms.
+                    if let (Some(p), Some(t0), Some(c)) =
+                        (performance, t0, shared.borrow().canvas.as_ref())
+                    {
+                        let _ = c.set_attribute("data-drag-ms", &format!("{:.3}", p.now() - t0));
                     }
-                    st.drag = Some((start, p, pan, view));
-                } else {
                     return;
+                }
+                Motion::Object {
+                    object,
+                    anchor,
+                    start,
+                    at,
+                    view,
+                } => {
+                    let center = {
+                        let mut st = shared.borrow_mut();
+                        let from = start.translation.vector.into();
+                        let local = st.local(view, at);
+                        let center = grab::dragged_center(&st.cameras[view], anchor, from, local);
+                        if let Some(c) = center {
+                            st.gestures.object_at(c);
+                        }
+                        center
+                    };
+                    if let Some(c) = center {
+                        let mut poses = drawn_poses_untracked(ctx);
+                        if let Some(pose) = poses.get_mut(object) {
+                            pose.translation.vector = c.into();
+                        }
+                        ctx.store.update(|s| s.set_object_poses(Some(poses)));
+                    }
+                    return;
+                }
+                Motion::Orbit { dx, dy, view } => {
+                    let mut st = shared.borrow_mut();
+                    st.cameras[view].orbit(dx, dy);
+                    st.looks[view] = None;
+                }
+                Motion::Pan { dx, dy, view } => {
+                    let mut st = shared.borrow_mut();
+                    let h = st.local(view, p).3;
+                    st.cameras[view].pan(dx, dy, h);
+                }
+                Motion::Pinch { factor, center } => {
+                    let mut st = shared.borrow_mut();
+                    let view = st.view_at(center);
+                    let (mx, my, w, h) = st.local(view, center);
+                    st.active = view;
+                    st.cameras[view].zoom_at(factor, mx, my, w, h);
                 }
             }
             schedule(&shared);
@@ -746,37 +632,34 @@ pub fn Viewport() -> impl IntoView {
     let pointer_up = {
         let shared = shared.clone();
         move |ev: web_sys::PointerEvent| {
-            let mut st = shared.borrow_mut();
-            st.touches.retain(|t| t.0 != ev.pointer_id());
-            // Putting an object down is one Undo step; a click on it changes nothing.
-            if let Some(m) = st.moving.take() {
-                drop(st);
-                let p = (ev.offset_x() as f64, ev.offset_y() as f64);
-                let travel = ((p.0 - m.press.0).powi(2) + (p.1 - m.press.1).powi(2)).sqrt();
-                match m.center.filter(|_| travel >= CLICK_SLOP_PX) {
-                    Some(center) => {
-                        let (roll, pitch, yaw) = m.start.rotation.euler_angles();
-                        ctx.act(|s| s.place_object(m.object, center, [roll, pitch, yaw]));
-                    }
-                    None => ctx.object_poses.set(m.poses_before),
-                }
-                return;
-            }
-            // Releasing the handle is one Undo step.
-            if let Some((_, q_before, ..)) = st.handle.take() {
-                drop(st);
-                ctx.store.update(|s| s.record_pose(q_before));
-                return;
-            }
-            let Some((start, _, _, view)) = st.drag.take() else {
-                return;
-            };
             let p = (ev.offset_x() as f64, ev.offset_y() as f64);
-            if ((p.0 - start.0).powi(2) + (p.1 - start.1).powi(2)).sqrt() < CLICK_SLOP_PX {
-                let (x, y, w, h) = st.local(view, p);
-                if let Some(link) = pick::pick(&st.scene, &st.cameras[view], x, y, w, h) {
-                    drop(st);
-                    ctx.store.update(|s| s.select(link as usize));
+            let touch = (ev.pointer_type() == "touch").then(|| ev.pointer_id());
+            let release = shared.borrow_mut().gestures.release(p, touch);
+            match release {
+                Release::Nothing => {}
+                // Putting an object down is one Undo step; a click on it changes nothing.
+                Release::Placed {
+                    object,
+                    center,
+                    start,
+                } => {
+                    let (roll, pitch, yaw) = start.rotation.euler_angles();
+                    ctx.act(|s| s.place_object(object, center, [roll, pitch, yaw]));
+                }
+                Release::Unmoved { poses_before } => {
+                    ctx.store.update(|s| s.set_object_poses(poses_before))
+                }
+                // Releasing the handle is one Undo step.
+                Release::Handle { q_before } => ctx.store.update(|s| s.record_pose(q_before)),
+                Release::Click { at, view } => {
+                    let picked = {
+                        let st = shared.borrow();
+                        let (x, y, w, h) = st.local(view, at);
+                        pick::pick(&st.scene, &st.cameras[view], x, y, w, h)
+                    };
+                    if let Some(link) = picked {
+                        ctx.store.update(|s| s.select(link as usize));
+                    }
                 }
             }
         }
@@ -901,7 +784,43 @@ pub fn Viewport() -> impl IntoView {
     }
 }
 
-/// The view toolbar: "Views", the standard view buttons (acting on the active view), the
-/// background and grid colours, "Show frames" and "Manipulability ellipsoid" (events delegated
-/// by data-view and data-field).
-const VIEW_TOOLS_HTML: &str = r#"<label>Views <select aria-label="Views" data-field="views"><option value="1" selected>1</option><option value="2">2 (iso + top)</option><option value="4">4 (iso, front, side, top)</option></select></label> <button data-view="fit">Fit arm</button> <button data-view="front">Front</button> <button data-view="side">Side</button> <button data-view="top">Top</button> <button data-view="iso">Iso</button> <label>Background <input type="color" aria-label="Background colour" data-field="background"></label> <label>Grid <input type="color" aria-label="Grid colour" data-field="grid"></label> <label><input type="checkbox" data-field="frames" checked> Show frames</label> <label><input type="checkbox" data-field="ellipsoid"> Manipulability ellipsoid</label> <label title="Draw the links as solids between the joint origins, not as the imported visuals"><input type="checkbox" data-field="skeleton"> Skeleton</label>"#;
+/// What a press at `p` takes: the tool handle (main button), else an object with nothing in
+/// front of it (main button, no Shift), else nothing (the camera moves).
+fn under_press(ctx: Ctx, st: &ViewState, p: Press) -> Target {
+    let (x, y, w, h) = st.local(p.view, p.at);
+    let camera = &st.cameras[p.view];
+    let t_world_tool = ctx.kin.with_untracked(|(_, _, t)| *t);
+    let origin = t_world_tool.translation.vector.map(|c| c as f32);
+    if p.button == 0 && handle::grabs(camera, origin.into(), x, y, w, h) {
+        let q = ctx.store.with_untracked(|s| s.q().to_vec());
+        return Target::Handle { t_world_tool, q };
+    }
+    if p.button != 0 || p.shift {
+        return Target::Nothing;
+    }
+    let ray = camera.ray(x, y, w, h);
+    let (poses, found, poses_before) = ctx.store.with_untracked(|s| {
+        let poses = s.placed_objects();
+        let held = s.grip().map(|g| g.object);
+        let found = grab::object_under(&s.robot().objects, &poses, &ray, held);
+        (
+            poses,
+            found,
+            s.object_poses().map(<[linklab_kin::Pose]>::to_vec),
+        )
+    });
+    match found {
+        Some((object, t))
+            if !pick::nearest_hit(&st.scene, &ray).is_some_and(|h| h.t < t - 1e-4) =>
+        {
+            Target::Object(HeldObject {
+                object,
+                anchor: (ray.origin + ray.dir * t).into(),
+                start: poses[object],
+                poses_before,
+                center: None,
+            })
+        }
+        _ => Target::Nothing,
+    }
+}

@@ -68,6 +68,9 @@ pub fn WorkArea() -> impl IntoView {
             browser::show_tab_in_address(t);
         }
     });
+    // The open tab shown: one effect for all the tabs and panels (the tab is store state, and
+    // the store changes with every joint move: one subscriber, not three per tab).
+    Effect::new(move |_| show_tab(tab.get()));
     // Alt+1 … Alt+7 anywhere.
     let keys = window_event_listener(leptos::ev::keydown, move |ev| {
         if !ev.alt_key() || ev.ctrl_key() || ev.meta_key() {
@@ -77,7 +80,7 @@ pub fn WorkArea() -> impl IntoView {
         let digit = ev.code().strip_prefix("Digit").map(str::to_string);
         if let Some(t) = digit.as_deref().and_then(Tab::of_digit) {
             ev.prevent_default();
-            open_tab(tab, t);
+            open_tab(ctx, t);
         }
     });
     on_cleanup(move || keys.remove());
@@ -85,7 +88,7 @@ pub fn WorkArea() -> impl IntoView {
     let on_tab_key = move |ev: web_sys::KeyboardEvent| {
         if let Some(t) = tab.get_untracked().after_key(&ev.key()) {
             ev.prevent_default();
-            open_tab(tab, t);
+            open_tab(ctx, t);
         }
     };
     let on_splitter_key = move |ev: web_sys::KeyboardEvent| {
@@ -139,7 +142,7 @@ pub fn WorkArea() -> impl IntoView {
         };
         view! {
             <div class=format!("tabpanel {}-panel", t.key()) role="tabpanel" id=format!("panel-{}", t.key())
-                aria-labelledby=format!("tab-{}", t.key()) tabindex="0" hidden=move || tab.get() != t>
+                aria-labelledby=format!("tab-{}", t.key()) tabindex="0" hidden=tab.get_untracked() != t>
                 {content}
             </div>
         }
@@ -157,10 +160,10 @@ pub fn WorkArea() -> impl IntoView {
             <div class="tabs" role="tablist" aria-label="Tools" on:keydown=on_tab_key>
                 {Tab::ALL.into_iter().enumerate().map(|(i, t)| view! {
                     <button role="tab" id=format!("tab-{}", t.key()) aria-controls=format!("panel-{}", t.key())
-                        aria-selected=move || if tab.get() == t { "true" } else { "false" }
-                        tabindex=move || if tab.get() == t { "0" } else { "-1" }
+                        aria-selected=if tab.get_untracked() == t { "true" } else { "false" }
+                        tabindex=if tab.get_untracked() == t { "0" } else { "-1" }
                         title=format!("Alt+{}", i + 1)
-                        on:click=move |_| tab.set(t)>{t.label()}</button>
+                        on:click=move |_| ctx.open_tab(t)>{t.label()}</button>
                 }).collect_view()}
             </div>
             {Tab::ALL.into_iter().map(panel).collect_view()}
@@ -168,9 +171,29 @@ pub fn WorkArea() -> impl IntoView {
     }
 }
 
+/// Marks tab `open` selected (and the only one in the tab order) and shows its panel alone.
+fn show_tab(open: Tab) {
+    let Some(document) = web_sys::window().and_then(|w| w.document()) else {
+        return;
+    };
+    for t in Tab::ALL {
+        let shown = t == open;
+        if let Some(button) = document.get_element_by_id(&format!("tab-{}", t.key())) {
+            let _ = button.set_attribute("aria-selected", if shown { "true" } else { "false" });
+            let _ = button.set_attribute("tabindex", if shown { "0" } else { "-1" });
+        }
+        if let Some(panel) = document
+            .get_element_by_id(&format!("panel-{}", t.key()))
+            .and_then(|e| e.dyn_into::<web_sys::HtmlElement>().ok())
+        {
+            panel.set_hidden(!shown);
+        }
+    }
+}
+
 /// Opens tab `t` and moves the focus to it (as the keyboard on a tab list does).
-fn open_tab(tab: RwSignal<Tab>, t: Tab) {
-    tab.set(t);
+fn open_tab(ctx: Ctx, t: Tab) {
+    ctx.open_tab(t);
     if let Some(el) = web_sys::window()
         .and_then(|w| w.document())
         .and_then(|d| d.get_element_by_id(&format!("tab-{}", t.key())))

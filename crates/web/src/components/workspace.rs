@@ -10,6 +10,7 @@ use linklab_kin::{codec, workspace, ValidationError};
 use std::sync::Arc;
 use wasm_bindgen::{JsCast, JsValue};
 
+use crate::actions::WorkspaceAction;
 use crate::browser;
 use crate::ctx::{Cloud, Ctx};
 use crate::worker;
@@ -81,15 +82,16 @@ pub fn Workspace() -> impl IntoView {
     };
     // The controls' events, told apart by their data-action and data-field.
     let on_click = move |ev: web_sys::MouseEvent| {
-        let action = browser::target_with(&ev, "data-action").map(|(_, a)| a);
-        match action.as_deref() {
-            Some("workspace") => sample_workspace(),
-            Some("clear_workspace") => {
+        let Some((_, action)) = browser::action(&ev, WorkspaceAction::parse) else {
+            return;
+        };
+        match action {
+            WorkspaceAction::Sample => sample_workspace(),
+            WorkspaceAction::Clear => {
                 ws_result.set_value(None);
                 ctx.cloud.set(None);
             }
-            Some("cancel") => worker::cancel(),
-            _ => {}
+            WorkspaceAction::Cancel => worker::cancel(),
         }
     };
     let on_change = move |ev: web_sys::Event| {

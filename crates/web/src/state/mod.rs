@@ -11,6 +11,7 @@ mod objects;
 mod paste;
 mod payload;
 mod props;
+mod revisions;
 mod store;
 mod trajectory;
 
@@ -21,7 +22,8 @@ pub use objects::{new_object, ObjectField};
 pub use paste::parse_dh_table;
 pub use payload::PayloadField;
 pub use props::Prop;
-pub use store::{Store, HISTORY_LIMIT};
+pub use revisions::{Changed, Revisions};
+pub use store::{Grip, Store, HISTORY_LIMIT};
 pub use trajectory::{parse_matrix, xyz_rpy, WaypointCell, POSE_CELLS};
 
 /// What the state tests share.

@@ -1,10 +1,12 @@
 //! The scene's objects ("Objects") and the robot program ("Program") under the design's undo:
-//! objects added, edited field by field, dragged, deleted; the program text set.
+//! objects added, edited field by field, dragged, deleted, gripped and released; the program
+//! text set.
 
+use linklab_kin::program::touched;
 use linklab_kin::robot::{SceneObject, Shape};
-use linklab_kin::ValidationError;
+use linklab_kin::{objects, Pose, ValidationError};
 
-use super::store::Store;
+use super::store::{Grip, Store};
 use crate::units::{Quantity, Units};
 
 /// An editable object field.
@@ -136,12 +138,95 @@ impl Store {
         self.edit(None, |r| r.objects.push(o))
     }
 
+    /// Deletes object `i`; the grip stays on the object it held (let go if it was `i`).
     pub fn delete_object(&mut self, i: usize) -> Result<(), ValidationError> {
+        let grip = self.grip();
         self.edit(None, |r| {
             if i < r.objects.len() {
                 r.objects.remove(i);
             }
-        })
+        })?;
+        self.set_grip(grip.and_then(|g| match g.object {
+            held if held == i => None,
+            held if held > i => Some(Grip {
+                object: held - 1,
+                ..g
+            }),
+            _ => Some(g),
+        }));
+        Ok(())
+    }
+
+    /// Where the objects are now (world), grips aside: a run's or a drag's poses, else the
+    /// design's.
+    pub fn placed_objects(&self) -> Vec<Pose> {
+        self.object_poses()
+            .map(<[Pose]>::to_vec)
+            .unwrap_or_else(|| {
+                self.robot()
+                    .objects
+                    .iter()
+                    .map(objects::t_world_object)
+                    .collect()
+            })
+    }
+
+    /// Where the objects are drawn with the tool at `t_world_tool`: [`Store::placed_objects`],
+    /// the gripped one at the tool. `None` when every object is where the design puts it.
+    pub fn drawn_objects(&self, t_world_tool: &Pose) -> Option<Vec<Pose>> {
+        let grip = self.grip();
+        if grip.is_none() && self.object_poses().is_none() {
+            return None;
+        }
+        let mut poses = self.placed_objects();
+        if let Some(g) = grip {
+            if let Some(p) = poses.get_mut(g.object) {
+                *p = t_world_tool * g.t_tool_object;
+            }
+        }
+        Some(poses)
+    }
+
+    /// "Grip": holds the object the tool at `t_world_tool` touches, where it is now, as one
+    /// Undo step.
+    pub fn grip_touched(&mut self, t_world_tool: &Pose) -> Result<(), ValidationError> {
+        if self.grip().is_some() {
+            return Err(ValidationError::single(
+                "",
+                "Grip: the tool already holds an object; Release it first.",
+            ));
+        }
+        let placed = self.placed_objects();
+        let object = touched(&self.robot().objects, &placed, t_world_tool)
+            .map_err(|m| ValidationError::single("", m))?;
+        self.push_undo();
+        self.set_grip(Some(Grip {
+            object,
+            t_tool_object: t_world_tool.inverse() * placed[object],
+        }));
+        Ok(())
+    }
+
+    /// "Release": puts the held object down where it is with the tool at `t_world_tool`, as one
+    /// edit of the design; the other objects go back to the design's places.
+    pub fn release(&mut self, t_world_tool: &Pose) -> Result<(), ValidationError> {
+        let Some(g) = self.grip() else {
+            return Err(ValidationError::single(
+                "",
+                "Release: the tool holds nothing.",
+            ));
+        };
+        let t = t_world_tool * g.t_tool_object;
+        let (roll, pitch, yaw) = t.rotation.euler_angles();
+        let place = |r: &mut linklab_kin::Robot| {
+            if let Some(o) = r.objects.get_mut(g.object) {
+                (o.xyz, o.rpy) = (t.translation.vector.into(), [roll, pitch, yaw]);
+            }
+        };
+        self.edit(None, place)?;
+        self.set_grip(None);
+        self.set_object_poses(None);
+        Ok(())
     }
 
     /// Sets field `field` of object `i` from typed text in display units.
@@ -257,5 +342,76 @@ mod tests {
                 assert!(f.path(0, shape).starts_with("objects[0]."));
             }
         }
+    }
+
+    #[test]
+    fn the_grip_stays_on_its_object_when_one_before_it_is_deleted_and_undo_restores_both() {
+        let mut s = crate::state::testing::puma();
+        let tool = linklab_kin::fk::end_effector(s.model(), s.q());
+        let at_tool: [f64; 3] = tool.translation.vector.into();
+        s.add_object("box", [0.9, 0.9, 0.025]).unwrap();
+        s.add_object("sphere", [-0.9, 0.9, 0.025]).unwrap();
+        s.add_object("cylinder", at_tool).unwrap();
+        s.grip_touched(&tool).unwrap();
+        assert_eq!(s.grip().map(|g| g.object), Some(2));
+        assert!(s.grip_touched(&tool).is_err(), "a second grip is refused");
+        // Moved with the tool: drawn at the tool, wherever it goes.
+        let moved = linklab_kin::Pose::translation(0.0, 0.0, 0.1) * tool;
+        let drawn = s.drawn_objects(&moved).unwrap();
+        assert!((drawn[2].translation.vector - moved.translation.vector).norm() < 1e-12);
+
+        s.delete_object(0).unwrap();
+        assert_eq!(s.robot().objects.len(), 2);
+        let held = s.grip().unwrap().object;
+        assert_eq!(s.robot().objects[held].name, "cylinder 3");
+        s.undo();
+        assert_eq!(s.robot().objects.len(), 3);
+        assert_eq!(s.grip().map(|g| g.object), Some(2));
+        s.redo();
+        assert_eq!(s.grip().map(|g| g.object), Some(1));
+
+        // Deleting the held object lets go; Undo holds it again.
+        s.delete_object(1).unwrap();
+        assert_eq!(s.grip(), None);
+        s.undo();
+        assert_eq!(s.grip().map(|g| g.object), Some(1));
+
+        // Release puts it down where the tool has it, one edit; Undo holds it again.
+        s.release(&moved).unwrap();
+        assert_eq!(s.grip(), None);
+        let o = &s.robot().objects[1];
+        assert!((o.xyz[2] - moved.translation.vector.z).abs() < 1e-12);
+        assert!(s.release(&moved).is_err(), "nothing to release");
+        s.undo();
+        assert_eq!(s.grip().map(|g| g.object), Some(1));
+
+        // A new arm lets go.
+        s.replace(linklab_kin::presets::robot("stanford").unwrap(), None)
+            .unwrap();
+        assert_eq!(s.grip(), None);
+        s.undo();
+        assert_eq!(s.grip().map(|g| g.object), Some(1));
+    }
+
+    #[test]
+    fn a_colour_change_keeps_the_plan_revision_and_the_objects_poses() {
+        let mut s = crate::state::testing::puma();
+        s.add_object("box", [0.5, 0.0, 0.025]).unwrap();
+        let poses = vec![linklab_kin::Pose::translation(0.1, 0.2, 0.3)];
+        s.set_object_poses(Some(poses.clone()));
+        let (plan, any) = (s.plan_revision(), s.revision());
+        s.set_object_color(0, "#ff0000").unwrap();
+        assert_eq!(s.plan_revision(), plan);
+        assert!(s.revision() > any);
+        assert_eq!(s.object_poses(), Some(&poses[..]));
+        // Moving an object is a plan input: the run's poses are stale.
+        s.place_object(0, [0.6, 0.0, 0.025], [0.0; 3]).unwrap();
+        assert!(s.plan_revision() > plan);
+        assert_eq!(s.object_poses(), None);
+        s.undo();
+        assert_eq!(s.object_poses(), Some(&poses[..]));
+        // Poses for another count of objects are not taken.
+        s.set_object_poses(Some(vec![]));
+        assert_eq!(s.object_poses(), None);
     }
 }

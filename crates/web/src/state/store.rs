@@ -1,29 +1,52 @@
-//! [`Store`]: the one app state — a valid design, the joint values, the selection and the edit
-//! history — and the edit, undo and joint operations every action is built from.
+//! [`Store`]: the one app state — a valid design, the joint values, the selection, the object
+//! held at the tool, where a run left the objects, the open tab and the edit history — and the
+//! edit, undo and joint operations every action is built from.
 
-use linklab_kin::{Model, Robot, ValidationError};
+use linklab_kin::{Model, Pose, Robot, ValidationError};
+
+use super::revisions::Revisions;
+use crate::tabs::Tab;
 
 /// How many edits undo remembers.
 pub const HISTORY_LIMIT: usize = 200;
 
+/// An object held at the tool ("Grip").
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Grip {
+    /// Its index in the design's objects (kept on the same object when an object before it is
+    /// deleted).
+    pub object: usize,
+    /// Where it sits in the tool frame.
+    pub t_tool_object: Pose,
+}
+
+/// What Undo restores: the design, the joints, the selection, the grip and the objects' poses.
 #[derive(Clone, Debug, PartialEq)]
 struct Snapshot {
     robot: Robot,
     q: Vec<f64>,
     selected: usize,
+    grip: Option<Grip>,
+    object_poses: Option<Vec<Pose>>,
 }
 
-/// The app state: a valid design (held once, inside its [`Model`]), the joint values (rad or m)
-/// and the selected link.
+/// The app state: a valid design (held once, inside its [`Model`]), the joint values (rad or m),
+/// the selected link, the gripped object, the objects' poses a run or a drag left (world), and
+/// the open tab (not an Undo step: Undo does not switch tabs).
 #[derive(Clone, Debug)]
 pub struct Store {
     model: Model,
     q: Vec<f64>,
     selected: usize,
+    grip: Option<Grip>,
+    /// Where a program run or a drag in the view has the objects (one per object, world);
+    /// `None`: where the design puts them.
+    object_poses: Option<Vec<Pose>>,
+    tab: Tab,
     undo: Vec<Snapshot>,
     redo: Vec<Snapshot>,
-    /// Bumped by every change of design, so views can tell a new arm from a moved one.
-    revision: u64,
+    /// What changed so far, by what it invalidates (model, plan, appearance).
+    revisions: Revisions,
 }
 
 impl Store {
@@ -40,9 +63,12 @@ impl Store {
             model,
             q: Vec::new(),
             selected: 0,
+            grip: None,
+            object_poses: None,
+            tab: Tab::default(),
             undo: Vec::new(),
             redo: Vec::new(),
-            revision: 0,
+            revisions: Revisions::default(),
         };
         store.q = store.fit_joints(&q);
         Ok(store)
@@ -62,8 +88,42 @@ impl Store {
     pub fn selected(&self) -> usize {
         self.selected
     }
+    /// Bumped by every change of the design (what views of it redraw on); not by joint moves.
     pub fn revision(&self) -> u64 {
-        self.revision
+        self.revisions.any()
+    }
+    /// Bumped by a change of what plans, program runs and simulations are computed from (the
+    /// arm's kinematics and dynamics, way-points, program, objects), not by appearance (names,
+    /// colours, visuals): a result computed at this revision is still current.
+    pub fn plan_revision(&self) -> u64 {
+        self.revisions.plan_inputs()
+    }
+    pub fn revisions(&self) -> Revisions {
+        self.revisions
+    }
+    /// The object held at the tool.
+    pub fn grip(&self) -> Option<Grip> {
+        self.grip
+    }
+    /// Where a run or a drag left the objects (world), `None`: where the design puts them.
+    pub fn object_poses(&self) -> Option<&[Pose]> {
+        self.object_poses.as_deref()
+    }
+    pub fn tab(&self) -> Tab {
+        self.tab
+    }
+    pub(super) fn set_grip(&mut self, grip: Option<Grip>) {
+        self.grip = grip;
+    }
+    /// Where a program run (at a frame of its playback) or a drag in the view has the objects
+    /// (world, one per object); `None` puts them back where the design has them. Not an Undo
+    /// step of its own: an edit or a grip records it with the rest.
+    pub fn set_object_poses(&mut self, poses: Option<Vec<Pose>>) {
+        self.object_poses = poses.filter(|p| p.len() == self.robot().objects.len());
+    }
+    /// Opens a tab of the work area.
+    pub fn set_tab(&mut self, tab: Tab) {
+        self.tab = tab;
     }
     pub fn can_undo(&self) -> bool {
         !self.undo.is_empty()
@@ -77,17 +137,35 @@ impl Store {
             robot: self.robot().clone(),
             q: self.q.clone(),
             selected: self.selected,
+            grip: self.grip,
+            object_poses: self.object_poses.clone(),
         }
     }
 
     fn restore(&mut self, s: Snapshot) {
         // Snapshots were valid when taken, so the model always rebuilds.
         if let Ok(model) = Model::new(s.robot) {
+            self.revisions.count(self.model.robot(), model.robot());
             self.model = model;
             self.q = s.q;
             self.selected = s.selected.min(self.robot().links.len().saturating_sub(1));
-            self.revision += 1;
+            self.grip = s.grip;
+            self.object_poses = s.object_poses;
         }
+    }
+
+    /// Records the state as it is now as one Undo step (clearing Redo).
+    pub(super) fn push_undo(&mut self) {
+        let before = self.snapshot();
+        self.push_snapshot(before);
+    }
+
+    fn push_snapshot(&mut self, before: Snapshot) {
+        self.undo.push(before);
+        if self.undo.len() > HISTORY_LIMIT {
+            self.undo.remove(0);
+        }
+        self.redo.clear();
     }
 
     /// Joint values for the current model: kept per index where possible, clamped into limits,
@@ -121,12 +199,12 @@ impl Store {
             return Ok(());
         }
         let model = Model::new(robot)?;
-        let before = self.snapshot();
-        self.undo.push(before);
-        if self.undo.len() > HISTORY_LIMIT {
-            self.undo.remove(0);
+        self.push_undo();
+        let changed = self.revisions.count(self.model.robot(), model.robot());
+        if changed.plan_inputs() {
+            // A run's or a drag's object poses were for the design as it was.
+            self.object_poses = None;
         }
-        self.redo.clear();
         self.model = model;
         self.q = self.fit_joints(&self.q.clone());
         if let Some(s) = selected {
@@ -135,15 +213,23 @@ impl Store {
         self.selected = self
             .selected
             .min(self.robot().links.len().saturating_sub(1));
-        self.revision += 1;
+        if self
+            .grip
+            .is_some_and(|g| g.object >= self.robot().objects.len())
+        {
+            self.grip = None;
+        }
         Ok(())
     }
 
-    /// Replaces the whole design (preset, import, shared link) as one undoable edit.
+    /// Replaces the whole design (preset, import, shared link) as one undoable edit; the tool
+    /// lets go of what it held (the objects are the new design's).
     pub fn replace(&mut self, robot: Robot, q: Option<Vec<f64>>) -> Result<(), ValidationError> {
         let q = q.unwrap_or_else(|| robot.q_home());
         self.edit(Some(0), |r| *r = robot)?;
         self.q = self.fit_joints(&q);
+        self.grip = None;
+        self.object_poses = None;
         Ok(())
     }
 
@@ -175,11 +261,7 @@ impl Store {
         }
         let mut before = self.snapshot();
         before.q = q_before;
-        self.undo.push(before);
-        if self.undo.len() > HISTORY_LIMIT {
-            self.undo.remove(0);
-        }
-        self.redo.clear();
+        self.push_snapshot(before);
     }
 
     /// Moves joint `i` to `value` (rad or m), clamped into its limits. Not an undoable edit.
