@@ -14,8 +14,8 @@ if [ "${LINKLAB_SKIP_SETUP:-0}" != 1 ]; then
   bash scripts/setup.sh serve
 fi
 
-cargo build --quiet -p linklab-js --lib --release --target wasm32-unknown-unknown
-WASM="${CARGO_TARGET_DIR:-$ROOT/target}/wasm32-unknown-unknown/release/linklab_js.wasm"
+CARGO_TARGET_DIR="$SITE_TARGET_DIR" cargo build --quiet -p linklab-js --lib --release --target wasm32-unknown-unknown
+WASM="$SITE_TARGET_DIR/wasm32-unknown-unknown/release/linklab_js.wasm"
 rm -rf pkg
 wasm-bindgen --target web --out-dir pkg --out-name linklab "$WASM"
 wasm-opt -O3 --enable-bulk-memory --enable-nontrapping-float-to-int --enable-sign-ext \

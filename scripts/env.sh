@@ -10,12 +10,16 @@ case ":$PATH:" in
   *) export PATH="$ROOT/$E2E_DIR/node_modules/.bin:$CARGO_BIN:$PATH" ;;
 esac
 export TRUNK_OFFLINE=true
+# The site's builds (scripts/trunk.sh) and the JavaScript API's (scripts/build-js.sh) have a
+# target directory of their own, so that they can compile while the tests' builds run
+# (scripts/test.sh) without waiting on the other's lock.
+SITE_TARGET_DIR="${CARGO_TARGET_DIR:-$ROOT/target}/site"
 
 # Builds the site into dist/ (`trunk build --release` through scripts/trunk.sh), unless dist/ was
 # built after every source it is made from last changed: a second serve (or test run) with
 # nothing changed skips the three builds' wasm-bindgen, wasm-opt and minify passes (some 35 s).
 build_site() {
-  local stamp="${CARGO_TARGET_DIR:-$ROOT/target}/linklab-site.stamp"
+  local stamp="$SITE_TARGET_DIR/linklab-site.stamp"
   if [ -f "$stamp" ] && [ -f dist/index.html ] && [ -z "$(find crates www index.html Trunk.toml \
     Cargo.toml Cargo.lock .cargo scripts/trunk.sh scripts/postbuild.py -newer "$stamp" -print -quit)" ]; then
     echo "site: dist/ was built after its sources last changed: not rebuilt"

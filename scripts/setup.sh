@@ -167,12 +167,12 @@ if [ "$(tool_version wasm-bindgen)" = "$WB_VERSION" ] && [ "$(tool_version wasm-
 else
   # No --locked: its lock file asks for crates this registry copy lacks (shared/TOOLCHAIN.md).
   start wasm-bindgen "compiling wasm-bindgen-cli $WB_VERSION (the app's JS glue; its test runner drives the browser tests)" \
-    "about 2 minutes on 2 cores" fast_install 1 --force "wasm-bindgen-cli@$WB_VERSION"
+    "about 4½ minutes on 2 cores beside trunk (2 alone)" fast_install 1 --force "wasm-bindgen-cli@$WB_VERSION"
 fi
 if [ "$(tool_version trunk)" = "$TRUNK_VERSION" ]; then
   say "trunk $TRUNK_VERSION: ok"
 else
-  start trunk "compiling trunk $TRUNK_VERSION (builds the site)" "about 3 minutes on 2 cores" \
+  start trunk "compiling trunk $TRUNK_VERSION (builds the site)" "about 5 minutes on 2 cores beside wasm-bindgen-cli (3 alone)" \
     fast_install 0 --locked --force "trunk@$TRUNK_VERSION"
 fi
 

@@ -2,11 +2,13 @@
 # Set up, then run every LinkLab test layer, stopping at the first failure:
 #
 #   1. native   cargo test --workspace
-#   2. wasm     wasm-bindgen tests in headless Chromium, for linklab-kin, linklab-render (with
-#               and without its WebGL2 backend) and linklab-web
-#   3. e2e      trunk build --release (scripts/trunk.sh), the gzip size budgets, the JavaScript
-#               API's module (scripts/build-js.sh, pkg/), then tests/e2e/*.spec.mjs
-#               (node:test + playwright-core) against dist/ served on 127.0.0.1
+#   2. wasm     wasm-bindgen tests in headless Chromium, for linklab-kin and linklab-render (with
+#               and without its WebGL2 backend), the test files that hold them (the app itself is
+#               tested in the browser by layer 3, on the release build)
+#   3. e2e      trunk build --release (scripts/trunk.sh) and the JavaScript API's module
+#               (scripts/build-js.sh, pkg/), both built in the background while layers 1 and 2
+#               run; the gzip size budgets; then tests/e2e/*.spec.mjs (node:test +
+#               playwright-core) against dist/ served on 127.0.0.1
 #
 # Everything runs by default. Knobs (all optional):
 #   LINKLAB_SKIP_SETUP=1    don't run scripts/setup.sh
@@ -35,6 +37,7 @@ declare -A STATUS=([native]="not run" [wasm]="not run" [e2e]="not run")
 declare -A PASSED=([native]=0 [wasm]=0 [e2e]=0)
 CURRENT=""
 SERVER_PID=""
+SITE_PID=""
 SIZE_LINE=""
 START=$SECONDS
 
@@ -42,6 +45,10 @@ banner() { printf '\n==> %s\n' "$*"; }
 
 finish() {
   local rc=$?
+  if [ -n "$SITE_PID" ]; then
+    kill -- -"$SITE_PID" 2>/dev/null || kill "$SITE_PID" 2>/dev/null || true
+    wait "$SITE_PID" 2>/dev/null || true
+  fi
   if [ -n "$SERVER_PID" ]; then
     kill "$SERVER_PID" 2>/dev/null || true
     wait "$SERVER_PID" 2>/dev/null || true
@@ -84,6 +91,20 @@ else
   bash scripts/setup.sh test
 fi
 
+# --- the site, built beside layers 1 and 2 -----------------------------------------------
+# Layer 3's builds (the site's three release wasm builds, the JavaScript API) need nothing of
+# layers 1 and 2 and have a target directory of their own (scripts/env.sh), so they compile
+# beside them: two cargo builds keep both cores busy through each other's serial stretches (a
+# big crate compiling alone, a link).
+SITE_PID=""
+if [ "${LINKLAB_SKIP_E2E:-0}" != 1 ]; then
+  banner "e2e: building the site and the JavaScript API beside layers 1 and 2 (log: $LOG_DIR/site.log)"
+  # In a session of its own, so that a failure elsewhere stops it with all its cargo processes.
+  setsid bash -c '. scripts/env.sh && build_site && LINKLAB_SKIP_SETUP=1 bash scripts/build-js.sh' \
+    >"$LOG_DIR/site.log" 2>&1 &
+  SITE_PID=$!
+fi
+
 # --- 1. native ----------------------------------------------------------------
 if [ "${LINKLAB_SKIP_NATIVE:-0}" = 1 ]; then
   skip native LINKLAB_SKIP_NATIVE
@@ -102,14 +123,25 @@ if [ "${LINKLAB_SKIP_WASM:-0}" = 1 ]; then
   skip wasm LINKLAB_SKIP_WASM
 else
   CURRENT=wasm
+  # browser_tests CRATE_DIR: `--test NAME` for each of the crate's test files that holds browser
+  # tests (wasm_bindgen_test): only those are built for wasm — linking and binding the others,
+  # which have no test to run there, took 2 of linklab-kin's 2 min 22 s on a fresh machine.
+  browser_tests() {
+    local f
+    for f in "$1"/tests/*.rs; do
+      if grep -q 'wasm_bindgen_test' "$f"; then printf -- '--test %s ' "$(basename "$f" .rs)"; fi
+    done
+  }
   # The renderer runs twice: as in the WebGPU-only build, and as in the WebGL2-only one.
-  for args in "-p linklab-kin" "-p linklab-render" "-p linklab-render --no-default-features --features webgl" "-p linklab-web"; do
+  for args in "-p linklab-kin $(browser_tests crates/kin)" \
+    "-p linklab-render $(browser_tests crates/render)" \
+    "-p linklab-render --no-default-features --features webgl $(browser_tests crates/render)"; do
     log="$LOG_DIR/wasm-$(echo "$args" | tr -c 'a-z0-9\n' '_').log"
-    banner "wasm: cargo test --target wasm32-unknown-unknown $args --tests (headless chromium)"
+    banner "wasm: cargo test --target wasm32-unknown-unknown $args(headless chromium)"
     # No debug info in these builds (the panic messages stay): a cold build of linklab-render's
     # wasm tests took 106 s so against 155 s with it, on 2 cores.
     # shellcheck disable=SC2086 # $args is a list of words
-    CARGO_PROFILE_DEV_DEBUG=0 cargo test --target wasm32-unknown-unknown $args --tests 2>&1 | tee "$log"
+    CARGO_PROFILE_DEV_DEBUG=0 cargo test --target wasm32-unknown-unknown $args 2>&1 | tee "$log"
     n="$(cargo_passed "$log")"
     PASSED[wasm]=$((PASSED[wasm] + n))
     if [ "$n" -eq 0 ]; then
@@ -125,8 +157,15 @@ if [ "${LINKLAB_SKIP_E2E:-0}" = 1 ]; then
   skip e2e LINKLAB_SKIP_E2E
 else
   CURRENT=e2e
-  banner "e2e: trunk build --release (scripts/trunk.sh), where the sources changed"
-  build_site # scripts/trunk.sh fetches the crates first: trunk runs cargo --offline
+  banner "e2e: the site (trunk build --release, where the sources changed) and the JavaScript API"
+  site_ok=0
+  wait "$SITE_PID" || site_ok=$?
+  SITE_PID=""
+  cat "$LOG_DIR/site.log"
+  if [ "$site_ok" -ne 0 ]; then
+    echo "e2e: building the site or the JavaScript API failed (its log is above)" >&2
+    exit 1
+  fi
 
   # Two builds of the app (see index.html): a browser downloads one of them.
   gz() { local total=0 f; for f in "$@"; do total=$((total + $(gzip -9 -c "$f" | wc -c))); done; echo "$total"; }
@@ -153,8 +192,6 @@ else
   check_size webgl2 "$GZIP_BUDGET_GL" 'linklab-web-gl-[0-9a-f]*'
   check_size worker "$GZIP_BUDGET_WORKER" 'linklab-worker-[0-9a-f]*'
 
-  banner "e2e: the JavaScript API (scripts/build-js.sh: cargo + wasm-bindgen, pkg/)"
-  LINKLAB_SKIP_SETUP=1 bash scripts/build-js.sh
 
   banner "e2e: serving dist/ on 127.0.0.1"
   node "$E2E_DIR/serve.mjs" --dir dist --port 0 --host 127.0.0.1 >"$LOG_DIR/serve.log" 2>&1 &

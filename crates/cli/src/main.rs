@@ -58,6 +58,7 @@ usage:
                                           or in the general link form (origin, axis)
   linklab bench --robot FILE|preset:NAME [--json]
   linklab presets                         list the built-in robots
+  linklab schema                          the design file's JSON Schema (draft 2020-12)
   linklab --version                       the version of linklab (and of its output formats)
 
 An unknown option, an option without its value or an argument too many is an error that
@@ -145,6 +146,13 @@ const BARE: Spec = Spec {
     max_positionals: 0,
     usage: "usage: linklab presets | linklab --help | linklab --version",
 };
+const SCHEMA: Spec = Spec {
+    command: "schema",
+    flags: &[],
+    options: &[],
+    max_positionals: 0,
+    usage: "usage: linklab schema",
+};
 
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
@@ -190,6 +198,12 @@ fn run(args: &[String]) -> Result<(), Failure> {
                 println!("preset:{:<12} {}", p.key, p.label);
             }
             Ok(())
+        }
+        "schema" => {
+            Args::parse(rest, &SCHEMA)?;
+            let schema = linklab_kin::schema::design_schema();
+            let text = serde_json::to_string_pretty(&schema).expect("a JSON tree always prints");
+            Ok(plan::write_stdout(&(text + "\n"))?)
         }
         "share" => {
             let a = Args::parse(rest, &SHARE)?;

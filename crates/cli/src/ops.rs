@@ -153,7 +153,7 @@ impl<'m> Ops<'m> {
                     &IkOptions::default(),
                 );
                 Ok(
-                    json!({ "q": r.q, "status": r.status.as_str(), "iterations": r.iterations, "pos_err": r.pos_err_m, "rot_err": r.rot_err_rad }),
+                    json!({ "q": r.q, "status": r.status.as_str(), "message": r.status.message(), "iterations": r.iterations, "err_pos": r.pos_err_m, "err_rot": r.rot_err_rad }),
                 )
             }
             "rne" => {

@@ -31,8 +31,9 @@ pub fn write_stdout(text: &str) -> Result<(), String> {
         .map_err(|e| format!("writing stdout: {e}"))
 }
 
-/// A JSON line per sample `{t,q,qd,qdd,tau}`, then per way-point `{waypoint,status,err_pos,
-/// err_rot}`, with `line` (the program line of each way-point) when `lines` are given.
+/// A JSON line per sample `{t,q,qd,qdd,tau}`, then per way-point `{waypoint,status,message,
+/// err_pos,err_rot}` (status a key, message its words), with `line` (the program line of each
+/// way-point) when `lines` are given.
 pub fn json_lines(p: &PlannedTrajectory, lines: Option<&[Option<usize>]>) -> String {
     let s = &p.samples;
     let mut text = String::new();
@@ -43,7 +44,7 @@ pub fn json_lines(p: &PlannedTrajectory, lines: Option<&[Option<usize>]>) -> Str
         text.push('\n');
     }
     for (i, w) in p.waypoints.iter().enumerate() {
-        let mut line = json!({ "waypoint": i + 1, "status": w.status.words(), "err_pos": w.err_pos_m, "err_rot": w.err_rot_rad });
+        let mut line = json!({ "waypoint": i + 1, "status": w.status.key(), "message": w.status.words(), "err_pos": w.err_pos_m, "err_rot": w.err_rot_rad });
         if let Some(lines) = lines {
             line["line"] = json!(lines.get(i).copied().flatten());
         }

@@ -90,9 +90,14 @@ fn ik_reports_status_and_errors() {
         "{}",
         l[0]
     );
-    assert!(l[0]["pos_err"].as_f64().unwrap() < 1e-6);
+    assert!(l[0]["err_pos"].as_f64().unwrap() < 1e-6);
+    assert!(l[0]["err_rot"].as_f64().unwrap() < 1e-6);
     assert_eq!(l[1]["status"], "unreachable");
-    assert!(l[1]["pos_err"].as_f64().unwrap() > 5.0);
+    assert_eq!(
+        l[1]["message"],
+        "the target is out of reach: the closest pose found"
+    );
+    assert!(l[1]["err_pos"].as_f64().unwrap() > 5.0);
 }
 
 #[test]
@@ -286,6 +291,8 @@ fn plan_writes_samples_then_way_points_and_the_csv_holds_the_same_numbers() {
         ["converged", "converged", "converged", "unreachable"]
     );
     assert!(waypoints[3]["err_pos"].as_f64().unwrap() > 1.0);
+    assert_eq!(waypoints[3]["message"], "unreachable");
+    assert_eq!(waypoints[1]["message"], "converged");
     assert_eq!(waypoints[1]["waypoint"], 2);
 
     let csv = linklab(&["plan", "--robot", file, "--csv"], "");
@@ -654,6 +661,7 @@ const EVERY_SUBCOMMAND: &[&[&str]] = &[
     &["bench", "--robot", "preset:puma560", "--json"],
     &["share", "encode"],
     &["presets"],
+    &["schema"],
     &["--help"],
     &["--version"],
 ];

@@ -28,6 +28,8 @@ const TYPES: &'static str = r#"
 export interface IkResult {
   q: Float64Array;
   status: "converged" | "near_singular" | "unreachable" | "budget";
+  /** The status in a sentence, for people. */
+  message: string;
   iterations: number;
   /** Position error left at `q` (m). */
   errPos: number;
@@ -49,8 +51,14 @@ export interface Plan {
   qdd: Float64Array;
   /** Joint torques (N·m or N) by RNE with the design's gravity and friction, k × n. */
   tau: Float64Array;
-  /** One per way-point: how it ended, as `linklab plan` says it, and the errors left. */
-  waypoints: { status: string; errPos: number; errRot: number }[];
+  /** One per way-point, as `linklab plan` writes it: how it ended (a key, and in words) and
+   * the errors left (m, rad). */
+  waypoints: {
+    status: "converged" | "near_singular" | "unreachable" | "no_solution" | "outside_limits";
+    message: string;
+    errPos: number;
+    errRot: number;
+  }[];
 }
 "#;
 
@@ -90,7 +98,8 @@ fn plan_object(n: usize, p: &PlannedTrajectory) -> Object {
         .iter()
         .map(|w| {
             let o = Object::new();
-            set(&o, "status", w.status.words());
+            set(&o, "status", w.status.key());
+            set(&o, "message", w.status.words());
             set(&o, "errPos", w.err_pos_m);
             set(&o, "errRot", w.err_rot_rad);
             JsValue::from(o)
@@ -141,6 +150,7 @@ impl Robot {
         let out = Object::new();
         set(&out, "q", Float64Array::from(r.q.as_slice()));
         set(&out, "status", r.status.as_str());
+        set(&out, "message", r.status.message());
         set(&out, "iterations", r.iterations as f64);
         set(&out, "errPos", r.pos_err_m);
         set(&out, "errRot", r.rot_err_rad);

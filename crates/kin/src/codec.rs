@@ -20,36 +20,45 @@ pub const VERSION: u64 = 1;
 /// Largest design file accepted (bytes).
 pub const MAX_FILE_BYTES: usize = 8 << 20;
 
-const ROBOT_FIELDS: &[&str] = &[
-    "format",
-    "version",
-    "name",
-    "convention",
-    "gravity",
-    "base",
-    "tool",
-    "links",
-    "view",
-    "trajectory",
-    "payload",
-    "objects",
-    "program",
-    "visuals",
-];
+/// The fields each part of a design file may have (the others are refused), shared with the
+/// JSON Schema ([`crate::schema`]).
+pub mod fields {
+    pub const ROBOT: &[&str] = &[
+        "format",
+        "version",
+        "name",
+        "convention",
+        "gravity",
+        "base",
+        "tool",
+        "links",
+        "view",
+        "trajectory",
+        "payload",
+        "objects",
+        "program",
+        "visuals",
+    ];
+    /// The fields of an object, besides its shape's.
+    pub const OBJECT: &[&str] = &["name", "shape", "xyz", "rpy", "color", "mass"];
+    /// The fields of a visual with a solid shape, besides its shape's.
+    pub const VISUAL: &[&str] = &["frame", "shape", "xyz", "rpy", "color"];
+    /// The fields of a visual that is a mesh.
+    pub const MESH_VISUAL: &[&str] = &["frame", "mesh", "scale", "xyz", "rpy", "color"];
+    pub const VIEW: &[&str] = &["background", "grid"];
+    pub const PAYLOAD: &[&str] = &["mass", "com", "inertia"];
+    pub const TRAJECTORY: &[&str] = &["rate_hz", "waypoints"];
+    pub const WAYPOINT: &[&str] = &["t", "q", "xyz", "rpy", "T", "interp"];
+    /// A general link's `origin`.
+    pub const ORIGIN: &[&str] = &["xyz", "rpy"];
 
-/// The fields of an object, besides its shape's.
-const OBJECT_FIELDS: &[&str] = &["name", "shape", "xyz", "rpy", "color", "mass"];
-/// The fields of a visual with a solid shape, besides its shape's.
-const VISUAL_FIELDS: &[&str] = &["frame", "shape", "xyz", "rpy", "color"];
-/// The fields of a visual that is a mesh.
-const MESH_VISUAL_FIELDS: &[&str] = &["frame", "mesh", "scale", "xyz", "rpy", "color"];
-
-/// The size fields of a solid `shape`.
-fn shape_fields(shape: &str) -> &'static [&'static str] {
-    match shape {
-        "box" => &["size"],
-        "cylinder" => &["radius", "height"],
-        _ => &["radius"],
+    /// The size fields of a solid `shape`.
+    pub fn shape(shape: &str) -> &'static [&'static str] {
+        match shape {
+            "box" => &["size"],
+            "cylinder" => &["radius", "height"],
+            _ => &["radius"],
+        }
     }
 }
 
@@ -115,7 +124,7 @@ pub fn robot_from_value(value: &Value) -> Result<Robot, ValidationError> {
 
 fn read_v1(obj: &Map<String, Value>) -> Result<Robot, ValidationError> {
     let mut r = Reader(Issues::default());
-    r.unknown_fields(obj, "", ROBOT_FIELDS);
+    r.unknown_fields(obj, "", fields::ROBOT);
     let name = r.string(obj, "", "name").unwrap_or_default();
     let convention = match obj.get("convention") {
         None => Convention::Standard,
@@ -161,7 +170,7 @@ fn read_v1(obj: &Map<String, Value>) -> Result<Robot, ValidationError> {
     let view = match obj.get("view") {
         None | Some(Value::Null) => None,
         Some(Value::Object(v)) => {
-            r.unknown_fields(v, "view.", &["background", "grid"]);
+            r.unknown_fields(v, "view.", fields::VIEW);
             let d = ViewSettings::default();
             Some(ViewSettings {
                 background: r.string(v, "view.", "background").unwrap_or(d.background),
@@ -331,7 +340,7 @@ impl Reader {
                 .push("payload", format!("expected an object, found {}", kind(v)));
             return None;
         };
-        self.unknown_fields(obj, "payload.", &["mass", "com", "inertia"]);
+        self.unknown_fields(obj, "payload.", fields::PAYLOAD);
         let mut payload = Payload::point(
             self.opt_number(obj, "payload.", "mass").unwrap_or(0.0),
             self.array::<3>(obj, "payload.", "com").unwrap_or([0.0; 3]),
@@ -364,7 +373,7 @@ impl Reader {
             return stand_in;
         };
         let prefix = format!("{path}.");
-        let Some(shape) = self.solid(obj, &prefix, OBJECT_FIELDS) else {
+        let Some(shape) = self.solid(obj, &prefix, fields::OBJECT) else {
             return stand_in;
         };
         SceneObject {
@@ -378,10 +387,10 @@ impl Reader {
     }
 
     /// The solid named by `shape` (`box` with `size`, `cylinder` with `radius` and `height`,
-    /// `sphere` with `radius`) of an object or visual whose other fields are `fields`.
-    fn solid(&mut self, obj: &Map<String, Value>, prefix: &str, fields: &[&str]) -> Option<Shape> {
+    /// `sphere` with `radius`) of an object or visual whose other fields are `base`.
+    fn solid(&mut self, obj: &Map<String, Value>, prefix: &str, base: &[&str]) -> Option<Shape> {
         let shape_name = self.string(obj, prefix, "shape");
-        let known = |shape: &str| [fields, shape_fields(shape)].concat();
+        let known = |shape: &str| [base, fields::shape(shape)].concat();
         let shape = match shape_name.as_deref() {
             Some("box") => Shape::Box {
                 size: self.array::<3>(obj, prefix, "size").unwrap_or([0.1; 3]),
@@ -422,13 +431,13 @@ impl Reader {
         };
         let prefix = format!("{path}.");
         let geometry = if obj.contains_key("mesh") {
-            self.unknown_fields(obj, &prefix, MESH_VISUAL_FIELDS);
+            self.unknown_fields(obj, &prefix, fields::MESH_VISUAL);
             Geometry::Mesh {
                 mesh: self.string(obj, &prefix, "mesh").unwrap_or_default(),
                 scale: self.array::<3>(obj, &prefix, "scale").unwrap_or([1.0; 3]),
             }
         } else {
-            Geometry::Solid(self.solid(obj, &prefix, VISUAL_FIELDS)?)
+            Geometry::Solid(self.solid(obj, &prefix, fields::VISUAL)?)
         };
         let frame = match obj.get("frame") {
             None => 0,
@@ -489,7 +498,7 @@ impl Reader {
             );
             return None;
         };
-        self.unknown_fields(obj, "trajectory.", &["rate_hz", "waypoints"]);
+        self.unknown_fields(obj, "trajectory.", fields::TRAJECTORY);
         let rate_hz = self
             .opt_number(obj, "trajectory.", "rate_hz")
             .unwrap_or(DEFAULT_RATE_HZ);
@@ -537,7 +546,7 @@ impl Reader {
             );
             return stand_in;
         };
-        self.unknown_fields(obj, &prefix, &["t", "q", "xyz", "rpy", "T", "interp"]);
+        self.unknown_fields(obj, &prefix, fields::WAYPOINT);
         let t = match obj.get("t") {
             Some(_) => self.opt_number(obj, &prefix, "t").unwrap_or(0.0),
             None => {
@@ -694,7 +703,7 @@ impl Reader {
             None | Some(Value::Null) => None,
             Some(Value::Object(o)) => {
                 let path = format!("{prefix}origin.");
-                self.unknown_fields(o, &path, &["xyz", "rpy"]);
+                self.unknown_fields(o, &path, fields::ORIGIN);
                 Some(Origin {
                     xyz: self.array::<3>(o, &path, "xyz").unwrap_or([0.0; 3]),
                     rpy: self.array::<3>(o, &path, "rpy").unwrap_or([0.0; 3]),

@@ -45,6 +45,7 @@ pub mod program;
 pub mod rng;
 pub mod robot;
 pub mod scene;
+pub mod schema;
 pub mod share;
 pub mod sim;
 pub mod spatial;

@@ -107,6 +107,24 @@ impl IkStatus {
         }
     }
 
+    /// Every status.
+    pub const ALL: [IkStatus; 4] = [
+        IkStatus::Converged,
+        IkStatus::NearSingular,
+        IkStatus::Unreachable,
+        IkStatus::Budget,
+    ];
+
+    /// The status in a sentence, for people (`message` beside the `status` key).
+    pub fn message(&self) -> &'static str {
+        match self {
+            IkStatus::Converged => "converged: the target is reached",
+            IkStatus::NearSingular => "reached, near a singularity",
+            IkStatus::Unreachable => "the target is out of reach: the closest pose found",
+            IkStatus::Budget => "no solution found within the budget: the closest pose found",
+        }
+    }
+
     /// Converged or NearSingular: the returned `q` reaches the target within tolerance.
     pub fn reached(&self) -> bool {
         matches!(self, IkStatus::Converged | IkStatus::NearSingular)

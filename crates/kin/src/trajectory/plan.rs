@@ -51,7 +51,19 @@ impl WaypointStatus {
         WaypointStatus::OutsideLimits,
     ];
 
-    /// The status in words, as the app and `linklab plan` say it.
+    /// The status as a stable key, for scripts to test (`linklab plan`'s and the JS module's
+    /// `status`; docs/cli.md lists them all).
+    pub fn key(self) -> &'static str {
+        match self {
+            WaypointStatus::Converged => "converged",
+            WaypointStatus::NearSingular => "near_singular",
+            WaypointStatus::Unreachable => "unreachable",
+            WaypointStatus::NoSolution => "no_solution",
+            WaypointStatus::OutsideLimits => "outside_limits",
+        }
+    }
+
+    /// The status in words, as the app says it (and `linklab plan`'s `message`).
     pub fn words(self) -> &'static str {
         match self {
             WaypointStatus::Converged => "converged",
