@@ -1,38 +1,29 @@
 #!/usr/bin/env bash
 # LinkLab's first frame on WebGPU (SwiftShader, headless Chromium) against the WebGPU floor of
 # the same browser: a page that only gets an adapter and a device, configures its canvas and
-# draws one triangle (blank-webgpu/). Interleaved rounds in one run, medians and their ratio.
-# Uses the workplace's first-frame harness (../shared/bench/first-frame/measure.js, whose npm
-# packages its run.sh installs); not part of the test suite.
-# usage: bash scripts/bench/first-frame-webgpu.sh DIST [ROUNDS]
+# draws one triangle (blank-webgpu/). Interleaved rounds in one run (ROUNDS, default 7), a new
+# browser and profile each time (scripts/bench/first-frame/measure.js, as first-frame.sh uses
+# it), medians and their ratio. Installs playwright-core on demand where tests/e2e has none
+# (scripts/bench/first-frame/common.sh); serves on 127.0.0.1 only; not part of the test suite.
+#
+#   bash scripts/bench/first-frame-webgpu.sh DIST [ROUNDS]
 set -euo pipefail
-here=$(cd "$(dirname "$0")" && pwd)
-harness=$(cd "$here/../../../shared/bench/first-frame" && pwd)
-dist=$(cd "${1:?usage: first-frame-webgpu.sh DIST [ROUNDS]}" && pwd); rounds=${2:-7}
-modules=${XDG_CACHE_HOME:-$HOME/.cache}/linklab-first-frame/node_modules
-[ -d "$modules/playwright-core" ] || { echo "run $harness/run.sh once first (it installs the harness's packages)" >&2; exit 1; }
-pids=()
-trap 'for p in "${pids[@]}"; do kill "$p" 2>/dev/null || true; done' EXIT
-base=$((20000 + RANDOM % 20000))
-python3 -m http.server --bind 127.0.0.1 --directory "$here/blank-webgpu" $base >/dev/null 2>&1 & pids+=($!)
-python3 -m http.server --bind 127.0.0.1 --directory "$dist" $((base + 1)) >/dev/null 2>&1 & pids+=($!)
-sleep 1
-out=$(mktemp)
+caller_pwd="$PWD"
+# shellcheck source=scripts/env.sh
+. "$(dirname "${BASH_SOURCE[0]}")/../env.sh"
+# shellcheck source=scripts/bench/first-frame/common.sh
+. "$ROOT/scripts/bench/first-frame/common.sh"
+ff_args first-frame-webgpu 7 "$caller_pwd" "$@" # sets dist and rounds
+
+ff_playwright
+blank_url="" linklab_url=""
+ff_serve "$ROOT/scripts/bench/blank-webgpu" blank_url
+ff_serve "$dist" linklab_url
+out="$FF_CACHE/first-frame-webgpu-$(date -u +%Y%m%dT%H%M%SZ).jsonl"
+: >"$out"
 for ((r = 1; r <= rounds; r++)); do
-  NODE_PATH="$modules" node "$harness/measure.js" blank-webgpu "http://127.0.0.1:$base/" webgpu >> "$out"
-  NODE_PATH="$modules" node "$harness/measure.js" linklab-webgpu "http://127.0.0.1:$((base + 1))/" webgpu >> "$out"
+  ff_measure blank-webgpu "$blank_url" webgpu >>"$out"
+  ff_measure linklab-webgpu "$linklab_url" webgpu >>"$out"
 done
-python3 - "$out" <<'PY'
-import json, statistics, sys
-by = {}
-for line in open(sys.argv[1]):
-    r = json.loads(line)
-    if isinstance(r.get("ms"), (int, float)):
-        by.setdefault(r["name"], []).append(round(r["ms"]))
-med = {n: statistics.median(v) for n, v in by.items()}
-for n, v in by.items():
-    print(f"{n:16s}median {med[n]:.0f} ms  runs {v}")
-if len(med) == 2:
-    print(f"linklab-webgpu / blank-webgpu = {med['linklab-webgpu'] / med['blank-webgpu']:.2f}")
-PY
-rm -f "$out"
+python3 "$FF_DIR/summarize.py" "$out" linklab-webgpu/blank-webgpu
+echo "first-frame-webgpu: runs in $out"
