@@ -188,7 +188,7 @@ describe('the JavaScript API (pkg/)', { timeout: 10 * WAIT_MS }, () => {
     bad.links[1].a = 'wide';
     bad.links[3].qlim = [2, 1];
     const r = await page.evaluate(async ([ur5, badText]) => {
-      const { default: init, Robot } = await import('/pkg/linklab.js');
+      const { default: init, Robot, version } = await import('/pkg/linklab.js');
       await init();
       const thrown = (f) => {
         try {
@@ -208,7 +208,8 @@ describe('the JavaScript API (pkg/)', { timeout: 10 * WAIT_MS }, () => {
         noPlan: thrown(() => robot.plan()),
         // Still usable after all that.
         after: Array.from(robot.fk([0, 0, 0, 0, 0, 0])).length,
-        unreachable: robot.ik([1, 0, 0, 5, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]).status,
+        unreachable: (({ status, message }) => ({ status, message }))(robot.ik([1, 0, 0, 5, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1])),
+        version: version(),
       };
       robot.free();
       out.afterFree = thrown(() => robot.fk([0, 0, 0, 0, 0, 0]));
@@ -224,7 +225,10 @@ describe('the JavaScript API (pkg/)', { timeout: 10 * WAIT_MS }, () => {
     assert.match(r.notRigid.message, /not a rigid transform/);
     assert.match(r.noPlan.message, /no "trajectory"/);
     assert.equal(r.after, 16);
-    assert.equal(r.unreachable, 'unreachable');
+    assert.equal(r.unreachable.status, 'unreachable');
+    assert.equal(r.unreachable.message, 'the target is out of reach: the closest pose found');
+    // The format version scripts test, as `linklab --version` says it.
+    assert.deepEqual(r.version, { version: '0.1.0', outputFormat: 2 });
     assert.ok(r.afterFree?.isError, 'a freed robot throws instead of reading freed memory');
     assert.deepEqual(errors.pageErrors, []);
   });

@@ -59,7 +59,8 @@ usage:
   linklab bench --robot FILE|preset:NAME [--json]
   linklab presets                         list the built-in robots
   linklab schema                          the design file's JSON Schema (draft 2020-12)
-  linklab --version                       the version of linklab (and of its output formats)
+  linklab --version                       the version of linklab and of the JSON it writes
+                                          (`linklab 0.1.0 (output format 2)`)
 
 An unknown option, an option without its value or an argument too many is an error that
 names it, with the subcommand's usage (exit status 2).";
@@ -189,7 +190,11 @@ fn run(args: &[String]) -> Result<(), Failure> {
         }
         "-V" | "--version" => {
             Args::parse(rest, &BARE)?;
-            println!("linklab {}", env!("CARGO_PKG_VERSION"));
+            println!(
+                "linklab {} (output format {})",
+                env!("CARGO_PKG_VERSION"),
+                linklab_kin::OUTPUT_FORMAT
+            );
             Ok(())
         }
         "presets" => {

@@ -715,6 +715,10 @@ fn version_names_the_package_version() {
     assert!(out.status.success());
     assert_eq!(
         String::from_utf8(out.stdout).unwrap().trim(),
-        format!("linklab {}", env!("CARGO_PKG_VERSION"))
+        format!(
+            "linklab {} (output format {})",
+            env!("CARGO_PKG_VERSION"),
+            linklab_kin::OUTPUT_FORMAT
+        )
     );
 }

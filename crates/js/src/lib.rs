@@ -37,6 +37,13 @@ export interface IkResult {
   errRot: number;
 }
 
+/** `version()`: LinkLab's version, and the version of this module's answers (their field
+ * names and status keys; `linklab --version` says the same). */
+export interface Version {
+  version: string;
+  outputFormat: number;
+}
+
 /** The design's trajectory planned (`robot.plan()`): k samples of n joints, each sample's row
  * of n numbers one after another. */
 export interface Plan {
@@ -113,6 +120,16 @@ fn plan_object(n: usize, p: &PlannedTrajectory) -> Object {
 #[wasm_bindgen]
 pub struct Robot {
     session: Session,
+}
+
+/// LinkLab's version and the version of the JSON-like answers of this module (as `linklab
+/// --version` says them): `{ version: "0.1.0", outputFormat: 2 }`.
+#[wasm_bindgen(unchecked_return_type = "Version")]
+pub fn version() -> JsValue {
+    let out = Object::new();
+    set(&out, "version", env!("CARGO_PKG_VERSION"));
+    set(&out, "outputFormat", linklab_kin::OUTPUT_FORMAT);
+    out.into()
 }
 
 #[wasm_bindgen]

@@ -57,6 +57,13 @@ pub mod urdf;
 pub mod validate;
 pub mod workspace;
 
+/// The version of the JSON the command line and the JavaScript module answer with (their
+/// field names and status keys), for scripts to tell which they read: 2 since 2026-12-22, when
+/// statuses became keys with a `message` beside them and `linklab ik`'s `pos_err`/`rot_err`
+/// became `err_pos`/`err_rot` (docs/cli.md says what changed). The design file has its own
+/// version ([`codec::VERSION`]).
+pub const OUTPUT_FORMAT: u32 = 2;
+
 pub use data::Data;
 pub use model::Model;
 pub use pose::Pose;
