@@ -71,24 +71,11 @@ pub fn headings_html(convention: Convention, units: Units) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    const MM_DEG: Units = Units {
-        degrees: true,
-        millimetres: true,
-    };
-    const M_RAD: Units = Units {
-        degrees: false,
-        millimetres: false,
-    };
+    use crate::markup::testing::{around, MM_DEG, M_RAD};
 
     /// The tag (`<input …>`) in `html` that carries `data-path="{path}"`.
     fn tag_with_path<'a>(html: &'a str, path: &str) -> &'a str {
-        let at = html
-            .find(&format!(r#"data-path="{path}""#))
-            .unwrap_or_else(|| panic!("no control for {path}"));
-        let start = html[..at].rfind('<').unwrap();
-        let end = at + html[at..].find('>').unwrap();
-        &html[start..=end]
+        around(html, &format!(r#"data-path="{path}""#), "<", ">")
     }
 
     #[test]

@@ -44,6 +44,7 @@ pub fn rows_html(objects: &[SceneObject], units: Units) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::markup::testing::MM_DEG;
     use crate::state::new_object;
 
     #[test]
@@ -51,11 +52,7 @@ mod tests {
         let mut cylinder = new_object("cylinder", 2, [0.5, -0.25, 0.025]).unwrap();
         cylinder.name = "<can> & \"lid\"".into();
         let objects = [new_object("box", 1, [0.4, 0.0, 0.025]).unwrap(), cylinder];
-        let mm = Units {
-            degrees: true,
-            millimetres: true,
-        };
-        let html = rows_html(&objects, mm);
+        let html = rows_html(&objects, MM_DEG);
         assert_eq!(html.matches("<tr>").count(), 2);
         assert_eq!(html.matches(r#"data-action="delete""#).count(), 2);
         assert!(html

@@ -65,20 +65,16 @@ pub fn fields_html(i: usize, l: &Link, units: Units) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    const MM_DEG: Units = Units {
-        degrees: true,
-        millimetres: true,
-    };
+    use crate::markup::testing::{around, MM_DEG};
 
     /// The `<label …>…</label>` of `html` holding the input labelled `aria_label`.
     fn field_with<'a>(html: &'a str, aria_label: &str) -> &'a str {
-        let at = html
-            .find(&format!(r#"aria-label="{aria_label}""#))
-            .unwrap_or_else(|| panic!("no field {aria_label}"));
-        let start = html[..at].rfind("<label").unwrap();
-        let end = at + html[at..].find("</label>").unwrap();
-        &html[start..end]
+        around(
+            html,
+            &format!(r#"aria-label="{aria_label}""#),
+            "<label",
+            "</label>",
+        )
     }
 
     #[test]

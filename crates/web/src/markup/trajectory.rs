@@ -115,11 +115,7 @@ mod tests {
     use std::f64::consts::FRAC_PI_2;
 
     use super::*;
-
-    const MM_DEG: Units = Units {
-        degrees: true,
-        millimetres: true,
-    };
+    use crate::markup::testing::MM_DEG;
 
     /// Way-point 1 by joint values (the Stanford arm's third joint slides 0.5 m), way-point 2 a
     /// tool pose.
