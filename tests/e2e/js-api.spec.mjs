@@ -7,7 +7,10 @@
 
 import { describe, test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { existsSync, readFileSync } from 'node:fs';
+import { existsSync, mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
+import { spawnSync } from 'node:child_process';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
 import { gzipSync } from 'node:zlib';
 import { serve } from './serve.mjs';
 import { launch, watchErrors } from './browser.mjs';
@@ -195,7 +198,7 @@ describe('the JavaScript API (pkg/)', { timeout: 10 * WAIT_MS }, () => {
           f();
           return null;
         } catch (e) {
-          return { isError: e instanceof Error, message: e.message, messages: e.messages };
+          return { isError: e instanceof Error, message: e.message, issues: e.issues };
         }
       };
       const robot = Robot.fromJson(ur5);
@@ -215,22 +218,40 @@ describe('the JavaScript API (pkg/)', { timeout: 10 * WAIT_MS }, () => {
       out.afterFree = thrown(() => robot.fk([0, 0, 0, 0, 0, 0]));
       return out;
     }, [UR5, JSON.stringify(bad)]);
-    assert.ok(r.notJson?.isError && r.notJson.messages.length >= 1, JSON.stringify(r.notJson));
+    assert.ok(r.notJson?.isError && r.notJson.issues.length >= 1, JSON.stringify(r.notJson));
     assert.ok(r.invalid?.isError, 'an invalid design throws');
-    assert.ok(r.invalid.messages.length >= 2, `every problem is listed: ${JSON.stringify(r.invalid.messages)}`);
-    assert.ok(r.invalid.messages.some((m) => m.includes('links[1].a')), JSON.stringify(r.invalid.messages));
-    assert.ok(r.invalid.messages.some((m) => m.includes('links[3]')), JSON.stringify(r.invalid.messages));
-    assert.equal(r.short.message, 'q has 5 values; the robot has 6 joints');
-    assert.equal(r.nan.message, 'qd[1] is not a finite number');
+    // Every problem, as {path, message}: the path the design file's field path.
+    const paths = r.invalid.issues.map((i) => i.path);
+    assert.ok(paths.length >= 2, `every problem is listed: ${JSON.stringify(r.invalid.issues)}`);
+    assert.ok(paths.includes('links[1].a'), JSON.stringify(paths));
+    assert.ok(paths.some((p) => p.startsWith('links[3]')), JSON.stringify(paths));
+    assert.deepEqual(r.short.issues, [{ path: 'q', message: 'has 5 values; the robot has 6 joints' }]);
+    assert.equal(r.short.message, 'q: has 5 values; the robot has 6 joints');
+    assert.deepEqual(r.nan.issues, [{ path: 'qd[1]', message: 'not a finite number' }]);
     assert.match(r.notRigid.message, /not a rigid transform/);
     assert.match(r.noPlan.message, /no "trajectory"/);
     assert.equal(r.after, 16);
     assert.equal(r.unreachable.status, 'unreachable');
     assert.equal(r.unreachable.message, 'the target is out of reach: the closest pose found');
     // The format version scripts test, as `linklab --version` says it.
-    assert.deepEqual(r.version, { version: '0.1.0', outputFormat: 2 });
+    assert.deepEqual(r.version, { version: '0.1.0', outputFormat: 3 });
     assert.ok(r.afterFree?.isError, 'a freed robot throws instead of reading freed memory');
     assert.deepEqual(errors.pageErrors, []);
+  });
+
+  test('the example page\'s script type-checks against the declarations (tsc --noEmit --checkJs)', () => {
+    const tsc = (file) => spawnSync(new URL('./node_modules/.bin/tsc', import.meta.url).pathname,
+      ['--noEmit', '--allowJs', '--checkJs', '--strict', '--target', 'es2022', '--module', 'es2022',
+        '--moduleResolution', 'bundler', '--lib', 'esnext,dom', file], { cwd: ROOT, encoding: 'utf8' });
+    const page = tsc('www/api-example.js');
+    assert.equal(page.status, 0, `tsc found type errors:\n${page.stdout}${page.stderr}`);
+    // The check has teeth: a call against the declarations fails it.
+    const bad = join(mkdtempSync(join(tmpdir(), 'linklab-tsc-')), 'bad.js');
+    writeFileSync(bad, `import { Robot } from '${ROOT}pkg/linklab.js';\nconst r = Robot.fromJson('{}');\nconst s = r.ik([1], [0]).status;\n/** @type {'converged'} */\nconst c = s;\nr.fk('q');\nexport { c };\n`);
+    const refused = tsc(bad);
+    assert.notEqual(refused.status, 0, 'tsc refuses a wrong call');
+    assert.match(refused.stdout, /Argument of type 'string' is not assignable/);
+    assert.match(refused.stdout, /Type '"converged" \| "near_singular" \| "unreachable" \| "budget"' is not assignable to type '"converged"'/);
   });
 
   test('the module\'s size', () => {
@@ -238,7 +259,7 @@ describe('the JavaScript API (pkg/)', { timeout: 10 * WAIT_MS }, () => {
     const wasm = file('linklab_bg.wasm');
     const js = file('linklab.js');
     const types = readFileSync(new URL('../../pkg/linklab.d.ts', import.meta.url), 'utf8');
-    for (const name of ['fromJson', 'readonly dof', 'fk(', 'jacobian(', 'ik(', 'rne(', 'inertia(', 'plan(', 'free(', 'interface IkResult', 'interface Plan']) {
+    for (const name of ['fromJson', 'readonly dof', 'request(op: Op', 'fk(', 'jacobian(', 'ik(', 'rne(', 'inertia(', 'plan(', 'free(', 'urdfImport(', 'interface Issue', 'interface IkResult', 'interface Plan']) {
       assert.ok(types.includes(name), `linklab.d.ts declares ${name}`);
     }
     metric('js_api_size', { wasm_raw: wasm.length, wasm_gzip: gzipSync(wasm, { level: 9 }).length, js_raw: js.length, js_gzip: gzipSync(js, { level: 9 }).length });

@@ -4,7 +4,6 @@
 mod args;
 mod bench;
 mod failure;
-mod ops;
 mod plan;
 mod program;
 mod simulate;
@@ -12,20 +11,23 @@ mod simulate;
 use std::io::{self, BufRead, Read, Write};
 use std::process::ExitCode;
 
-use linklab_kin::{codec, presets, share, Model};
+use linklab_kin::api::{self, Api, ConvertRequest, ConvertTo, Op, UrdfImportRequest};
+use linklab_kin::{codec, presets, share, Model, ValidationError};
 
 use args::{Args, Spec};
 use failure::Failure;
 
 const USAGE: &str = "\
 usage:
-  linklab OP --robot FILE|preset:NAME     JSON lines on stdin → JSON lines on stdout
+  linklab OP --robot FILE|preset:NAME     JSON lines on stdin → JSON lines on stdout; a bad
+                                          line's reply is {\"issues\":[{\"path\",\"message\"}]}
       OP: fk | jacobian | ik | rne | inertia | gravload | coriolis | fdyn | jtraj | ctraj
   linklab share encode < design.json      print the share-link fragment
   linklab share decode < fragment         print the design JSON
   linklab plan --robot FILE [--csv]        the design's trajectory: a JSON line per sample
                                           {t,q,qd,qdd,tau}, then per way-point
-                                          {waypoint,status,err_pos,err_rot}; --csv: the samples CSV
+                                          {waypoint,status,message,err_pos,err_rot}; --csv:
+                                          the samples CSV
   linklab program --robot FILE|preset:NAME [PROGRAM] [--q0 JSON] [--csv]
                                           the robot program in the file PROGRAM (else the
                                           design's \"program\"), with its objects, from the
@@ -60,10 +62,14 @@ usage:
   linklab presets                         list the built-in robots
   linklab schema                          the design file's JSON Schema (draft 2020-12)
   linklab --version                       the version of linklab and of the JSON it writes
-                                          (`linklab 0.1.0 (output format 2)`)
+                                          (`linklab 0.1.0 (output format 3)`)
 
 An unknown option, an option without its value or an argument too many is an error that
 names it, with the subcommand's usage (exit status 2).";
+
+/// The operations that read JSON lines on stdin and answer each with a line: those from `fk`
+/// to `ctraj`, the first ten of [`Op::ALL`] (the rest are subcommands of their own).
+const BATCH: &[Op] = Op::ALL.split_at(10).0;
 
 /// `--robot FILE|preset:NAME`, the one option most subcommands take.
 const ROBOT: &[&str] = &["--robot"];
@@ -219,12 +225,12 @@ fn run(args: &[String]) -> Result<(), Failure> {
         }
         "plan" => {
             let a = Args::parse(rest, &PLAN)?;
-            let model = load_model(a.required("--robot", &PLAN)?)?;
-            Ok(plan::run(&model, a.flag("--csv"))?)
+            let mut api = Api::new(load_model(a.required("--robot", &PLAN)?)?);
+            Ok(plan::run(&mut api, a.flag("--csv"))?)
         }
         "program" => {
             let a = Args::parse(rest, &PROGRAM)?;
-            let model = load_model(a.required("--robot", &PROGRAM)?)?;
+            let api = Api::new(load_model(a.required("--robot", &PROGRAM)?)?);
             let q0 = a
                 .value("--q0")
                 .map(|text| {
@@ -232,26 +238,26 @@ fn run(args: &[String]) -> Result<(), Failure> {
                         .map_err(|e| format!("--q0 is not a JSON array of numbers: {e}"))
                 })
                 .transpose()?;
-            program::run(&model, a.positional(0), q0, a.flag("--csv"))
+            program::run(&api, a.positional(0), q0, a.flag("--csv"))
         }
         "simulate" => {
             let a = Args::parse(rest, &SIMULATE)?;
-            let model = load_model(a.required("--robot", &SIMULATE)?)?;
-            Ok(simulate::run(model.robot())?)
+            let mut api = Api::new(load_model(a.required("--robot", &SIMULATE)?)?);
+            Ok(simulate::run(&mut api)?)
         }
         "export" => match rest.first().map(String::as_str) {
             Some("rtb") => {
                 let a = Args::parse(&rest[1..], &EXPORT_RTB)?;
-                let model = load_model(a.required("--robot", &EXPORT_RTB)?)?;
-                Ok(write_export(linklab_kin::toolbox::script(&model))?)
+                let api = Api::new(load_model(a.required("--robot", &EXPORT_RTB)?)?);
+                Ok(write_export(api.export_rtb())?)
             }
             _ => Err(usage(&EXPORT_RTB, "export what? (rtb)")),
         },
         "urdf" => match rest.first().map(String::as_str) {
             Some("export") => {
                 let a = Args::parse(&rest[1..], &URDF_EXPORT)?;
-                let model = load_model(a.required("--robot", &URDF_EXPORT)?)?;
-                Ok(write_export(linklab_kin::urdf::export(&model))?)
+                let api = Api::new(load_model(a.required("--robot", &URDF_EXPORT)?)?);
+                Ok(write_export(api.urdf_export())?)
             }
             Some("import") => {
                 let a = Args::parse(&rest[1..], &URDF_IMPORT)?;
@@ -268,13 +274,16 @@ fn run(args: &[String]) -> Result<(), Failure> {
             if !matches!(to, Some("dh" | "general")) {
                 return Err(usage(&CONVERT, "convert to what? (dh or general)"));
             }
-            let model = load_model(a.required("--robot", &CONVERT)?)?;
-            let robot = if to == Some("dh") {
-                linklab_kin::general::to_dh(model.robot())?
+            let mut api = Api::new(load_model(a.required("--robot", &CONVERT)?)?);
+            let to = if to == Some("dh") {
+                ConvertTo::Dh
             } else {
-                linklab_kin::general::from_dh(model.robot())
+                ConvertTo::General
             };
-            Ok(plan::write_stdout(&(codec::robot_to_json(&robot) + "\n"))?)
+            let reply = api
+                .convert(&ConvertRequest { to })
+                .map_err(|e| e.to_string())?;
+            Ok(write_design(&reply.design)?)
         }
         "bench" => {
             let a = Args::parse(rest, &BENCH)?;
@@ -283,16 +292,19 @@ fn run(args: &[String]) -> Result<(), Failure> {
             Ok(())
         }
         other => {
-            let Some(op) = ops::OPS.iter().copied().find(|o| *o == other) else {
+            let Some(op) = BATCH.iter().copied().find(|o| o.name() == other) else {
                 return Err(Failure::Usage {
                     message: format!("unknown command {other:?}"),
                     usage: USAGE,
                 });
             };
-            let spec = Spec { command: op, ..OP };
+            let spec = Spec {
+                command: op.name(),
+                ..OP
+            };
             let a = Args::parse(rest, &spec)?;
             let model = load_model(a.required("--robot", &spec)?)?;
-            Ok(batch(op, &model)?)
+            Ok(batch(op, model)?)
         }
     }
 }
@@ -306,28 +318,36 @@ fn usage(spec: &Spec, message: &str) -> Failure {
 }
 
 /// An exported file on stdout, and each thing its format leaves out on stderr.
-fn write_export(exported: linklab_kin::exported::Exported) -> Result<(), String> {
+fn write_export(exported: api::ExportReply) -> Result<(), String> {
     for o in &exported.omitted {
         eprintln!("linklab: not carried: {o}");
     }
     plan::write_stdout(&exported.text)
 }
 
+/// A design file (its JSON tree) on stdout, pretty-printed as "Export JSON" writes it.
+fn write_design(design: &serde_json::Value) -> Result<(), String> {
+    let text = serde_json::to_string_pretty(design).expect("a JSON tree always prints");
+    plan::write_stdout(&(text + "\n"))
+}
+
 /// `linklab urdf import FILE [--tip LINK]`.
 fn urdf_import(file: &str, tip: Option<&str>) -> Result<(), String> {
-    let text = std::fs::read_to_string(file).map_err(|e| format!("cannot read {file}: {e}"))?;
-    let imported = linklab_kin::urdf::import(&text, tip).map_err(|e| format!("{file}: {e}"))?;
-    Model::new(imported.robot.clone())
-        .map_err(|e| format!("{file}: the chain makes no valid design:\n{e}"))?;
+    let urdf = std::fs::read_to_string(file).map_err(|e| format!("cannot read {file}: {e}"))?;
+    let tip = tip.map(str::to_string);
+    let imported = api::urdf_import(&UrdfImportRequest { urdf, tip }).map_err(|e| {
+        let messages: Vec<&str> = e.issues.iter().map(|i| i.message.as_str()).collect();
+        format!("{file}: {}", messages.join("\n"))
+    })?;
     eprintln!(
         "linklab: {file}: the chain {} ({} joints)",
         imported.chain.join(" → "),
-        imported.robot.links.len()
+        imported.design["links"].as_array().map_or(0, Vec::len)
     );
     for w in &imported.warnings {
         eprintln!("linklab: {file}: {w}");
     }
-    plan::write_stdout(&(codec::robot_to_json(&imported.robot) + "\n"))
+    write_design(&imported.design)
 }
 
 /// Loads `preset:NAME` or a design file; a bad file lists every validation message.
@@ -342,9 +362,10 @@ fn load_model(spec: &str) -> Result<Model, String> {
     Model::new(robot).map_err(|e| format!("{spec} is not a valid design:\n{e}"))
 }
 
-/// Runs `op` on every stdin line; a bad line gets `{"error": …}` and the rest continue.
-fn batch(op: &str, model: &Model) -> Result<(), String> {
-    let mut solver = ops::Ops::new(model);
+/// Runs `op` on every stdin line; a bad line gets `{"issues":[{"path","message"}]}` and the
+/// rest continue.
+fn batch(op: Op, model: Model) -> Result<(), String> {
+    let mut api = Api::new(model);
     let stdin = io::stdin();
     let mut out = io::BufWriter::new(io::stdout().lock());
     for line in stdin.lock().lines() {
@@ -352,13 +373,14 @@ fn batch(op: &str, model: &Model) -> Result<(), String> {
         if line.trim().is_empty() {
             continue;
         }
-        let reply = match serde_json::from_str(&line) {
-            Ok(input) => solver
-                .run(op, &input)
-                .unwrap_or_else(|e| serde_json::json!({ "error": e })),
-            Err(e) => serde_json::json!({ "error": format!("not valid JSON: {e}") }),
+        let reply = serde_json::from_str(&line)
+            .map_err(|e| ValidationError::single("", format!("not valid JSON: {e}")))
+            .and_then(|request| api.call(op, request));
+        let text = match reply {
+            Ok(reply) => reply.to_json(),
+            Err(e) => api::issues_value(&e).to_string(),
         };
-        writeln!(out, "{reply}").map_err(|e| format!("writing stdout: {e}"))?;
+        writeln!(out, "{text}").map_err(|e| format!("writing stdout: {e}"))?;
     }
     out.flush().map_err(|e| format!("writing stdout: {e}"))
 }

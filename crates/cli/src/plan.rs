@@ -2,25 +2,20 @@
 
 use std::io::Write;
 
-use linklab_kin::trajectory::plan::{plan, samples_csv, PlannedTrajectory};
-use linklab_kin::Model;
-use serde_json::json;
+use linklab_kin::api::{Api, PlanReply, PlanRequest};
+use linklab_kin::trajectory::plan::samples_csv;
 
-/// Plans the trajectory of `model`'s design, from its home configuration, and writes the samples
+/// Plans the trajectory of the design from its home configuration, and writes the samples
 /// (JSON lines, or the samples CSV) then, for JSON, one line per way-point.
-pub fn run(model: &Model, csv: bool) -> Result<(), String> {
-    let spec = model
-        .robot()
-        .trajectory
-        .as_ref()
-        .ok_or("the design has no \"trajectory\" to plan")?;
-    let p = plan(model, spec, &model.robot().q_home());
-    let text = if csv {
-        samples_csv(&p)
+pub fn run(api: &mut Api, csv: bool) -> Result<(), String> {
+    let planned = api
+        .planned(&PlanRequest::default())
+        .map_err(|e| e.to_string())?;
+    write_stdout(&if csv {
+        samples_csv(&planned)
     } else {
-        json_lines(&p, None)
-    };
-    write_stdout(&text)
+        json_lines(&PlanReply::of_plan(&planned))
+    })
 }
 
 /// Writes `text` to stdout.
@@ -32,23 +27,13 @@ pub fn write_stdout(text: &str) -> Result<(), String> {
 }
 
 /// A JSON line per sample `{t,q,qd,qdd,tau}`, then per way-point `{waypoint,status,message,
-/// err_pos,err_rot}` (status a key, message its words), with `line` (the program line of each
-/// way-point) when `lines` are given.
-pub fn json_lines(p: &PlannedTrajectory, lines: Option<&[Option<usize>]>) -> String {
-    let s = &p.samples;
+/// err_pos,err_rot}` (status a key, message its words; in a program with its `line`).
+pub fn json_lines(reply: &PlanReply) -> String {
     let mut text = String::new();
-    for k in 0..s.t.len() {
-        let line =
-            json!({ "t": s.t[k], "q": s.q[k], "qd": s.qd[k], "qdd": s.qdd[k], "tau": p.tau[k] });
-        text.push_str(&line.to_string());
-        text.push('\n');
-    }
-    for (i, w) in p.waypoints.iter().enumerate() {
-        let mut line = json!({ "waypoint": i + 1, "status": w.status.key(), "message": w.status.words(), "err_pos": w.err_pos_m, "err_rot": w.err_rot_rad });
-        if let Some(lines) = lines {
-            line["line"] = json!(lines.get(i).copied().flatten());
-        }
-        text.push_str(&line.to_string());
+    let samples = reply.samples.iter().map(serde_json::to_string);
+    let waypoints = reply.waypoints.iter().map(serde_json::to_string);
+    for line in samples.chain(waypoints) {
+        text.push_str(&line.expect("a reply always prints"));
         text.push('\n');
     }
     text

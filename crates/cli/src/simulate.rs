@@ -1,44 +1,38 @@
 //! `linklab simulate`: one simulation request (JSON on stdin) → one JSON line per sample.
 
-use std::io::{Read, Write};
+use std::io::Read;
 
-use linklab_kin::sim::{simulate, SimRequest};
-use linklab_kin::Robot;
+use linklab_kin::api::{self, Api};
+use linklab_kin::sim::SimRequest;
+use linklab_kin::ValidationError;
 use serde_json::json;
 
-/// Runs the request on stdin against `design`; writes `{t,q,qd,tau,saturated}` per sample, then,
-/// if the simulation stopped early, `{"stopped":{t,joint,message}}` and an error.
-pub fn run(design: &Robot) -> Result<(), String> {
+use crate::plan::write_stdout;
+
+/// Runs the request on stdin; writes `{t,q,qd,tau,saturated}` per sample, then, if the
+/// simulation stopped early, `{"stopped":{t,joint,message}}` and an error.
+pub fn run(api: &mut Api) -> Result<(), String> {
     let mut text = String::new();
     std::io::stdin()
         .read_to_string(&mut text)
         .map_err(|e| format!("reading stdin: {e}"))?;
-    let request = SimRequest::parse(if text.trim().is_empty() { "{}" } else { &text })
+    let text = if text.trim().is_empty() { "{}" } else { &text };
+    let request: SimRequest = serde_json::from_str::<serde_json::Value>(text)
+        .map_err(|e| ValidationError::single("", format!("not valid JSON: {e}")))
+        .and_then(api::parse)
         .map_err(|e| e.to_string())?;
-    let (model, spec, reference) = request.resolve(design).map_err(|e| e.to_string())?;
-    let run = simulate(&model, &spec, reference).map_err(|e| e.to_string())?;
+    let reply = api.simulate(&request).map_err(|e| e.to_string())?;
     let mut lines = String::new();
-    for s in &run.samples {
-        // Written by hand to keep the fields in their documented order.
-        lines.push_str(&format!(
-            "{{\"t\":{},\"q\":{},\"qd\":{},\"tau\":{},\"saturated\":{}}}\n",
-            json!(s.t),
-            json!(s.q),
-            json!(s.qd),
-            json!(s.tau),
-            json!(s.saturated)
-        ));
+    for s in &reply.samples {
+        lines.push_str(&serde_json::to_string(s).expect("a sample always prints"));
+        lines.push('\n');
     }
-    if let Some(stop) = &run.stop {
-        let line = json!({ "stopped": { "t": stop.t_s, "joint": stop.joint.map(|j| j + 1), "message": stop.message } });
-        lines.push_str(&format!("{line}\n"));
+    if let Some(stop) = &reply.stopped {
+        lines.push_str(&format!("{}\n", json!({ "stopped": stop })));
     }
-    let mut out = std::io::stdout().lock();
-    out.write_all(lines.as_bytes())
-        .and_then(|_| out.flush())
-        .map_err(|e| format!("writing stdout: {e}"))?;
-    match &run.stop {
-        Some(stop) => Err(stop.to_string()),
+    write_stdout(&lines)?;
+    match &reply.stopped {
+        Some(stop) => Err(stop.sentence()),
         None => Ok(()),
     }
 }

@@ -70,8 +70,23 @@ fn fk_lines_in_order_and_a_bad_line_does_not_stop_the_rest() {
         l[0]
     );
     assert_eq!(l[0]["frames"].as_array().unwrap().len(), 4);
-    assert!(l[1]["error"].as_str().unwrap().contains("not valid JSON"));
-    assert!(l[2]["error"].as_str().unwrap().contains("3 joints"));
+    // A bad line gets the issues' shape: the field's path and what is wrong with it.
+    let issue = |k: usize| {
+        (
+            l[k]["issues"][0]["path"].clone(),
+            l[k]["issues"][0]["message"].clone(),
+        )
+    };
+    assert_eq!(issue(1).0, "");
+    assert!(
+        issue(1).1.as_str().unwrap().starts_with("not valid JSON"),
+        "{}",
+        l[1]
+    );
+    assert_eq!(
+        issue(2),
+        ("q".into(), "has 1 values; the robot has 3 joints".into())
+    );
     assert!((l[3]["T"][1][3].as_f64().unwrap() - 3.0).abs() < 1e-12);
 }
 
@@ -613,7 +628,12 @@ fn convert_to_general_and_back_to_dh_keeps_the_arm() {
     std::fs::write(&d, &dh.stdout).unwrap();
     let q = "{\"q\": [0.1, -0.4, 0.3, 0.4, 0.5, 0.6], \"qd\": [0.1, 0.2, 0.3, 0.1, 0.2, 0.3], \"qdd\": [0, 1, 0, 1, 0, 1]}\n";
     let run = |op: &str, robot: &str| -> Value {
-        serde_json::from_slice(&linklab(&[op, "--robot", robot], q).stdout).unwrap()
+        let request = if op == "fk" {
+            "{\"q\": [0.1, -0.4, 0.3, 0.4, 0.5, 0.6]}\n"
+        } else {
+            q
+        };
+        serde_json::from_slice(&linklab(&[op, "--robot", robot], request).stdout).unwrap()
     };
     for robot in [g.to_str().unwrap(), d.to_str().unwrap()] {
         let (a, b) = (run("fk", "preset:stanford"), run("fk", robot));

@@ -56,3 +56,81 @@ fn docs_cli_md_lists_every_status_key() {
         );
     }
 }
+
+/// The row of docs/cli.md's operations table for `op`.
+fn operation_row(page: &str, op: linklab_kin::api::Op) -> String {
+    let start = format!("| `{}` |", op.name());
+    page.lines()
+        .find(|l| l.starts_with(&start))
+        .unwrap_or_else(|| {
+            panic!(
+                "docs/cli.md's operations table lacks a row for {}",
+                op.name()
+            )
+        })
+        .to_string()
+}
+
+/// Every operation is in docs/cli.md's table with every field its request reads, and every
+/// error path the code produces for a field names a field of that row.
+#[test]
+fn docs_cli_md_lists_every_operation_its_fields_and_the_error_paths_they_give() {
+    use linklab_kin::api::{Api, Op};
+    use serde_json::json;
+    let page = std::fs::read_to_string(PAGE).expect("docs/cli.md exists");
+    let mut robot = linklab_kin::presets::robot("puma560").unwrap();
+    robot.trajectory = Some(linklab_kin::robot::TrajectorySpec {
+        rate_hz: 10.0,
+        waypoints: Vec::new(),
+    });
+    let mut api = Api::new(linklab_kin::Model::new(robot).unwrap());
+    for op in Op::ALL {
+        let row = operation_row(&page, op);
+        let request_column = row.split(" | ").nth(1).unwrap_or_default();
+        for field in op.fields() {
+            assert!(
+                request_column.contains(&format!("`{field}`")),
+                "docs/cli.md's row for {} lacks its field {field}: {row}",
+                op.name()
+            );
+        }
+        if op.fields().is_empty() {
+            assert!(request_column.contains("(none)"), "{row}");
+        }
+        // A field of the wrong type, and the nested fields of a simulation's objects.
+        let mut requests: Vec<_> = op.fields().iter().map(|f| json!({ *f: "x" })).collect();
+        if op == Op::Simulate {
+            for (object, field) in [
+                ("controller", "kind"),
+                ("controller", "kp"),
+                ("controller", "kd"),
+                ("controller", "gravity_compensation"),
+                ("payload", "mass"),
+                ("payload", "com"),
+                ("payload", "inertia"),
+                ("payload", "model_error"),
+            ] {
+                requests.push(json!({ object: { field: "x" } }));
+            }
+        }
+        for request in requests {
+            let e = api
+                .call(op, request.clone())
+                .expect_err("a string is no field's value");
+            for issue in &e.issues {
+                for word in issue
+                    .path
+                    .split(['.', '[', ']'])
+                    .filter(|w| !w.is_empty() && !w.chars().all(|c| c.is_ascii_digit()))
+                {
+                    assert!(
+                        row.contains(&format!("`{word}`")),
+                        "{} {request}: the error path {:?} names {word}, which docs/cli.md's row does not: {row}",
+                        op.name(),
+                        issue.path
+                    );
+                }
+            }
+        }
+    }
+}

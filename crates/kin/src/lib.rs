@@ -27,6 +27,7 @@
 // `!(x < limit)` is written on purpose throughout: it is true for NaN, which must fail checks.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
+pub mod api;
 pub mod codec;
 pub mod data;
 pub mod dh;
@@ -57,12 +58,14 @@ pub mod urdf;
 pub mod validate;
 pub mod workspace;
 
-/// The version of the JSON the command line and the JavaScript module answer with (their
-/// field names and status keys), for scripts to tell which they read: 2 since 2026-12-22, when
-/// statuses became keys with a `message` beside them and `linklab ik`'s `pos_err`/`rot_err`
-/// became `err_pos`/`err_rot` (docs/cli.md says what changed). The design file has its own
-/// version ([`codec::VERSION`]).
-pub const OUTPUT_FORMAT: u32 = 2;
+/// The version of the JSON the command line, the JavaScript module and the compute worker
+/// answer with (their field names, status keys and error shape), for scripts to tell which they
+/// read: 2 since 2026-12-22, when statuses became keys with a `message` beside them and `linklab
+/// ik`'s `pos_err`/`rot_err` became `err_pos`/`err_rot`; 3 since later that day, when every
+/// request became one type of the `api` module (an unknown field refused) and every error `{path,
+/// message}` issues (docs/cli.md says what changed). The design file has its own version
+/// ([`codec::VERSION`]).
+pub const OUTPUT_FORMAT: u32 = 3;
 
 pub use data::Data;
 pub use model::Model;

@@ -26,7 +26,7 @@ pub const MAX_OBJECTS: usize = 256;
 pub const MAX_PROGRAM_CHARS: usize = 100_000;
 
 /// One problem found in a design: where (`links[3].alpha`) and what.
-#[derive(Clone, Debug, PartialEq, Eq)]
+#[derive(Clone, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 pub struct Issue {
     pub path: String,
     pub message: String,

@@ -2,6 +2,7 @@
 
 use leptos::either::Either;
 use leptos::prelude::*;
+use linklab_kin::api::ConvertTo;
 use linklab_kin::presets::{self, PRESETS};
 use linklab_kin::Convention;
 
@@ -196,8 +197,8 @@ pub fn App() -> impl IntoView {
                         let general = ctx.with_robot(|r| r.convention) == Convention::General;
                         match event_target_value(&ev).as_str() {
                             // Another form of the same arm: converted (in the compute worker).
-                            "general" => convert(ctx, "general"),
-                            _ if general => convert(ctx, "dh"),
+                            "general" => convert(ctx, ConvertTo::General),
+                            _ if general => convert(ctx, ConvertTo::Dh),
                             // Another reading of the same DH table.
                             "modified" => ctx.act(|s| s.set_convention(Convention::Modified)),
                             _ => ctx.act(|s| s.set_convention(Convention::Standard)),

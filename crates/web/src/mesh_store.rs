@@ -17,34 +17,43 @@ const STORE: &str = "meshes";
 /// The record of the working design's meshes (a saved design's is its library id).
 pub const WORKING: &str = "working";
 
-/// The meshes of a worker result or a stored record (none where it has none).
+/// The meshes of a stored record (none where it has none).
 pub fn from_js(obj: &JsValue) -> Meshes {
     let get = |k: &str| Reflect::get(obj, &k.into()).unwrap_or(JsValue::UNDEFINED);
-    let names = crate::worker::strings(obj, "mesh_names");
+    let names = Array::from(&get("mesh_names"))
+        .iter()
+        .filter_map(|n| n.as_string())
+        .collect();
     let (bounds, floats, vertices) = (get("mesh_bounds"), get("mesh_floats"), get("mesh_vertices"));
     let (Some(bounds), Some(floats), Some(vertices)) = (
         bounds.dyn_ref::<Float32Array>().map(Float32Array::to_vec),
         floats.dyn_ref::<Uint32Array>().map(Uint32Array::to_vec),
-        vertices.dyn_ref::<Float32Array>(),
+        vertices.dyn_ref::<Float32Array>().map(Float32Array::to_vec),
     ) else {
         return Meshes::default();
     };
+    meshes_of(names, &bounds, &floats, &vertices)
+}
+
+/// Meshes from their parts: names, bounds (lo then hi, 6 a mesh), each one's count of floats
+/// and all their vertices one after another; as many as the parts hold whole.
+pub fn meshes_of(names: Vec<String>, bounds: &[f32], floats: &[u32], vertices: &[f32]) -> Meshes {
     let mut out = Vec::with_capacity(names.len());
-    let mut at = 0u32;
+    let mut at = 0usize;
     for (k, name) in names.into_iter().enumerate() {
         let (Some(&n), Some(b)) = (floats.get(k), bounds.get(6 * k..6 * k + 6)) else {
             break;
         };
-        if at as usize + n as usize > vertices.length() as usize {
+        let Some(v) = vertices.get(at..at + n as usize) else {
             break;
-        }
+        };
         out.push(Mesh {
             name,
             lo: [b[0], b[1], b[2]],
             hi: [b[3], b[4], b[5]],
-            vertices: vertices.subarray(at, at + n).to_vec(),
+            vertices: v.to_vec(),
         });
-        at += n;
+        at += n as usize;
     }
     Meshes(out)
 }

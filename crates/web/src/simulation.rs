@@ -3,11 +3,11 @@
 //! for the plots. Plain Rust.
 
 use linklab_kin::sim::control::default_gains;
-use linklab_kin::sim::{ControllerKind, Integrator};
+use linklab_kin::sim::request::{ControllerRequest, PayloadRequest};
+use linklab_kin::sim::{ControllerKind, Integrator, SimRequest};
 use linklab_kin::trajectory::plan::PlannedTrajectory;
 use linklab_kin::validate::Issue;
 use linklab_kin::{codec, Model, Robot, ValidationError};
-use serde_json::json;
 
 use crate::plot::escape;
 
@@ -92,7 +92,7 @@ impl SimInputs {
         robot: &Robot,
         q0: &[f64],
         plan: Option<&PlannedTrajectory>,
-    ) -> Result<(String, String), ValidationError> {
+    ) -> Result<(String, SimRequest), ValidationError> {
         let mut issues = Vec::new();
         let mut number = |path: String, text: &str| -> f64 {
             match text.trim().parse::<f64>() {
@@ -137,26 +137,26 @@ impl SimInputs {
         if tracking.is_none() {
             design.trajectory = None;
         }
-        let mut request = json!({
-            "duration": duration_s,
-            "dt": step_ms / 1000.0,
-            "integrator": self.integrator,
-            "controller": {
-                "kind": self.kind,
-                "kp": kp,
-                "kd": kd,
-                "gravity_compensation": self.gravity_compensation,
-            },
-        });
-        if tracking.is_none() {
-            request["q0"] = json!(q0);
-        }
-        if let Some(p) = &robot.payload {
-            request["payload"] = json!({
-                "mass": p.mass, "com": p.com, "inertia": p.inertia, "model_error": error_pct / 100.0,
-            });
-        }
-        Ok((codec::robot_to_json(&design), request.to_string()))
+        let request = SimRequest {
+            duration: Some(duration_s),
+            dt: Some(step_ms / 1000.0),
+            integrator: Some(self.integrator),
+            controller: Some(ControllerRequest {
+                kind: self.kind,
+                kp: Some(kp),
+                kd: Some(kd),
+                gravity_compensation: self.gravity_compensation,
+            }),
+            q0: tracking.is_none().then(|| q0.to_vec()),
+            payload: robot.payload.as_ref().map(|p| PayloadRequest {
+                mass: p.mass,
+                com: p.com,
+                inertia: p.inertia,
+                model_error: error_pct / 100.0,
+            }),
+            ..SimRequest::default()
+        };
+        Ok((codec::robot_to_json(&design), request))
     }
 }
 
@@ -371,12 +371,12 @@ impl SimCurves {
 mod tests {
     use super::*;
     use linklab_kin::presets;
-    use linklab_kin::sim::{pack, simulate, SimRequest};
+    use linklab_kin::sim::{pack, simulate};
 
     /// Runs a job as the worker does.
-    fn run(design: &str, request: &str) -> Result<SimCurves, ValidationError> {
+    fn run(design: &str, request: &SimRequest) -> Result<SimCurves, ValidationError> {
         let design = codec::parse_robot(design)?;
-        let (model, spec, reference) = SimRequest::parse(request)?.resolve(&design)?;
+        let (model, spec, reference) = request.resolve(&design)?;
         let run = simulate(&model, &spec, reference)?;
         Ok(SimCurves::from_packed(&pack(&run)).expect("a well-formed pack"))
     }

@@ -1,11 +1,13 @@
 //! The compute worker from the page's side: one module Web Worker (`www/worker.js` running the
 //! `linklab-worker` wasm, whose URLs the page's loader names in `window.LINKLAB_WORKER`), started
-//! on first use. [`run`] posts a job and awaits its result, hearing its progress; [`cancel`]
-//! ends the worker (the next job starts a fresh one).
+//! on first use. [`run`] posts a [`Job`] and awaits its [`JobReply`], hearing its progress;
+//! [`cancel`] ends the worker (the next job starts a fresh one, and the cancelled one ends
+//! with [`JobError::Cancelled`]).
 
-use std::cell::RefCell;
+use std::cell::{Cell, RefCell};
 
-use js_sys::{Array, Function, Object, Promise, Reflect};
+use js_sys::{Array, Float32Array, Float64Array, Function, Object, Promise, Reflect};
+use linklab_kin::api::job::{Arrays, Job, JobReply};
 use wasm_bindgen::prelude::*;
 use wasm_bindgen::JsCast;
 use wasm_bindgen_futures::JsFuture;
@@ -20,6 +22,33 @@ struct Running {
 
 thread_local! {
     static WORKER: RefCell<Option<Running>> = const { RefCell::new(None) };
+    /// How many times [`cancel`] has ended a worker: a job that fails after this changed was
+    /// cancelled.
+    static CANCELS: Cell<u32> = const { Cell::new(0) };
+}
+
+/// Why a job has no reply.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum JobError {
+    /// [`cancel`] ended it.
+    Cancelled,
+    /// Another job is running.
+    Busy,
+    /// The worker could not start, failed, or sent a reply that does not read.
+    Failed(String),
+}
+
+impl std::fmt::Display for JobError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            JobError::Cancelled => write!(f, "cancelled"),
+            JobError::Busy => write!(
+                f,
+                "the compute worker is busy with another job: wait for it, or cancel it"
+            ),
+            JobError::Failed(e) => write!(f, "{e}"),
+        }
+    }
 }
 
 fn get(obj: &JsValue, key: &str) -> JsValue {
@@ -41,25 +70,37 @@ fn urls() -> Result<JsValue, String> {
     Ok(urls)
 }
 
-/// Runs `op` of the worker with `args` (then a progress callback, which calls `progress`).
-/// Errors: the worker could not start, failed, or was cancelled.
+/// Runs `job` in the worker (with `files`, a package's bytes), calling `progress(fraction)` as
+/// it goes.
 pub async fn run(
-    op: &str,
-    args: Array,
+    job: &Job,
+    files: Array,
     progress: impl Fn(f64) + 'static,
-) -> Result<JsValue, String> {
-    let urls = urls()?;
+) -> Result<JobReply, JobError> {
+    run_job(job, files, std::rc::Rc::new(progress)).await
+}
+
+/// [`run`], once for every caller's `progress`.
+async fn run_job(
+    job: &Job,
+    files: Array,
+    progress: std::rc::Rc<dyn Fn(f64)>,
+) -> Result<JobReply, JobError> {
+    let urls = urls().map_err(JobError::Failed)?;
     if WORKER.with(|w| w.borrow().as_ref().is_some_and(|r| r.reject.is_some())) {
-        return Err(BUSY.into());
+        return Err(JobError::Busy);
     }
+    let cancels = CANCELS.with(Cell::get);
     let worker = WORKER.with(|w| w.borrow().as_ref().map(|r| r.worker.clone()));
     let worker = match worker {
         Some(w) => w,
         None => {
             let options = WorkerOptions::new();
             options.set_type(WorkerType::Module);
-            let w = Worker::new_with_options(&text(&get(&urls, "script")), &options)
-                .map_err(|e| format!("the compute worker could not start: {}", text(&e)))?;
+            let w =
+                Worker::new_with_options(&text(&get(&urls, "script")), &options).map_err(|e| {
+                    JobError::Failed(format!("the compute worker could not start: {}", text(&e)))
+                })?;
             WORKER.with(|slot| {
                 *slot.borrow_mut() = Some(Running {
                     worker: w.clone(),
@@ -70,28 +111,25 @@ pub async fn run(
             w
         }
     };
-    let progress = std::rc::Rc::new(progress);
     let done = Promise::new(&mut |resolve, reject| {
         let rejected = reject.clone();
         let progress = progress.clone();
         let on_message = Closure::<dyn FnMut(MessageEvent)>::new(move |ev: MessageEvent| {
             let data = ev.data();
-            let p = get(&data, "progress");
-            if let Some(f) = p.as_f64() {
-                progress(f);
-            } else {
-                // The job is over: the worker is free for the next one.
-                WORKER.with(|w| {
-                    if let Some(r) = w.borrow_mut().as_mut() {
-                        r.reject = None;
-                    }
-                });
-                let result = get(&data, "result");
-                if result.is_undefined() {
-                    let _ = rejected.call1(&JsValue::NULL, &get(&data, "error"));
-                } else {
-                    let _ = resolve.call1(&JsValue::NULL, &result);
+            if let Some(f) = get(&data, "progress").as_f64() {
+                return progress(f);
+            }
+            // The job is over: the worker is free for the next one.
+            WORKER.with(|w| {
+                if let Some(r) = w.borrow_mut().as_mut() {
+                    r.reject = None;
                 }
+            });
+            let error = get(&data, "error");
+            if error.is_undefined() {
+                let _ = resolve.call1(&JsValue::NULL, &data);
+            } else {
+                let _ = rejected.call1(&JsValue::NULL, &error);
             }
         });
         worker.set_onmessage(Some(on_message.as_ref().unchecked_ref()));
@@ -107,33 +145,45 @@ pub async fn run(
     let message = Object::new();
     for (key, value) in [
         ("urls", urls),
-        ("op", JsValue::from_str(op)),
-        ("args", args.into()),
+        ("job", JsValue::from_str(&job.to_json())),
+        ("files", files.into()),
     ] {
         let _ = Reflect::set(&message, &JsValue::from_str(key), &value);
     }
-    worker
-        .post_message(&message)
-        .map_err(|e| format!("the compute worker refused the job: {}", text(&e)))?;
-    JsFuture::from(done).await.map_err(|e| {
+    worker.post_message(&message).map_err(|e| {
+        JobError::Failed(format!("the compute worker refused the job: {}", text(&e)))
+    })?;
+    let data = JsFuture::from(done).await.map_err(|e| {
+        if CANCELS.with(Cell::get) != cancels {
+            return JobError::Cancelled;
+        }
         let message = get(&e, "message");
-        text(if message.is_undefined() { &e } else { &message })
-    })
+        JobError::Failed(text(if message.is_undefined() { &e } else { &message }))
+    })?;
+    let arrays = Arrays {
+        f64s: (Array::from(&get(&data, "f64")).iter())
+            .map(|a| Float64Array::from(a).to_vec())
+            .collect(),
+        f32s: (Array::from(&get(&data, "f32")).iter())
+            .map(|a| Float32Array::from(a).to_vec())
+            .collect(),
+    };
+    let reply = get(&data, "reply").as_string().unwrap_or_default();
+    JobReply::parse(&reply, arrays).map_err(JobError::Failed)
 }
 
 /// A job that takes longer than this (ms) shows its progress bar (and "Cancel").
 pub const SHOW_PROGRESS_MS: f64 = 100.0;
 
-/// Runs `op` with two text arguments, showing its progress in `progress` once it has taken
-/// [`SHOW_PROGRESS_MS`], and clearing it at the end.
+/// Runs `job`, showing its progress in `progress` once it has taken [`SHOW_PROGRESS_MS`], and
+/// clearing it at the end.
 pub async fn run_showing(
-    op: &str,
-    (a, b): (String, String),
+    job: &Job,
     progress: leptos::prelude::RwSignal<Option<f64>>,
-) -> Result<JsValue, String> {
+) -> Result<JobReply, JobError> {
     use leptos::prelude::Set;
     let start = crate::browser::now_ms();
-    let result = run(op, Array::of2(&a.into(), &b.into()), move |f| {
+    let result = run(job, Array::new(), move |f| {
         if crate::browser::now_ms() - start > SHOW_PROGRESS_MS {
             progress.set(Some(f));
         }
@@ -143,70 +193,13 @@ pub async fn run_showing(
     result
 }
 
-/// The error of a job that [`cancel`] ended.
-pub const CANCELLED: &str = "cancelled";
-/// The error of a job posted while another runs.
-pub const BUSY: &str = "the compute worker is busy with another job: wait for it, or cancel it";
-
-/// The issues of a result that is `{issues: [{path, message}]}` (a refused design or request).
-pub fn issues(result: &JsValue) -> Option<Vec<linklab_kin::Issue>> {
-    let list = get(result, "issues");
-    if !list.is_object() {
-        return None;
-    }
-    Some(
-        Array::from(&list)
-            .iter()
-            .map(|i| linklab_kin::Issue {
-                path: text(&get(&i, "path")),
-                message: text(&get(&i, "message")),
-            })
-            .collect(),
-    )
-}
-
-/// The numbers of the Float64Array at `key` of a result.
-pub fn numbers(result: &JsValue, key: &str) -> Vec<f64> {
-    js_sys::Float64Array::from(get(result, key)).to_vec()
-}
-
-/// The string at `key` of a result (empty when there is none).
-pub fn string(result: &JsValue, key: &str) -> String {
-    text_at(result, key).unwrap_or_default()
-}
-
-/// The string at `key` of a result, when there is one.
-pub fn text_at(result: &JsValue, key: &str) -> Option<String> {
-    get(result, key).as_string()
-}
-
-/// The array of strings at `key` of a result.
-pub fn strings(result: &JsValue, key: &str) -> Vec<String> {
-    Array::from(&get(result, key))
-        .iter()
-        .map(|s| text(&s))
-        .collect()
-}
-
-/// The array of arrays of strings at `key` of a result.
-pub fn string_lists(result: &JsValue, key: &str) -> Vec<Vec<String>> {
-    Array::from(&get(result, key))
-        .iter()
-        .map(|row| Array::from(&row).iter().map(|s| text(&s)).collect())
-        .collect()
-}
-
-/// The message at `key.message` of a result, when there is one.
-pub fn message_of(result: &JsValue, key: &str) -> Option<String> {
-    get(&get(result, key), "message").as_string()
-}
-
-/// Ends the worker and its job (which fails with [`CANCELLED`]).
+/// Ends the worker and its job (which fails with [`JobError::Cancelled`]).
 pub fn cancel() {
     if let Some(r) = WORKER.with(|w| w.borrow_mut().take()) {
         r.worker.terminate();
+        CANCELS.with(|c| c.set(c.get() + 1));
         if let Some(reject) = r.reject {
-            let _ = reject.call1(&JsValue::NULL, &JsValue::from_str(CANCELLED));
+            let _ = reject.call0(&JsValue::NULL);
         }
     }
 }

@@ -3,7 +3,7 @@
 //! "gravity_compensation"},"payload":{"mass","com","inertia","model_error"},"coulomb_smoothing"}`,
 //! every field optional. The reference is the design's trajectory (or, without one, holding q0).
 
-use serde::Deserialize;
+use serde::{Deserialize, Serialize};
 
 use super::control::{default_gains, Controller, ControllerKind};
 use super::reference::Reference;
@@ -14,7 +14,7 @@ use crate::trajectory::plan::plan;
 use crate::validate::ValidationError;
 
 /// A simulation request; absent fields take the defaults of [`SimSpec::new`].
-#[derive(Clone, Debug, Default, Deserialize)]
+#[derive(Clone, Debug, Default, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct SimRequest {
     /// Initial joint values (rad or m); default: the reference's start.
@@ -35,7 +35,7 @@ pub struct SimRequest {
 }
 
 /// The `controller` object; absent gains are [`default_gains`] at q0.
-#[derive(Clone, Debug, Default, Deserialize)]
+#[derive(Clone, Debug, Default, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct ControllerRequest {
     #[serde(default)]
@@ -47,7 +47,7 @@ pub struct ControllerRequest {
 }
 
 /// The `payload` object: the load at the tool, and the controller model's error in its mass.
-#[derive(Clone, Debug, Default, Deserialize)]
+#[derive(Clone, Debug, Default, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct PayloadRequest {
     pub mass: f64,

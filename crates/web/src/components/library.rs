@@ -4,6 +4,8 @@
 
 use leptos::prelude::*;
 use leptos::task::spawn_local;
+use linklab_kin::api::job::{ExportFormat, Job, JobReply};
+use linklab_kin::api::{ConvertRequest, ConvertTo, UrdfImportRequest};
 use linklab_kin::codec;
 use linklab_kin::Convention;
 
@@ -66,17 +68,22 @@ async fn import_one(ctx: Ctx, name: String, file: web_sys::File) {
 
 /// The notice after a URDF import: joints and chain, the import's warnings, and what of the
 /// visuals is drawn.
-fn urdf_notice(name: &str, robot: &Robot, result: &wasm_bindgen::JsValue, visuals: &str) -> String {
-    let chain = worker::strings(result, "chain");
+fn urdf_notice(
+    name: &str,
+    robot: &Robot,
+    chain: &[String],
+    warnings: &[String],
+    visuals: &str,
+) -> String {
     let mut notice = format!(
         "Imported {name}: {} joints, from {} to {}.",
         robot.links.len(),
         chain.first().map(String::as_str).unwrap_or("?"),
         chain.last().map(String::as_str).unwrap_or("?"),
     );
-    for w in worker::strings(result, "warnings") {
+    for w in warnings {
         notice.push(' ');
-        notice.push_str(&w);
+        notice.push_str(w);
         notice.push('.');
     }
     if !visuals.is_empty() {
@@ -100,33 +107,47 @@ async fn keep_meshes(ctx: Ctx) {
     }
 }
 
-/// The design a URDF import job of the compute worker (`op` with `args`) made, and its result;
-/// or why there is none.
-async fn imported(op: &str, args: js_sys::Array) -> Result<(Robot, wasm_bindgen::JsValue), String> {
-    let result = worker::run(op, args, |_| {}).await?;
-    if let Some(e) = worker::text_at(&result, "error") {
-        return Err(e);
-    }
-    let robot =
-        codec::parse_robot(&worker::string(&result, "design")).map_err(|e| e.to_string())?;
-    Ok((robot, result))
+/// A compute worker's job that answers with a design (`design`, a design file's text), and
+/// the design; or why there is none.
+async fn designed(job: &Job, files: js_sys::Array) -> Result<(Robot, JobReply), String> {
+    let reply = worker::run(job, files, |_| {})
+        .await
+        .map_err(|e| e.to_string())?;
+    let design = match &reply {
+        JobReply::Imported(design, ..)
+        | JobReply::Package(design, ..)
+        | JobReply::Converted(design) => design,
+        JobReply::Issues(issues) => {
+            let messages: Vec<&str> = issues.iter().map(|i| i.message.as_str()).collect();
+            return Err(messages.join("\n"));
+        }
+        _ => return Err("the compute worker's reply does not fit the job".into()),
+    };
+    let robot = codec::parse_robot(design).map_err(|e| e.to_string())?;
+    Ok((robot, reply))
 }
 
 /// "Import URDF": the URDF `text` of file `name` read into a design in the general link form.
 async fn import_urdf(ctx: Ctx, name: String, text: String) {
-    let args = js_sys::Array::of2(&text.into(), &"".into());
-    match imported("urdf_import", args).await {
-        Ok((robot, result)) => {
+    let job = Job::UrdfImport {
+        request: UrdfImportRequest {
+            urdf: text,
+            tip: None,
+        },
+    };
+    match designed(&job, js_sys::Array::new()).await {
+        Ok((robot, JobReply::Imported(_, chain, warnings))) => {
             let mut visuals = meshes::import_notice(&robot, &Meshes::default(), &[]);
             if robot.has_mesh_visuals() {
                 visuals = format!("Its meshes are not drawn (LinkLab's solids stand in): import the URDF with its mesh files, a folder or a .zip, to see them.{}", meshes::SHARE_LINK_LEAVES_OUT);
             }
-            let notice = urdf_notice(&name, &robot, &result, &visuals);
+            let notice = urdf_notice(&name, &robot, &chain, &warnings, &visuals);
             ctx.meshes.set(Arc::default());
             ctx.act(|s| s.replace(robot, None));
             ctx.notice.set(Some(notice));
             keep_meshes(ctx).await;
         }
+        Ok(_) => ctx.fail(format!("{name} was not imported; nothing changed.")),
         Err(e) => ctx.fail(format!("{name} was not imported; nothing changed:\n{e}")),
     }
 }
@@ -139,7 +160,7 @@ async fn import_package(ctx: Ctx, files: Vec<(String, web_sys::File)>) {
         _ => format!("{} files", files.len()),
     };
     let refused = |e: String| ctx.fail(format!("{label} was not imported; nothing changed:\n{e}"));
-    let (names, blobs) = (js_sys::Array::new(), js_sys::Array::new());
+    let (mut names, blobs) = (Vec::new(), js_sys::Array::new());
     for (path, file) in &files {
         // Only what the import reads is read (a package's textures and sources are not).
         let bytes = if read_in_package(path) {
@@ -150,58 +171,63 @@ async fn import_package(ctx: Ctx, files: Vec<(String, web_sys::File)>) {
         } else {
             js_sys::Uint8Array::new_with_length(0)
         };
-        names.push(&path.into());
+        names.push(path.clone());
         blobs.push(&bytes);
     }
-    match imported(
-        "urdf_package",
-        js_sys::Array::of3(&names, &blobs, &"".into()),
-    )
-    .await
-    {
-        Ok((robot, result)) => {
-            let meshes = mesh_store::from_js(&result);
-            let visuals =
-                meshes::import_notice(&robot, &meshes, &worker::strings(&result, "missing"));
-            let urdf = worker::string(&result, "urdf");
-            let notice = urdf_notice(&urdf, &robot, &result, &visuals);
+    let job = Job::UrdfPackage { names, tip: None };
+    match designed(&job, blobs).await {
+        Ok((
+            robot,
+            JobReply::Package(
+                _,
+                chain,
+                warnings,
+                urdf,
+                missing,
+                mesh_names,
+                mesh_bounds,
+                mesh_floats,
+                mesh_vertices,
+            ),
+        )) => {
+            let floats: Vec<u32> = mesh_floats.iter().map(|&n| n as u32).collect();
+            let meshes = mesh_store::meshes_of(mesh_names, &mesh_bounds, &floats, &mesh_vertices);
+            let visuals = meshes::import_notice(&robot, &meshes, &missing);
+            let notice = urdf_notice(&urdf, &robot, &chain, &warnings, &visuals);
             // The meshes first: the view frames the arm with them.
             ctx.meshes.set(Arc::new(meshes));
             ctx.act(|s| s.replace(robot, None));
             ctx.notice.set(Some(notice));
             keep_meshes(ctx).await;
         }
+        Ok(_) => refused("the compute worker's reply does not fit the job".into()),
         Err(e) => refused(e),
     }
 }
 
-/// Converts the design `to` `"dh"` or `"general"` in the compute worker, keeping the joint
-/// values (a conversion keeps their meaning); a refusal says why and changes nothing.
-pub fn convert(ctx: Ctx, to: &'static str) {
-    let (json, q) = ctx
+/// Converts the design `to` standard DH or the general link form in the compute worker,
+/// keeping the joint values (a conversion keeps their meaning); a refusal says why and changes
+/// nothing.
+pub fn convert(ctx: Ctx, to: ConvertTo) {
+    let (design, q) = ctx
         .store
         .with_untracked(|s| (codec::robot_to_json(s.robot()), s.q().to_vec()));
+    let job = Job::Convert {
+        design,
+        request: ConvertRequest { to },
+    };
     spawn_local(async move {
-        let result = match worker::run(
-            "convert",
-            js_sys::Array::of2(&json.into(), &to.into()),
-            |_| {},
-        )
-        .await
+        match designed(&job, js_sys::Array::new())
+            .await
+            .map(|(robot, _)| robot)
         {
-            Ok(r) => r,
-            Err(e) => return ctx.fail(format!("The design was not converted: {e}")),
-        };
-        if let Some(e) = worker::text_at(&result, "error") {
-            return ctx.fail(format!(
+            Err(e) if to == ConvertTo::Dh => ctx.fail(format!(
                 "The design cannot be written in DH form; nothing changed: {e}"
-            ));
-        }
-        match codec::parse_robot(&worker::string(&result, "design")) {
+            )),
             Ok(robot) => {
                 ctx.act(|s| s.replace(robot, Some(q)));
                 ctx.notice.set(Some(
-                    if to == "dh" {
+                    if to == ConvertTo::Dh {
                         "Converted to standard DH: the same arm, the same joint values."
                     } else {
                         "Written in the general link form (origin and axis per joint): the same arm."
@@ -285,16 +311,17 @@ pub fn Library() -> impl IntoView {
             let (text, omitted) = if extension == "json" {
                 (json, Vec::new())
             } else {
-                match worker::run(
-                    "export_file",
-                    js_sys::Array::of2(&json.into(), &extension.into()),
-                    |_| {},
-                )
-                .await
-                {
-                    Ok(r) if worker::issues(&r).is_none() => {
-                        (worker::string(&r, "text"), worker::strings(&r, "omitted"))
-                    }
+                let format = if extension == "py" {
+                    ExportFormat::Python
+                } else {
+                    ExportFormat::Urdf
+                };
+                let job = Job::Export {
+                    design: json,
+                    format,
+                };
+                match worker::run(&job, js_sys::Array::new(), |_| {}).await {
+                    Ok(JobReply::Exported(e)) => (e.text, e.omitted),
                     Ok(_) => {
                         return ctx.fail(format!("{file} was not written: the design is invalid"))
                     }
@@ -315,14 +342,15 @@ pub fn Library() -> impl IntoView {
     };
     let copy_link = move || {
         let s = stored();
-        let args = js_sys::Array::of2(
-            &codec::robot_to_json(&s.robot).into(),
-            &serde_json::Value::from(s.q).to_string().into(),
-        );
+        let job = Job::Share {
+            design: codec::robot_to_json(&s.robot),
+            q: Some(s.q),
+        };
         spawn_local(async move {
             // The encoder (deflate) runs in the compute worker: the page's wasm does without it.
-            let fragment = match worker::run("share", args, |_| {}).await {
-                Ok(r) => worker::string(&r, "fragment"),
+            let fragment = match worker::run(&job, js_sys::Array::new(), |_| {}).await {
+                Ok(JobReply::Shared(fragment)) => fragment,
+                Ok(_) => return ctx.fail("The link could not be made: the design is invalid."),
                 Err(e) => return ctx.fail(format!("The link could not be made: {e}")),
             };
             let url = format!("{}#d={fragment}", browser::page_url());
@@ -428,7 +456,7 @@ pub fn Library() -> impl IntoView {
                 false,
             ),
             FileAction::ImportUrdfFolder => pick("", false, true),
-            FileAction::ConvertToDh => convert(ctx, "dh"),
+            FileAction::ConvertToDh => convert(ctx, ConvertTo::Dh),
             FileAction::CopyLink => copy_link(),
             FileAction::ExportJson => export_as("json"),
             FileAction::ExportPython => export_as("py"),

@@ -9,16 +9,21 @@ use std::sync::Arc;
 
 use leptos::prelude::*;
 use leptos::task::spawn_local;
+use linklab_kin::api::job::{Job, JobReply};
+use linklab_kin::api::ProgramRequest;
 use linklab_kin::program::{poses_at, unpack_carries, Carry};
 use linklab_kin::trajectory::plan::{samples_csv, PlannedTrajectory};
-use linklab_kin::{codec, fk};
+use linklab_kin::{codec, fk, ValidationError};
 
 use crate::components::plan_view::plan_view;
 use crate::components::player;
 use crate::components::time_plot::{span, Series};
 use crate::ctx::Ctx;
 use crate::playback::{sample_index, Playhead};
-use crate::worker;
+use crate::worker::{self, JobError};
+
+/// What the app says of a worker's reply that does not fit the job.
+const DAMAGED: &str = "The program's plan was damaged on its way from the worker.";
 
 /// The program's playback controls.
 static PLAYBACK: player::BarLabels = player::BarLabels {
@@ -95,60 +100,49 @@ pub fn Program() -> impl IntoView {
     let run = move |_| {
         save();
         mistake.set(None);
-        let (design, q, revision) = ctx.store.with_untracked(|s| {
-            (
-                codec::robot_to_json(s.robot()),
-                serde_json::Value::from(s.q().to_vec()).to_string(),
-                s.plan_revision(),
-            )
+        let (job, revision) = ctx.store.with_untracked(|s| {
+            let request = ProgramRequest {
+                program: None,
+                q0: Some(s.q().to_vec()),
+            };
+            let design = codec::robot_to_json(s.robot());
+            (Job::Program { design, request }, s.plan_revision())
         });
         spawn_local(async move {
-            let r = match worker::run_showing("program", (design, q), progress).await {
-                Ok(r) => r,
-                Err(e) if e == worker::CANCELLED => {
+            let (problems, found, packed, carries) = match worker::run_showing(&job, progress).await
+            {
+                Ok(JobReply::ProgramRun(problems, messages, packed, _, carries)) => {
+                    (problems, messages, packed, carries)
+                }
+                Ok(JobReply::ProgramError(line, column, message)) => {
+                    let m = Mistake {
+                        line,
+                        column,
+                        message,
+                    };
+                    select_at(editor, &text.get_untracked(), m.line, m.column);
+                    return mistake.set(Some(m));
+                }
+                Ok(JobReply::Issues(issues)) => {
+                    return ctx.fail(format!(
+                        "The program could not run: {}",
+                        ValidationError { issues }
+                    ))
+                }
+                Ok(_) => return ctx.fail(DAMAGED),
+                Err(JobError::Cancelled) => {
                     return ctx
                         .notice
                         .set(Some("The program run was cancelled.".into()))
                 }
                 Err(e) => return ctx.fail(format!("The program could not run: {e}")),
             };
-            if let Some(message) = worker::message_of(&r, "error") {
-                let at = |key: &str| {
-                    js_sys::Reflect::get(
-                        &js_sys::Reflect::get(&r, &"error".into()).unwrap_or_default(),
-                        &key.into(),
-                    )
-                    .ok()
-                    .and_then(|v| v.as_f64())
-                    .unwrap_or(1.0) as usize
-                };
-                let m = Mistake {
-                    line: at("line"),
-                    column: at("column"),
-                    message,
-                };
-                select_at(editor, &text.get_untracked(), m.line, m.column);
-                return mistake.set(Some(m));
-            }
-            if worker::issues(&r).is_some() {
-                return ctx.fail("The program could not run: the design was refused.");
-            }
-            let plan = PlannedTrajectory::unpack(
-                &worker::numbers(&r, "packed"),
-                worker::string_lists(&r, "problems"),
-            );
-            let carries = unpack_carries(&worker::numbers(&r, "carries"));
+            let plan = PlannedTrajectory::unpack(&packed, problems);
+            let carries = unpack_carries(&carries);
             let (Some(plan), Some(carries)) = (plan, carries) else {
-                return ctx.fail("The program's plan was damaged on its way from the worker.");
+                return ctx.fail(DAMAGED);
             };
-            messages.set(
-                js_sys::Array::from(
-                    &js_sys::Reflect::get(&r, &"messages".into()).unwrap_or_default(),
-                )
-                .iter()
-                .filter_map(|m| m.as_string())
-                .collect(),
-            );
+            messages.set(found);
             let r = Ran {
                 plan: Arc::new(plan),
                 carries: Arc::new(carries),

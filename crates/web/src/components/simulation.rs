@@ -9,6 +9,7 @@ use std::sync::Arc;
 
 use leptos::prelude::*;
 use leptos::task::spawn_local;
+use linklab_kin::api::job::{Job, JobReply};
 use linklab_kin::sim::{ControllerKind, Integrator};
 
 use crate::actions::SimulationAction;
@@ -22,7 +23,10 @@ use crate::simulation::{
     SimInputs,
 };
 use crate::state::PayloadField;
-use crate::worker;
+use crate::worker::{self, JobError};
+
+/// What the app says of a worker's reply that does not fit the job.
+const DAMAGED: &str = "The simulation's result was damaged on its way from the worker.";
 
 /// The simulation's playback controls.
 static PLAYBACK: player::BarLabels = player::BarLabels {
@@ -109,27 +113,27 @@ pub fn Simulation() -> impl IntoView {
         running.set_value(true);
         stop.set(String::new());
         let kind = settings.with_value(|i| i.kind);
+        let job = Job::Simulate { design, request };
         spawn_local(async move {
-            let result = worker::run_showing("simulate", (design, request), progress).await;
+            let result = worker::run_showing(&job, progress).await;
             running.set_value(false);
-            let result = match result {
-                Ok(r) => r,
-                Err(e) if e == worker::CANCELLED => {
+            let (csv, stopped, packed) = match result {
+                Ok(JobReply::Simulated(csv, stop, packed)) => (csv, stop, packed),
+                Ok(JobReply::Issues(issues)) => return ctx.error.set(Some(panel_issues(issues))),
+                Ok(_) => return ctx.fail(DAMAGED),
+                Err(JobError::Cancelled) => {
                     return ctx.notice.set(Some(
                         "The simulation was cancelled; the last result is unchanged.".into(),
                     ))
                 }
                 Err(e) => return ctx.fail(format!("The simulation could not run: {e}")),
             };
-            if let Some(issues) = worker::issues(&result) {
-                return ctx.error.set(Some(panel_issues(issues)));
-            }
-            let Some(curves) = SimCurves::from_packed(&worker::numbers(&result, "packed")) else {
-                return ctx.fail("The simulation's result was damaged on its way from the worker.");
+            let Some(curves) = SimCurves::from_packed(&packed) else {
+                return ctx.fail(DAMAGED);
             };
-            if let Some(message) = worker::message_of(&result, "stop") {
-                stop.set(message.clone());
-                ctx.fail(message);
+            if let Some(s) = stopped {
+                stop.set(s.sentence());
+                ctx.fail(s.sentence());
             }
             let curves = Arc::new(curves);
             head.set(Playhead {
@@ -138,7 +142,6 @@ pub fn Simulation() -> impl IntoView {
                 ..head.get_untracked()
             });
             show(&curves, 0.0);
-            let csv = worker::string(&result, "csv");
             finished.set(Some(Finished {
                 csv: Arc::new(csv),
                 curves,

@@ -9,6 +9,8 @@ use std::sync::Arc;
 
 use leptos::prelude::*;
 use leptos::task::spawn_local;
+use linklab_kin::api::job::{Job, JobReply};
+use linklab_kin::api::PlanRequest;
 use linklab_kin::robot::{Interp, DEFAULT_RATE_HZ};
 use linklab_kin::trajectory::plan::{samples_csv, PlannedTrajectory};
 use linklab_kin::trajectory::waypoints_csv;
@@ -23,7 +25,7 @@ use crate::ctx::{Computed, Ctx};
 use crate::markup::trajectory::rows_html;
 use crate::playback::Playhead;
 use crate::state::WaypointCell;
-use crate::worker;
+use crate::worker::{self, JobError};
 
 /// The trajectory's playback controls.
 static PLAYBACK: player::BarLabels = player::BarLabels {
@@ -99,24 +101,30 @@ pub fn Trajectory() -> impl IntoView {
             return;
         }
         computing.set_value(true);
-        let (design, seed, revision) = ctx.store.with_untracked(|s| {
+        let (job, revision) = ctx.store.with_untracked(|s| {
             let mut robot = s.robot().clone();
             robot.trajectory = Some(s.trajectory());
-            let seed = serde_json::Value::from(s.robot().q_home()).to_string();
-            (codec::robot_to_json(&robot), seed, s.plan_revision())
+            let request = PlanRequest {
+                q0: Some(s.robot().q_home()),
+            };
+            let design = codec::robot_to_json(&robot);
+            (Job::Plan { design, request }, s.plan_revision())
         });
         spawn_local(async move {
-            let result = worker::run_showing("plan", (design, seed), progress).await;
+            let result = worker::run_showing(&job, progress).await;
             computing.set_value(false);
             let plan = match result {
-                Ok(r) if worker::issues(&r).is_some() => {
-                    return ctx.fail("The trajectory could not be planned: the design was refused.")
+                Ok(JobReply::Planned(problems, packed)) => {
+                    PlannedTrajectory::unpack(&packed, problems)
                 }
-                Ok(r) => PlannedTrajectory::unpack(
-                    &worker::numbers(&r, "packed"),
-                    worker::string_lists(&r, "problems"),
-                ),
-                Err(e) if e == worker::CANCELLED => {
+                Ok(JobReply::Issues(issues)) => {
+                    return ctx.fail(format!(
+                        "The trajectory could not be planned: {}",
+                        ValidationError { issues }
+                    ))
+                }
+                Ok(_) => None,
+                Err(JobError::Cancelled) => {
                     return ctx.notice.set(Some(
                         "Compute was cancelled; the last plan is unchanged.".into(),
                     ))

@@ -6,42 +6,41 @@
 
 use leptos::prelude::*;
 use leptos::task::spawn_local;
+use linklab_kin::api::job::{Job, JobReply};
+use linklab_kin::api::WorkspaceRequest;
 use linklab_kin::{codec, workspace, ValidationError};
 use std::sync::Arc;
-use wasm_bindgen::{JsCast, JsValue};
 
 use crate::actions::WorkspaceAction;
 use crate::browser;
 use crate::ctx::{Cloud, Ctx};
-use crate::worker;
+use crate::worker::{self, JobError};
 
 #[component]
 pub fn Workspace() -> impl IntoView {
     let ctx = expect_context::<Ctx>();
     // The typed settings (samples, section view), the worker's last result and the progress.
     let ws = StoredValue::new((workspace::DEFAULT_SAMPLES.to_string(), false));
-    let ws_result = StoredValue::new_local(None::<JsValue>);
+    let ws_result = StoredValue::new(None::<Arc<JobReply>>);
     let ws_progress = RwSignal::new(None::<f64>);
-    // The whole cloud or its section, copied out of the worker's result for the viewport.
+    // The whole cloud or its section, copied out of the worker's reply for the viewport.
     let show_cloud = move || {
         let Some(r) = ws_result.get_value() else {
             return;
         };
-        let get = |key: &str| js_sys::Reflect::get(&r, &key.into()).unwrap_or_default();
-        let key = if ws.with_value(|w| w.1) {
-            "section"
-        } else {
-            "whole"
+        let JobReply::Workspace(legend, samples, total, whole, section) = &*r else {
+            return;
         };
-        let vertices = get(key)
-            .dyn_into::<js_sys::Float32Array>()
-            .map(|a| a.to_vec())
-            .unwrap_or_default();
+        let vertices = if ws.with_value(|w| w.1) {
+            section
+        } else {
+            whole
+        };
         ctx.cloud.set(Some(Arc::new(Cloud {
-            vertices,
-            samples: get("samples").as_f64().unwrap_or(0.0) as usize,
-            total_vertices: get("total").as_f64().unwrap_or(0.0) as usize,
-            legend: get("legend").as_string().unwrap_or_default(),
+            vertices: vertices.clone(),
+            samples: *samples,
+            total_vertices: *total,
+            legend: legend.clone(),
         })));
     };
     let sample_workspace = move || {
@@ -62,18 +61,26 @@ pub fn Workspace() -> impl IntoView {
         let design = ctx
             .store
             .with_untracked(|s| codec::robot_to_json(s.robot()));
-        let limit = ctx.cloud_limit.get_untracked();
-        let options = match limit {
-            Some(max) => format!(r#"{{"samples":{samples},"seed":1,"max_vertices":{max}}}"#),
-            None => format!(r#"{{"samples":{samples},"seed":1}}"#),
+        let request = WorkspaceRequest {
+            samples,
+            seed: 1,
+            max_vertices: ctx.cloud_limit.get_untracked(),
         };
+        let job = Job::Workspace { design, request };
         spawn_local(async move {
-            match worker::run_showing("workspace", (design, options), ws_progress).await {
-                Ok(r) => {
-                    ws_result.set_value(Some(r));
+            match worker::run_showing(&job, ws_progress).await {
+                Ok(r @ JobReply::Workspace(..)) => {
+                    ws_result.set_value(Some(Arc::new(r)));
                     show_cloud();
                 }
-                Err(e) if e == worker::CANCELLED => ctx.notice.set(Some(
+                Ok(JobReply::Issues(issues)) => ctx.fail(format!(
+                    "The workspace could not be sampled: {}",
+                    ValidationError { issues }
+                )),
+                Ok(_) => {
+                    ctx.fail("The workspace could not be sampled: the worker's reply does not fit.")
+                }
+                Err(JobError::Cancelled) => ctx.notice.set(Some(
                     "The workspace sampling was cancelled; the last cloud is unchanged.".into(),
                 )),
                 Err(e) => ctx.fail(format!("The workspace could not be sampled: {e}")),
