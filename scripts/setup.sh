@@ -176,7 +176,16 @@ else
     fast_install 0 --locked --force "trunk@$TRUNK_VERSION"
 fi
 
-for name in apt npm wasm-bindgen trunk; do
+# --- the first serve build's compile, beside the tools' (serve only) --------------------
+# What `trunk build` will ask of cargo (scripts/trunk.sh prebuild), so that Trunk, once
+# compiled, only binds it: the two compiles fill each other's single-core stretches.
+if [ "$MODE" = serve ] && [ "${LINKLAB_RELEASE:-0}" != 1 ] && [ -n "${JOB_PID[trunk]:-}" ] &&
+  ! site_current serve && ! site_current release; then
+  start site "compiling the app's serve build beside the tools (Trunk then only binds it)" \
+    "about 4 minutes on 2 cores beside them" bash scripts/trunk.sh prebuild
+fi
+
+for name in apt npm wasm-bindgen trunk site; do
   if [ -n "${JOB_PID[$name]:-}" ]; then finish "$name"; fi
 done
 [ -x "$E2E_DIR/node_modules/.bin/terser" ] || die "terser missing after npm ci"
