@@ -46,6 +46,8 @@ function cases(t) {
     { op: 'ik', request: { T: t, mask: [1, 1, 1, 0, 0, 0] } },
     { op: 'ik', request: { T: rigidNot } },
     { op: 'ik', request: { T: t, mask: [1, 1, 1, 0, 0, 2] } },
+    { op: 'ik_all', request: { T: t, q0: Q, starts: 16 } },
+    { op: 'ik_all', request: { T: t, starts: 'many' } },
     { op: 'rne', request: { q: Q, qd: QD, qdd: QD } },
     { op: 'rne', request: { q: Q, qd: QD, qdd: QD, gravity: [0, 0, 0] } },
     { op: 'rne', request: { q: Q, qd: QD } },
@@ -72,7 +74,7 @@ function cases(t) {
   ];
 }
 
-const BATCH = ['fk', 'jacobian', 'ik', 'rne', 'inertia', 'gravload', 'coriolis', 'fdyn', 'jtraj', 'ctraj'];
+const BATCH = ['fk', 'jacobian', 'ik', 'ik_all', 'rne', 'inertia', 'gravload', 'coriolis', 'fdyn', 'jtraj', 'ctraj'];
 
 const camel = (s) => s.replace(/_([a-z0-9])/g, (_, c) => c.toUpperCase());
 const snake = (s) => s.replace(/([a-z0-9])([A-Z])/g, (_, a, b) => `${a}_${b.toLowerCase()}`);
@@ -117,7 +119,8 @@ function linklab(args, stdin = '') {
 /** What the command line answers to a case, in the API's reply shape (or its issues). */
 function cliAnswer(c, file) {
   if (BATCH.includes(c.op)) {
-    const r = linklab([c.op, '--robot', file], `${JSON.stringify(c.request)}\n`);
+    const args = c.op === 'ik_all' ? ['ik', '--all'] : [c.op];
+    const r = linklab([...args, '--robot', file], `${JSON.stringify(c.request)}\n`);
     assert.equal(r.status, 0, r.stderr);
     assert.equal(r.lines.length, 1);
     return r.lines[0];
@@ -247,15 +250,16 @@ describe('one API: the command line, the JavaScript module and the compute worke
         agree(cli, expected, `${label}: cli vs worker`);
       }
     });
-    for (const op of ['fk', 'jacobian', 'ik', 'rne', 'inertia', 'gravload', 'coriolis', 'fdyn', 'jtraj', 'ctraj', 'plan', 'program', 'simulate', 'convert', 'urdf_export', 'export_rtb']) {
+    for (const op of ['fk', 'jacobian', 'ik', 'ik_all', 'rne', 'inertia', 'gravload', 'coriolis', 'fdyn', 'jtraj', 'ctraj', 'plan', 'program', 'simulate', 'convert', 'urdf_export', 'export_rtb']) {
       assert.ok(ops.has(op), `a case for ${op}`);
     }
     // Bad ones are refused with the field named, the same everywhere.
     const issue = (k) => worker[k].issues[0];
     assert.deepEqual(issue(1), { path: 'q', message: 'has 2 values; the robot has 6 joints' });
     assert.deepEqual(issue(2).path, 'qd');
-    assert.deepEqual(issue(22).path, 'seed');
-    assert.deepEqual(issue(26).path, 'controller.kp');
+    assert.deepEqual(issue(10).path, 'starts');
+    assert.deepEqual(issue(24).path, 'seed');
+    assert.deepEqual(issue(28).path, 'controller.kp');
     for (const e of errors) assert.deepEqual(e.pageErrors, []);
   });
 

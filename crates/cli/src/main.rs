@@ -22,6 +22,9 @@ usage:
   linklab OP --robot FILE|preset:NAME     JSON lines on stdin → JSON lines on stdout; a bad
                                           line's reply is {\"issues\":[{\"path\",\"message\"}]}
       OP: fk | jacobian | ik | rne | inertia | gravload | coriolis | fdyn | jtraj | ctraj
+  linklab ik --all --robot FILE|preset:NAME
+                                          every IK solution of each line's {T,q0,starts} within
+                                          the joint limits: {solutions:[{q,err_pos,err_rot}]}
   linklab share encode < design.json      print the share-link fragment
   linklab share decode < fragment         print the design JSON
   linklab plan --robot FILE [--csv]        the design's trajectory: a JSON line per sample
@@ -300,11 +303,12 @@ fn run(args: &[String]) -> Result<(), Failure> {
             };
             let spec = Spec {
                 command: op.name(),
+                flags: if op == Op::Ik { &["--all"] } else { &[] },
                 ..OP
             };
             let a = Args::parse(rest, &spec)?;
             let model = load_model(a.required("--robot", &spec)?)?;
-            Ok(batch(op, model)?)
+            Ok(batch(if a.flag("--all") { Op::IkAll } else { op }, model)?)
         }
     }
 }

@@ -58,7 +58,8 @@ export interface Version {
 /** The operations of `robot.request(op, request)`: those of `linklab OP` (docs/cli.md lists
  * each one's fields; here in camelCase). */
 export type Op = "fk" | "jacobian" | "ik" | "rne" | "inertia" | "gravload" | "coriolis" | "fdyn"
-  | "jtraj" | "ctraj" | "plan" | "program" | "simulate" | "convert" | "urdf_export" | "export_rtb";
+  | "jtraj" | "ctraj" | "plan" | "program" | "simulate" | "convert" | "urdf_export" | "export_rtb"
+  | "ik_all";
 
 /** How a way-point ended (a key, and in words) and the errors left (m, rad). */
 export interface WaypointResult {

@@ -19,10 +19,11 @@ pub enum Op {
     Convert,
     UrdfExport,
     ExportRtb,
+    IkAll,
 }
 
 impl Op {
-    pub const ALL: [Op; 16] = [
+    pub const ALL: [Op; 17] = [
         Op::Fk,
         Op::Jacobian,
         Op::Ik,
@@ -39,6 +40,7 @@ impl Op {
         Op::Convert,
         Op::UrdfExport,
         Op::ExportRtb,
+        Op::IkAll,
     ];
 
     /// The operation's name in requests (`"fk"`, `"urdf_export"`): the CLI's subcommand with `_`
@@ -61,6 +63,7 @@ impl Op {
             Op::Convert => "convert",
             Op::UrdfExport => "urdf_export",
             Op::ExportRtb => "export_rtb",
+            Op::IkAll => "ik_all",
         }
     }
 
@@ -75,6 +78,7 @@ impl Op {
         match self {
             Op::Fk | Op::Jacobian | Op::Inertia | Op::Gravload => &["q"],
             Op::Ik => &["T", "q0", "mask"],
+            Op::IkAll => &["T", "q0", "starts"],
             Op::Rne => &["q", "qd", "qdd", "gravity"],
             Op::Coriolis => &["q", "qd"],
             Op::Fdyn => &["q", "qd", "tau"],

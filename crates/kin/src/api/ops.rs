@@ -9,7 +9,10 @@ use super::reply::*;
 use super::request::{self, *};
 use crate::data::Data;
 use crate::dynamics::{self, rne, RneTerms};
-use crate::ik::{IkOptions, IkSolver, IkTarget, LevenbergMarquardt};
+use crate::ik::{all, IkOptions, IkSolver, IkTarget, LevenbergMarquardt};
+
+/// The most random starts an `ik_all` request may ask for.
+const MAX_STARTS: usize = 100_000;
 use crate::model::Model;
 use crate::pose::{matrix_rows, pose_to_rows};
 use crate::program::{self, ProgramRun};
@@ -57,6 +60,7 @@ impl Api {
             Op::Fk => Reply::Fk(self.fk(&request::parse(request)?)?),
             Op::Jacobian => Reply::Jacobian(self.jacobian(&request::parse(request)?)?),
             Op::Ik => Reply::Ik(self.ik(&request::parse(request)?)?),
+            Op::IkAll => Reply::IkAll(self.ik_all(&request::parse(request)?)?),
             Op::Rne => Reply::Tau(self.rne(&request::parse(request)?)?),
             Op::Inertia => Reply::Inertia(self.inertia(&request::parse(request)?)?),
             Op::Gravload => Reply::Tau(self.gravload(&request::parse(request)?)?),
@@ -135,6 +139,24 @@ impl Api {
             err_pos: s.pos_err_m,
             err_rot: s.rot_err_rad,
         })
+    }
+
+    pub fn ik_all(&mut self, r: &IkAllRequest) -> Result<IkAllReply, ValidationError> {
+        let t_world_tool = pose("T", &r.t_world_tool)?;
+        let q0 = self.start(&r.q0, self.model.q_mid())?;
+        let starts = r.starts.unwrap_or(all::DEFAULT_STARTS);
+        if starts > MAX_STARTS {
+            return Err(single("starts", format!("must be at most {MAX_STARTS}")));
+        }
+        let solutions = all::all_solutions(&self.model, &t_world_tool, &q0, starts, 1)
+            .into_iter()
+            .map(|s| SolutionReply {
+                q: s.q,
+                err_pos: s.err_pos_m,
+                err_rot: s.err_rot_rad,
+            })
+            .collect();
+        Ok(IkAllReply { solutions })
     }
 
     pub fn rne(&mut self, r: &RneRequest) -> Result<TauReply, ValidationError> {

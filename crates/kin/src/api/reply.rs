@@ -37,6 +37,21 @@ pub struct IkReply {
     pub err_rot: f64,
 }
 
+/// One IK solution: the joint values and the errors left (m, rad).
+#[derive(Clone, Debug, Serialize)]
+pub struct SolutionReply {
+    pub q: Vec<f64>,
+    pub err_pos: f64,
+    pub err_rot: f64,
+}
+
+/// `ik_all`: every distinct solution found, nearest the start first (none when the pose is out
+/// of reach).
+#[derive(Clone, Debug, Serialize)]
+pub struct IkAllReply {
+    pub solutions: Vec<SolutionReply>,
+}
+
 /// `rne`, `gravload`, `coriolis`: joint torques (N·m or N).
 #[derive(Clone, Debug, Serialize)]
 pub struct TauReply {
@@ -164,6 +179,7 @@ pub enum Reply {
     Fk(FkReply),
     Jacobian(JacobianReply),
     Ik(IkReply),
+    IkAll(IkAllReply),
     Tau(TauReply),
     Inertia(InertiaReply),
     Qdd(QddReply),

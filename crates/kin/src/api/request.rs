@@ -31,6 +31,20 @@ pub struct IkRequest {
     pub mask: Option<[bool; 6]>,
 }
 
+/// `ik_all` (`linklab ik --all`): every solution of the tool pose `T` within the joint limits,
+/// nearest `q0` first (default: the middle of each joint's range), from `starts` random starts
+/// besides `q0` and the flips of each solution found (default 64).
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct IkAllRequest {
+    #[serde(rename = "T")]
+    pub t_world_tool: Rows4,
+    #[serde(default)]
+    pub q0: Option<Vec<f64>>,
+    #[serde(default)]
+    pub starts: Option<usize>,
+}
+
 /// `rne`: positions, velocities (per s) and accelerations (per s²); `gravity` (m/s², world
 /// frame) replaces the design's.
 #[derive(Clone, Debug, Deserialize)]

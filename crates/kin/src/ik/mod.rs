@@ -44,6 +44,7 @@
 //! `rank` and `eval` (FK and the masked Jacobian into [`crate::data::Data`]), and [`protocol`]
 //! (the TRAC-IK benchmark).
 
+pub mod all;
 mod driver;
 mod eval;
 mod limits;

@@ -71,6 +71,8 @@ pub fn Workspace() -> impl IntoView {
             match worker::run_showing(&job, ws_progress).await {
                 Ok(r @ JobReply::Workspace(..)) => {
                     ws_result.set_value(Some(Arc::new(r)));
+                    // The reply's arrays were copied in this task: the cloud in the next one.
+                    browser::next_task().await;
                     show_cloud();
                 }
                 Ok(JobReply::Issues(issues)) => ctx.fail(format!(
