@@ -99,15 +99,7 @@ fn thrown(e: ValidationError) -> JsValue {
         .collect();
     let text: Vec<String> = issues.iter().map(ToString::to_string).collect();
     let error = Error::new(&text.join("\n"));
-    let list: Array = (issues.iter())
-        .map(|i| {
-            let o = Object::new();
-            set(&o, "path", i.path.as_str());
-            set(&o, "message", i.message.as_str());
-            JsValue::from(o)
-        })
-        .collect();
-    set(&error, "issues", list);
+    set(&error, "issues", js_of(&serde_json::json!(issues)));
     error.into()
 }
 

@@ -5,7 +5,7 @@
 use linklab_kin::api::job::{ExportFormat, Job, JobReply};
 use linklab_kin::api::{self, Api, Op, Stopped};
 use linklab_kin::sim::{pack, samples_csv, SimJob};
-use linklab_kin::trajectory::plan::{PlanJob, PlannedTrajectory};
+use linklab_kin::trajectory::plan::PlanJob;
 use linklab_kin::{codec, program, share, workspace, Model, ValidationError};
 
 /// Samples (simulated, or Cartesian samples planned) per slice between progress reports.
@@ -18,14 +18,6 @@ pub fn run(job: Job, files: Vec<Vec<u8>>, progress: &mut dyn FnMut(f64)) -> JobR
         Ok(reply) => reply,
         Err(e) => e.into(),
     }
-}
-
-fn design(text: &str) -> Result<Api, ValidationError> {
-    Api::from_json(text)
-}
-
-fn planned(p: &PlannedTrajectory) -> (Vec<f64>, Vec<Vec<String>>) {
-    p.pack()
 }
 
 fn run_job(
@@ -42,26 +34,26 @@ fn run_job(
             let op = Op::parse(&name).ok_or_else(|| {
                 ValidationError::single("name", format!("unknown operation {name:?}"))
             })?;
-            JobReply::Answer(design(&text)?.call(op, request)?.to_value())
+            JobReply::Answer(Api::from_json(&text)?.call(op, request)?.to_value())
         }
         Job::Plan {
             design: text,
             request,
         } => {
-            let api = design(&text)?;
+            let api = Api::from_json(&text)?;
             let (spec, q0) = api.plan_inputs(&request)?;
             let mut job = PlanJob::new(api.model(), spec.clone(), &q0);
             while !job.step(CHUNK) {
                 progress(job.progress());
             }
-            let (packed, problems) = planned(&job.finish());
+            let (packed, problems) = job.finish().pack();
             JobReply::Planned(problems, packed)
         }
         Job::Program {
             design: text,
             request,
         } => {
-            let api = design(&text)?;
+            let api = Api::from_json(&text)?;
             let model = api.model();
             let (text, q0) = api.program_inputs(&request)?;
             let failed =
@@ -78,7 +70,7 @@ fn run_job(
                 Ok(r) => r,
                 Err(e) => return Ok(failed(e)),
             };
-            let (packed, problems) = planned(&run.plan);
+            let (packed, problems) = run.plan.pack();
             JobReply::ProgramRun(
                 problems,
                 run.compiled.problems(&run.plan),
@@ -100,12 +92,7 @@ fn run_job(
             }
             let run = job.finish();
             let (csv, packed) = (samples_csv(&run), pack(&run));
-            let stop = run.stop.map(|s| Stopped {
-                t: s.t_s,
-                joint: s.joint.map(|j| j + 1),
-                message: s.message,
-            });
-            JobReply::Simulated(csv, stop, packed)
+            JobReply::Simulated(csv, run.stop.map(Stopped::from), packed)
         }
         Job::Workspace {
             design: text,
@@ -117,7 +104,7 @@ fn run_job(
                     format!("must be 1 to {}", workspace::MAX_SAMPLES),
                 ));
             }
-            let api = design(&text)?;
+            let api = Api::from_json(&text)?;
             let model: &Model = api.model();
             let mut job = workspace::WorkspaceJob::new(model, request.samples, request.seed);
             while !job.step(10 * CHUNK) {
@@ -145,7 +132,7 @@ fn run_job(
             design: text,
             format,
         } => {
-            let api = design(&text)?;
+            let api = Api::from_json(&text)?;
             JobReply::Exported(match format {
                 ExportFormat::Urdf => api.urdf_export(),
                 ExportFormat::Python => api.export_rtb(),
@@ -154,7 +141,7 @@ fn run_job(
         Job::Convert {
             design: text,
             request,
-        } => JobReply::Converted(pretty(&design(&text)?.convert(&request)?.design)),
+        } => JobReply::Converted(pretty(&Api::from_json(&text)?.convert(&request)?.design)),
         Job::UrdfImport { request } => {
             let imported = api::urdf_import(&request)?;
             JobReply::Imported(pretty(&imported.design), imported.chain, imported.warnings)
@@ -202,7 +189,7 @@ mod tests {
     use super::*;
     use linklab_kin::api::PlanRequest;
     use linklab_kin::presets;
-    use linklab_kin::trajectory::plan::benchmark_line;
+    use linklab_kin::trajectory::plan::{benchmark_line, PlannedTrajectory};
 
     /// A UR5 configuration away from its singularities (rad).
     const START: [f64; 6] = [0.2, -1.0, 1.2, -0.5, 0.8, 0.3];

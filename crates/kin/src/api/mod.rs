@@ -29,12 +29,7 @@ use crate::validate::ValidationError;
 
 /// A [`ValidationError`] as the JSON every front end writes: `{"issues":[{"path","message"}]}`.
 pub fn issues_value(e: &ValidationError) -> Value {
-    let list: Vec<Value> = e
-        .issues
-        .iter()
-        .map(|i| serde_json::json!({ "path": i.path, "message": i.message }))
-        .collect();
-    serde_json::json!({ "issues": list })
+    serde_json::json!({ "issues": e.issues })
 }
 
 #[cfg(test)]

@@ -307,11 +307,7 @@ impl Api {
                 saturated: s.saturated,
             })
             .collect();
-        let stopped = run.stop.map(|s| Stopped {
-            t: s.t_s,
-            joint: s.joint.map(|j| j + 1),
-            message: s.message,
-        });
+        let stopped = run.stop.map(Stopped::from);
         Ok(SimulateReply { samples, stopped })
     }
 

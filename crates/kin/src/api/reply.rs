@@ -132,6 +132,17 @@ pub struct Stopped {
     pub message: String,
 }
 
+impl From<crate::sim::SimStop> for Stopped {
+    /// The core's stop, its joint counted from 1.
+    fn from(s: crate::sim::SimStop) -> Self {
+        Stopped {
+            t: s.t_s,
+            joint: s.joint.map(|j| j + 1),
+            message: s.message,
+        }
+    }
+}
+
 impl Stopped {
     /// "The simulation stopped at t = 0.52 s: …", as the app and `linklab simulate` say it.
     pub fn sentence(&self) -> String {

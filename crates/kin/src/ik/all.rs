@@ -1,5 +1,5 @@
 //! Every inverse-kinematics solution of one tool pose within the joint limits, for any arm,
-//! numerically: Levenberg–Marquardt ([`super::LevenbergMarquardt`], no restarts of its own)
+//! numerically: Levenberg–Marquardt ([`super::lm::LevenbergMarquardt`], no restarts of its own)
 //! from many starts — the given one, seeded random configurations within the limits, and the
 //! branch flips of each solution found (one revolute joint turned by π and the next one
 //! mirrored: for a 6R arm, the shoulder, elbow and wrist flips) — each kept only when FK puts
@@ -9,9 +9,7 @@
 use std::f64::consts::{PI, TAU};
 
 use super::lm::LevenbergMarquardt;
-use super::pose_error::{weights, PoseErr};
 use super::types::{IkOptions, IkSolver, IkTarget};
-use crate::fk;
 use crate::model::Model;
 use crate::pose::Pose;
 use crate::rng::SplitMix64;
@@ -22,13 +20,6 @@ pub const DEFAULT_STARTS: usize = 64;
 pub const TOL: f64 = 1e-10;
 /// Joint values closer than this (rad, or m for prismatic joints) are one solution.
 const SAME: f64 = 1e-6;
-
-/// The position (m) and rotation (rad) error of the tool at `q` against `target`.
-fn pose_error(model: &Model, target: &IkTarget, q: &[f64]) -> (f64, f64) {
-    let t = fk::end_effector(model, q);
-    let e = PoseErr::new(&target.t_world_tool, &t, &weights(&target.mask));
-    (e.pos, e.rot)
-}
 
 /// One solution: the joint values (rad or m) and the errors left (m, rad).
 #[derive(Clone, Debug, PartialEq)]
@@ -58,14 +49,6 @@ fn distance2(model: &Model, q: &[f64], start: &[f64]) -> f64 {
     (0..q.len())
         .map(|i| joint_gap(model, i, q[i], start[i]).powi(2))
         .sum()
-}
-
-/// Whether every joint of `q` is within its limits.
-fn within_limits(model: &Model, q: &[f64]) -> bool {
-    (0..q.len()).all(|i| {
-        let [lo, hi] = model.qlim(i);
-        lo - 1e-12 <= q[i] && q[i] <= hi + 1e-12
-    })
 }
 
 /// The branch flips of `q`: for each revolute joint `i`, `q` with joint `i` turned by π and
@@ -122,11 +105,9 @@ pub fn all_solutions(
             None => break,
         };
         let r = solver.solve(&target, &seed_q, &opts);
-        if !r.status.reached() || !within_limits(model, &r.q) {
-            continue;
-        }
-        let (err_pos_m, err_rot_rad) = pose_error(model, &target, &r.q);
-        if !(err_pos_m <= TOL && err_rot_rad <= TOL) {
+        // Reached means within the limits too (they are enforced); the errors are FK's at `q`.
+        let (err_pos_m, err_rot_rad) = (r.pos_err_m, r.rot_err_rad);
+        if !(r.status.reached() && err_pos_m <= TOL && err_rot_rad <= TOL) {
             continue;
         }
         if let Some(k) = found.iter().position(|s| same(model, &s.q, &r.q)) {
@@ -157,7 +138,16 @@ pub fn all_solutions(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::presets;
+    use crate::ik::pose_error;
+    use crate::{fk, presets};
+
+    /// Whether every joint of `q` is within its limits.
+    fn within_limits(model: &Model, q: &[f64]) -> bool {
+        (0..q.len()).all(|i| {
+            let [lo, hi] = model.qlim(i);
+            lo - 1e-12 <= q[i] && q[i] <= hi + 1e-12
+        })
+    }
 
     #[test]
     fn the_puma_560_has_its_eight_configurations_and_each_reaches_the_pose() {
@@ -170,7 +160,7 @@ mod tests {
             "the pose's own q is among them"
         );
         for s in &all {
-            let (p, r) = pose_error(&model, &IkTarget::pose(t), &s.q);
+            let (p, r) = pose_error(&IkTarget::pose(t), &fk::end_effector(&model, &s.q));
             assert!(p <= TOL && r <= TOL, "{s:?}");
             assert!(within_limits(&model, &s.q));
         }
